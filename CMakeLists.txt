@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(cagekit LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(CAGEKIT_BUILD_EDITOR "Build the OpenGL editor (needs GLFW, Dear ImGui, epoxy)" ON)
+option(CAGEKIT_BUILD_TESTS "Build the GoogleTest tests" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(OpenMP)
+
+# Real test models: Debian's libcgal-demo ships them as an archive; unpack once into the build tree.
+set(CAGEKIT_CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
+set(CAGEKIT_DATA_DIR ${CMAKE_BINARY_DIR}/cgal-data/data/meshes)
+if(EXISTS ${CAGEKIT_CGAL_DATA_ARCHIVE} AND NOT EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/cgal-data)
+  file(ARCHIVE_EXTRACT INPUT ${CAGEKIT_CGAL_DATA_ARCHIVE} DESTINATION ${CMAKE_BINARY_DIR}/cgal-data)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+if(CAGEKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

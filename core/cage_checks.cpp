@@ -1,0 +1,87 @@
+#include "cage_checks.hpp"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include "mesh_topology.hpp"
+
+namespace cagekit {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+using Triangle = K::Triangle_3;
+using TriangleIt = std::vector<Triangle>::const_iterator;
+using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, TriangleIt>>>;
+
+K::Point_3 P(const Mesh& m, int i) { return K::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2)); }
+
+}  // namespace
+
+std::string CageChecks::failures() const {
+  std::string s;
+  auto add = [&](bool failed, const char* name) {
+    if (failed) s += (s.empty() ? "" : ", ") + std::string(name);
+  };
+  add(!closed, "not closed");
+  add(!manifold, "not manifold");
+  add(!oriented_outward, "not oriented outward");
+  add(self_intersecting, "self-intersecting");
+  add(vertices_outside != 0, "model vertices outside");
+  add(surfaces_intersect, "surfaces intersect");
+  return s;
+}
+
+CageChecks check_cage(const Mesh& cage, const Mesh& model) {
+  CageChecks c;
+  const TopologyReport topo = check_topology(cage);
+  c.closed = topo.closed;
+  c.manifold = topo.manifold;
+  c.oriented_outward = topo.oriented && signed_volume(cage) > 0.0;
+  if (!c.closed || !c.manifold || !topo.oriented) return c;
+
+  SurfaceMesh sm;
+  std::vector<SurfaceMesh::Vertex_index> vi;
+  for (Eigen::Index i = 0; i < cage.V.rows(); ++i) vi.push_back(sm.add_vertex(P(cage, int(i))));
+  for (Eigen::Index f = 0; f < cage.F.rows(); ++f)
+    if (sm.add_face(vi[cage.F(f, 0)], vi[cage.F(f, 1)], vi[cage.F(f, 2)]) == SurfaceMesh::null_face())
+      return c;
+  c.self_intersecting = CGAL::Polygon_mesh_processing::does_self_intersect(sm);
+
+  // Strictly inside: ON_BOUNDED_SIDE for every model vertex (a vertex on the cage is outside).
+  {
+    CGAL::Side_of_triangle_mesh<SurfaceMesh, K> inside(sm);
+    int64_t outside = 0;
+    for (Eigen::Index v = 0; v < model.V.rows(); ++v)
+      if (inside(P(model, int(v))) != CGAL::ON_BOUNDED_SIDE) ++outside;
+    c.vertices_outside = outside;
+  }
+  // Surfaces disjoint: no cage triangle meets a model triangle.
+  {
+    std::vector<Triangle> model_tris;
+    for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
+      Triangle t(P(model, model.F(f, 0)), P(model, model.F(f, 1)), P(model, model.F(f, 2)));
+      if (!t.is_degenerate()) model_tris.push_back(t);
+    }
+    bool meets = false;
+    if (!model_tris.empty()) {
+      TriangleTree tree(model_tris.begin(), model_tris.end());
+      for (Eigen::Index f = 0; f < cage.F.rows() && !meets; ++f) {
+        Triangle t(P(cage, cage.F(f, 0)), P(cage, cage.F(f, 1)), P(cage, cage.F(f, 2)));
+        if (!t.is_degenerate()) meets = tree.do_intersect(t);
+      }
+    }
+    c.surfaces_intersect = meets;
+  }
+  c.encloses = c.closed && c.manifold && c.oriented_outward && !c.self_intersecting &&
+               c.vertices_outside == 0 && !c.surfaces_intersect;
+  return c;
+}
+
+}  // namespace cagekit

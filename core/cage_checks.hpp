@@ -1,0 +1,29 @@
+// Verification of a cage against its model: the product's promise, checked after every run.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "mesh.hpp"
+
+namespace cagekit {
+
+struct CageChecks {
+  bool closed = false;             // no border edge
+  bool manifold = false;           // every edge two faces, every vertex one fan
+  bool oriented_outward = false;   // consistent orientation and positive volume
+  bool self_intersecting = true;   // PMP::does_self_intersect
+  int64_t vertices_outside = -1;   // model vertices not strictly inside (Side_of_triangle_mesh)
+  bool surfaces_intersect = true;  // a model triangle meets a cage triangle (AABB tree)
+  bool encloses = false;           // all of the above hold: the model is strictly inside
+
+  bool all_pass() const { return encloses; }
+  // Names of the failed checks, comma separated ("" when all pass).
+  std::string failures() const;
+};
+
+// Runs every check. The model may be open, non-manifold or self-intersecting (only its vertices
+// and triangles are used); the cage must be a triangle mesh. Never throws for bad geometry: a
+// cage that cannot be examined fails the checks it could not pass.
+CageChecks check_cage(const Mesh& cage, const Mesh& model);
+
+}  // namespace cagekit

@@ -1,0 +1,136 @@
+#include "decompose.hpp"
+
+#include <numeric>
+
+#include "voxelize.hpp"
+
+namespace cagekit {
+namespace {
+
+// Labels the 26-connected components of voxels for which `member(id)` holds; returns the count.
+template <class Member>
+int label_components(const VoxelFrame& frame, Member member, std::vector<int>& component) {
+  int count = 0;
+  std::vector<int64_t> stack;
+  for (int64_t seed = 0; seed < frame.count(); ++seed) {
+    if (component[seed] >= 0 || !member(seed)) continue;
+    component[seed] = count;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const Eigen::Vector3i c = frame.cell(stack.back());
+      stack.pop_back();
+      for (const auto& o : kNeighbourOffsets) {
+        const int i = c.x() + o[0], j = c.y() + o[1], k = c.z() + o[2];
+        if (!frame.in_grid(i, j, k)) continue;
+        const int64_t id = frame.index(i, j, k);
+        if (component[id] < 0 && member(id)) {
+          component[id] = count;
+          stack.push_back(id);
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(size_t(n)) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+}  // namespace
+
+Decomposition decompose(const Mesh& model, const VoxelGrid& grid) {
+  const VoxelFrame& frame = grid.frame;
+  const size_t n = size_t(frame.count());
+  Decomposition d;
+  d.inner_group.assign(n, -1);
+  d.broad_part.assign(n, -1);
+  d.narrow_part.assign(n, -1);
+  auto is = [&](int64_t id, VoxelClass c) { return grid.label[size_t(id)] == c; };
+
+  d.inner_groups = label_components(frame, [&](int64_t id) { return is(id, VoxelClass::Inner); },
+                                    d.inner_group);
+
+  // Dilation: a surface voxel joins every group it touches; groups sharing one are merged.
+  UnionFind groups(d.inner_groups);
+  std::vector<int> touched(n, -1);  // a group a surface voxel touches
+  for (int64_t id = 0; id < frame.count(); ++id) {
+    if (!is(id, VoxelClass::Surface)) continue;
+    const Eigen::Vector3i c = frame.cell(id);
+    for (const auto& o : kNeighbourOffsets) {
+      const int i = c.x() + o[0], j = c.y() + o[1], k = c.z() + o[2];
+      if (!frame.in_grid(i, j, k)) continue;
+      const int g = d.inner_group[size_t(frame.index(i, j, k))];
+      if (g < 0) continue;
+      if (touched[id] < 0) touched[id] = g;
+      else groups.unite(touched[id], g);
+    }
+  }
+  std::vector<int> part_of_root(size_t(d.inner_groups), -1);
+  auto broad_id = [&](int group) {
+    int& p = part_of_root[size_t(groups.find(group))];
+    if (p < 0) p = d.broad_parts++;
+    return p;
+  };
+  for (size_t id = 0; id < n; ++id) {
+    if (d.inner_group[id] >= 0) d.broad_part[id] = broad_id(d.inner_group[id]);
+    else if (touched[id] >= 0) d.broad_part[id] = broad_id(touched[id]);
+  }
+
+  d.narrow_parts = label_components(
+      frame, [&](int64_t id) { return is(id, VoxelClass::Surface) && d.broad_part[size_t(id)] < 0; },
+      d.narrow_part);
+
+  // Points of each narrow part: all vertices of every triangle overlapping one of its voxels.
+  std::vector<std::vector<Vec3>> part_points(size_t(d.narrow_parts));
+  if (d.narrow_parts > 0) {
+    if (model.F.rows() > 0) {
+      std::vector<int> parts_hit;
+      for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
+        const Vec3 a = vertex(model, model.F(f, 0)), b = vertex(model, model.F(f, 1)),
+                   c = vertex(model, model.F(f, 2));
+        parts_hit.clear();
+        for_each_overlapped_voxel(frame, a, b, c, [&](int i, int j, int k) {
+          const int p = d.narrow_part[size_t(frame.index(i, j, k))];
+          if (p >= 0 && std::find(parts_hit.begin(), parts_hit.end(), p) == parts_hit.end())
+            parts_hit.push_back(p);
+        });
+        for (int p : parts_hit) {
+          auto& pts = part_points[size_t(p)];
+          pts.push_back(a);
+          pts.push_back(b);
+          pts.push_back(c);
+        }
+      }
+    } else {
+      for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
+        const Vec3 p = vertex(model, int(v));
+        for_each_overlapped_voxel(frame, p, p, p, [&](int i, int j, int k) {
+          const int part = d.narrow_part[size_t(frame.index(i, j, k))];
+          if (part >= 0) part_points[size_t(part)].push_back(p);
+        });
+      }
+    }
+  }
+  d.narrow_boxes.reserve(part_points.size());
+  for (const auto& pts : part_points) d.narrow_boxes.push_back(pca_oriented_box(pts));
+
+  d.vertex_broad_part.resize(size_t(model.V.rows()));
+  d.vertex_narrow_part.resize(size_t(model.V.rows()));
+  for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
+    const Eigen::Vector3i c = voxel_of_point(frame, vertex(model, int(v)));
+    const size_t id = size_t(frame.index(c.x(), c.y(), c.z()));
+    d.vertex_broad_part[size_t(v)] = d.broad_part[id];
+    d.vertex_narrow_part[size_t(v)] = d.narrow_part[id];
+  }
+  return d;
+}
+
+}  // namespace cagekit

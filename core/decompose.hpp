@@ -1,0 +1,32 @@
+// Region decomposition into broad and narrow parts (paper, section 3.2).
+#pragma once
+#include <vector>
+
+#include "oriented_box.hpp"
+#include "voxel_grid.hpp"
+
+namespace cagekit {
+
+struct Decomposition {
+  // Per voxel (indexed like VoxelGrid::label), -1 where it does not apply.
+  std::vector<int> inner_group;  // connected group g_i of an inner voxel (26-neighbourhood)
+  std::vector<int> broad_part;   // merged dilated group g_i^m (inner voxels + one surface layer)
+  std::vector<int> narrow_part;  // part P_j^n of a surface voxel outside every dilated group
+  int inner_groups = 0;          // groups before merging
+  int broad_parts = 0;           // dilated groups after merging
+  int narrow_parts = 0;
+  // One box per narrow part, holding every vertex of every triangle that overlaps the part's
+  // voxels (for a point cloud: the part's points); tight, no margin added.
+  std::vector<OrientedBox> narrow_boxes;
+  // Per model vertex: its broad part (or -1) and its narrow part (or -1), from its voxel.
+  std::vector<int> vertex_broad_part;
+  std::vector<int> vertex_narrow_part;
+};
+
+// Groups inner voxels, dilates each group by one layer of surface voxels (26-neighbourhood),
+// merges groups whose dilations share a surface voxel, groups the remaining surface voxels into
+// narrow parts and bounds each by a PCA box. A grid without inner voxels gives no broad part; a
+// model without narrow parts gives no box.
+Decomposition decompose(const Mesh& model, const VoxelGrid& grid);
+
+}  // namespace cagekit

@@ -1,0 +1,37 @@
+// Plain mesh data shared by every stage: a triangle mesh or, with no faces, a point cloud.
+#pragma once
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+
+namespace cagekit {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+// #V x 3 vertex positions (model units).
+using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+// #F x 3 vertex indices into Points, counter-clockwise seen from outside for closed meshes.
+using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+struct Mesh {
+  Points V;
+  Triangles F;  // empty: V is a point cloud
+};
+
+// Every failure caused by input (bad file, bad parameter, cap exceeded) is reported as an Error
+// whose message names the problem and what to do; callers keep their previous state.
+struct Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Thrown by a stage whose progress callback asked to stop.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
+inline Vec3 vertex(const Mesh& m, int i) { return m.V.row(i).transpose(); }
+
+// Axis-aligned bounding box diagonal length (0 for an empty mesh).
+double bounding_diagonal(const Points& V);
+
+}  // namespace cagekit

@@ -1,0 +1,198 @@
+#include "mesh_io.hpp"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <sstream>
+
+namespace cagekit {
+namespace {
+
+struct DoubleTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
+
+constexpr double kMaxAbsCoordinate = 1e150;  // beyond this squared distances overflow
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// OpenMesh reports problems on its own error stream; collect them instead of printing.
+// The stream is global, so loads are serialised.
+std::mutex& openmesh_stream_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+struct CapturedOpenMeshErrors {
+  std::ostringstream text;
+  CapturedOpenMeshErrors() {
+    OpenMesh::omerr().disconnect(std::cerr);
+    OpenMesh::omerr().connect(text);
+  }
+  ~CapturedOpenMeshErrors() {
+    OpenMesh::omerr().flush();
+    OpenMesh::omerr().disconnect(text);
+    OpenMesh::omerr().connect(std::cerr);
+  }
+};
+
+std::string temporary_sibling(const std::string& path) {
+  std::filesystem::path p(path);
+  std::random_device rd;
+  std::string name = "." + p.stem().string() + ".tmp" + std::to_string(rd() % 1000000) +
+                     p.extension().string();
+  return (p.parent_path() / name).string();
+}
+
+void rename_into_place(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw Error("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+}  // namespace
+
+bool is_supported_mesh_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
+}
+
+Mesh load_mesh(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error("cannot open '" + path + "': no such file");
+  if (fs::is_directory(path, ec)) throw Error("cannot open '" + path + "': it is a folder, not a mesh file");
+  if (!is_supported_mesh_extension(path))
+    throw Error("cannot open '" + path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw Error("cannot open '" + path + "': permission denied or unreadable");
+    if (probe.peek() == std::ifstream::traits_type::eof())
+      throw Error("cannot open '" + path + "': the file is empty");
+  }
+
+  OMesh om;
+  std::string messages;
+  bool ok = false;
+  {
+    std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
+    CapturedOpenMeshErrors captured;
+    OpenMesh::IO::Options opt;
+    try {
+      ok = OpenMesh::IO::read_mesh(om, path, opt);
+    } catch (const std::exception& e) {
+      ok = false;
+      captured.text << e.what();
+    }
+    OpenMesh::omerr().flush();
+    messages = captured.text.str();
+  }
+  auto first_line = [](const std::string& s) {
+    std::string line = s.substr(0, s.find('\n'));
+    return line.empty() ? std::string("not a valid mesh file (truncated or corrupt?)") : line;
+  };
+  if (!ok) throw Error("cannot read '" + path + "': " + first_line(messages));
+  if (messages.find("invalid vertex index") != std::string::npos)
+    throw Error("cannot read '" + path + "': a face refers to a vertex index out of range");
+  if (om.n_vertices() == 0) throw Error("cannot read '" + path + "': the file holds no vertices");
+
+  Mesh mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(om.n_vertices()), 3);
+  for (auto vh : om.vertices()) {
+    const auto& p = om.point(vh);
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(p[k]))
+        throw Error("cannot use '" + path + "': vertex " + std::to_string(vh.idx()) +
+                    " has a NaN or infinite coordinate");
+      if (std::abs(p[k]) > kMaxAbsCoordinate)
+        throw Error("cannot use '" + path + "': vertex " + std::to_string(vh.idx()) +
+                    " has a coordinate beyond 1e150; rescale the model");
+      mesh.V(vh.idx(), k) = p[k];
+    }
+  }
+  std::vector<std::array<int, 3>> tris;
+  tris.reserve(om.n_faces());
+  for (auto fh : om.faces()) {
+    std::vector<int> ids;
+    for (auto vh : om.fv_range(fh)) ids.push_back(vh.idx());
+    for (size_t k = 1; k + 1 < ids.size(); ++k) {
+      std::array<int, 3> t{ids[0], ids[k], ids[k + 1]};
+      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) tris.push_back(t);
+    }
+  }
+  mesh.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
+  for (size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) mesh.F(static_cast<Eigen::Index>(i), k) = tris[i][k];
+  return mesh;
+}
+
+void save_mesh(const Mesh& mesh, const std::string& path) {
+  if (!is_supported_mesh_extension(path))
+    throw Error("cannot write '" + path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  OMesh om;
+  std::vector<OMesh::VertexHandle> vh(static_cast<size_t>(mesh.V.rows()));
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i)
+    vh[static_cast<size_t>(i)] = om.add_vertex(OMesh::Point(mesh.V(i, 0), mesh.V(i, 1), mesh.V(i, 2)));
+  {
+    std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
+    CapturedOpenMeshErrors captured;
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+      om.add_face(vh[mesh.F(f, 0)], vh[mesh.F(f, 1)], vh[mesh.F(f, 2)]);
+  }
+  if (static_cast<Eigen::Index>(om.n_faces()) != mesh.F.rows())
+    throw Error("cannot write '" + path + "': the mesh is not manifold");
+
+  const std::string tmp = temporary_sibling(path);
+  bool ok = false;
+  std::string messages;
+  {
+    std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
+    CapturedOpenMeshErrors captured;
+    OpenMesh::IO::Options opt;
+    if (lower_extension(path) == ".stl") opt += OpenMesh::IO::Options::Binary;
+    ok = OpenMesh::IO::write_mesh(om, tmp, opt, 17);
+    messages = captured.text.str();
+  }
+  if (!ok) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw Error("cannot write '" + path + "': the folder does not exist or is not writable");
+  }
+  rename_into_place(tmp, path);
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = temporary_sibling(path);
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw Error("cannot write '" + path + "': the folder does not exist or is not writable");
+    out << text;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw Error("cannot write '" + path + "': write failed (disk full?)");
+    }
+  }
+  rename_into_place(tmp, path);
+}
+
+}  // namespace cagekit

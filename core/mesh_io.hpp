@@ -1,0 +1,26 @@
+// Reading and writing meshes (OBJ, OFF, PLY, STL) through OpenMesh.
+#pragma once
+#include <string>
+
+#include "mesh.hpp"
+
+namespace cagekit {
+
+// Reads a mesh; polygons are fan-triangulated, a file with vertices and no faces is a point cloud.
+// Throws Error (one line: file name and problem) for a missing, unreadable, empty, truncated or
+// unsupported file, an unknown extension, NaN or infinite coordinates, coordinates beyond 1e150,
+// and face indices out of range. Faces with a repeated vertex are dropped (they bound no area).
+Mesh load_mesh(const std::string& path);
+
+// Writes a triangle mesh; the format follows the extension (.obj .off .ply .stl, any case).
+// The file is written to a temporary sibling and renamed into place, so a failure (bad path,
+// full disk) never leaves a half-written file where `path` was. Throws Error on failure.
+void save_mesh(const Mesh& mesh, const std::string& path);
+
+// True when the extension is one save_mesh/load_mesh understands.
+bool is_supported_mesh_extension(const std::string& path);
+
+// Writes `text` to `path` atomically (temporary sibling + rename). Throws Error on failure.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace cagekit

@@ -1,0 +1,37 @@
+// Exact queries of "does this region meet the model?", used to keep refinement enclosing.
+#pragma once
+#include <memory>
+
+#include "mesh.hpp"
+
+namespace cagekit {
+
+// An AABB tree over the model's triangles (and, for a point cloud, its points). Queries use
+// exact predicates (CGAL Epick), closed sets: touching counts as meeting.
+class ModelClearance {
+ public:
+  explicit ModelClearance(const Mesh& model);
+  ~ModelClearance();
+  ModelClearance(const ModelClearance&) = delete;
+  ModelClearance& operator=(const ModelClearance&) = delete;
+
+  // True when the convex hull of a, b, c, d (a solid tetrahedron, or a flat or degenerate one)
+  // meets no model triangle and holds no model point.
+  bool hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Closed triangles (a, b, c) and (d, e, f) share a point, by exact predicates. Degenerate
+// triangles are handled as segments or points.
+bool triangles_intersect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                         const Vec3& e, const Vec3& f);
+// Closed segment (a, b) meets closed triangle (c, d, e).
+bool segment_meets_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                            const Vec3& e);
+// Orientation of d relative to the plane through a, b, c: +1, -1, or 0 when coplanar (exact).
+int orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+}  // namespace cagekit

@@ -1,0 +1,30 @@
+// Oriented bounding boxes by principal component analysis (paper, sections 3.1 and 3.3).
+#pragma once
+#include <vector>
+
+#include "mesh.hpp"
+
+namespace cagekit {
+
+struct OrientedBox {
+  Vec3 center = Vec3::Zero();
+  Mat3 axes = Mat3::Identity();       // columns: orthonormal, right-handed, by decreasing extent
+  Vec3 half_extents = Vec3::Zero();   // along each axis, >= 0
+
+  Vec3 corner(int i) const;           // i in [0, 8): bit k set means +axis k
+  double shortest_edge() const { return 2.0 * half_extents.minCoeff(); }
+  // True when p lies in the box grown by `margin` on every side.
+  bool contains(const Vec3& p, double margin = 0.0) const;
+};
+
+// Box around all `points`, axes from the eigenvectors of their covariance, extents tight.
+// Axis signs are fixed so the box does not depend on the eigen solver's sign choice.
+// Precondition: at least one point. Degenerate sets (one point, collinear, coplanar) give zero
+// extents along the missing directions.
+OrientedBox pca_oriented_box(const std::vector<Vec3>& points);
+OrientedBox pca_oriented_box(const Points& points);
+
+// The box as a closed triangle mesh (8 vertices, 12 outward triangles), grown by `margin`.
+Mesh box_mesh(const OrientedBox& box, double margin);
+
+}  // namespace cagekit
