@@ -1,6 +1,7 @@
 // Plain mesh data shared by every stage: a triangle mesh or, with no faces, a point cloud.
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
 

@@ -40,13 +40,13 @@ std::mutex& openmesh_stream_mutex() {
 struct CapturedOpenMeshErrors {
   std::ostringstream text;
   CapturedOpenMeshErrors() {
-    OpenMesh::omerr().disconnect(std::cerr);
-    OpenMesh::omerr().connect(text);
+    omerr().disconnect(std::cerr);
+    omerr().connect(text);
   }
   ~CapturedOpenMeshErrors() {
-    OpenMesh::omerr().flush();
-    OpenMesh::omerr().disconnect(text);
-    OpenMesh::omerr().connect(std::cerr);
+    omerr().flush();
+    omerr().disconnect(text);
+    omerr().connect(std::cerr);
   }
 };
 
@@ -101,7 +101,7 @@ Mesh load_mesh(const std::string& path) {
       ok = false;
       captured.text << e.what();
     }
-    OpenMesh::omerr().flush();
+    omerr().flush();
     messages = captured.text.str();
   }
   auto first_line = [](const std::string& s) {

@@ -24,7 +24,7 @@ TopologyReport check_topology(const Mesh& mesh) {
   std::sort(halves.begin(), halves.end(), [](const Half& x, const Half& y) {
     return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
   });
-  std::vector<int> parent(size_t(nf));
+  std::vector<int> parent(static_cast<size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -44,7 +44,7 @@ TopologyReport check_topology(const Mesh& mesh) {
     i = j;
   }
   // Vertex fans: the faces around a vertex must form one cycle (closed) or one path.
-  std::vector<std::vector<int>> faces_of(size_t(nv));
+  std::vector<std::vector<int>> faces_of(static_cast<size_t>(nv));
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) faces_of[size_t(mesh.F(f, k))].push_back(f);
   for (int v = 0; v < nv; ++v) {

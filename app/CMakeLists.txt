@@ -1,0 +1,2 @@
+add_executable(cagekit-cli cli_main.cpp)
+target_link_libraries(cagekit-cli PRIVATE core)

@@ -1,0 +1,167 @@
+// cagekit-cli: cage generation and evaluation without a window. Usage: see usage() below.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "core/evaluate.hpp"
+#include "core/generate_cage.hpp"
+#include "core/mesh_io.hpp"
+#include "core/report_json.hpp"
+
+namespace {
+
+using namespace cagekit;
+
+const char* kUsage =
+    "usage:\n"
+    "  cagekit-cli generate MESH -o CAGE.(obj|off|ply|stl) [--voxel-size S | --resolution N | --auto]\n"
+    "                       [--mu0 A --mu1 B] [--delta D] [--union corefine|nef] [--no-refine]\n"
+    "                       [--report R.json]\n"
+    "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
+    "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
+    "             1 bad input or failure (message on stderr); 2 bad command line\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+double now_ms() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+double parse_number(const std::string& flag, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0') throw UsageError(flag + " needs a number, got '" + text + "'");
+  return v;
+}
+
+struct Loaded {
+  Mesh mesh;
+  ModelInfo info;
+};
+
+Loaded load(const std::string& path) {
+  const double t0 = now_ms();
+  Loaded l;
+  l.mesh = load_mesh(path);
+  l.info.path = path;
+  l.info.vertices = int(l.mesh.V.rows());
+  l.info.faces = int(l.mesh.F.rows());
+  l.info.load_ms = now_ms() - t0;
+  return l;
+}
+
+int run_generate(int argc, char** argv) {
+  std::string mesh_path, out_path, report_path;
+  GenerateOptions opt;
+  int size_options = 0;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-o" || a == "--output") out_path = value();
+    else if (a == "--voxel-size") opt.voxel_size = parse_number(a, value()), ++size_options;
+    else if (a == "--resolution") {
+      const double r = parse_number(a, value());
+      if (r != std::floor(r) || r < 1 || r > 1e6)
+        throw UsageError("--resolution needs a whole number of voxels, at least 1");
+      opt.resolution = int(r);
+      ++size_options;
+    } else if (a == "--auto") ++size_options;
+    else if (a == "--mu0") opt.auto_size.mu0 = parse_number(a, value());
+    else if (a == "--mu1") opt.auto_size.mu1 = parse_number(a, value());
+    else if (a == "--delta") opt.delta = parse_number(a, value());
+    else if (a == "--no-refine") opt.refine = false;
+    else if (a == "--union") {
+      const std::string m = value();
+      if (m == "corefine") opt.union_method = UnionMethod::Corefine;
+      else if (m == "nef") opt.union_method = UnionMethod::Nef;
+      else throw UsageError("--union takes corefine or nef, got '" + m + "'");
+    } else if (a == "--report") report_path = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (mesh_path.empty()) mesh_path = a;
+    else throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (mesh_path.empty()) throw UsageError("generate needs a MESH");
+  if (out_path.empty()) throw UsageError("generate needs -o CAGE");
+  if (size_options > 1) throw UsageError("give at most one of --voxel-size, --resolution, --auto");
+  if (opt.voxel_size != 0.0 && !(opt.voxel_size > 0.0))
+    throw Error("voxel size must be positive (got " + std::to_string(opt.voxel_size) + ")");
+  if (!is_supported_mesh_extension(out_path))
+    throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
+
+  const double t0 = now_ms();
+  Loaded model = load(mesh_path);
+  CageResult result = generate_cage(model.mesh, opt);
+  save_mesh(result.cage, out_path);
+  const double total = now_ms() - t0;
+  if (!report_path.empty())
+    write_file_atomically(report_path, generation_report_json(model.info, result, total));
+
+  const Evaluation& e = result.evaluation;
+  const Eigen::Vector3i g = result.grid.frame.interior_dims();
+  std::printf("%s: %d vertices -> cage %d vertices, %d faces; voxel %.4g (%dx%dx%d%s), %d broad + %d narrow parts, union %s, E_c %.3f, %.0f ms; %s\n",
+              mesh_path.c_str(), model.info.vertices, e.cage_vertices, e.cage_faces, result.voxel_size,
+              g.x(), g.y(), g.z(), result.auto_sized ? ", auto" : "", result.parts.broad_parts,
+              result.parts.narrow_parts, result.union_path.c_str(), e.quality, total,
+              e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
+  return e.checks.all_pass() ? 0 : 3;
+}
+
+int run_evaluate(int argc, char** argv) {
+  std::string mesh_path, cage_path, report_path;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--report") {
+      if (i + 1 >= argc) throw UsageError("--report needs a value");
+      report_path = argv[++i];
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (mesh_path.empty()) mesh_path = a;
+    else if (cage_path.empty()) cage_path = a;
+    else throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (cage_path.empty()) throw UsageError("evaluate needs MESH and CAGE");
+  Loaded model = load(mesh_path);
+  Loaded cage = load(cage_path);
+  if (cage.mesh.F.rows() == 0) throw Error("'" + cage_path + "' has no faces: a cage must be a closed triangle mesh");
+  const double t0 = now_ms();
+  const Evaluation e = evaluate_cage(cage.mesh, model.mesh);
+  const double ms = now_ms() - t0;
+  if (!report_path.empty())
+    write_file_atomically(report_path, evaluation_report_json(model.info, cage_path, e, ms));
+  std::printf("%s in %s: cage %d vertices, %d faces, volume ratio %.3f, S %.3f, E_c %.3f; %s\n",
+              mesh_path.c_str(), cage_path.c_str(), e.cage_vertices, e.cage_faces, e.volume_ratio,
+              e.similarity, e.quality,
+              e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
+  return e.checks.all_pass() ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
+      std::fputs(kUsage, argc < 2 ? stderr : stdout);
+      return argc < 2 ? 2 : 0;
+    }
+    const std::string cmd = argv[1];
+    if (cmd == "generate") return run_generate(argc - 2, argv + 2);
+    if (cmd == "evaluate") return run_evaluate(argc - 2, argv + 2);
+    throw UsageError("unknown command '" + cmd + "'");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "cagekit-cli: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const cagekit::Error& e) {
+    std::fprintf(stderr, "cagekit-cli: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cagekit-cli: internal error: %s\n", e.what());
+    return 1;
+  }
+}

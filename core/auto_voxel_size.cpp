@@ -1,0 +1,76 @@
+#include "auto_voxel_size.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "decompose.hpp"
+#include "voxelize.hpp"
+
+namespace cagekit {
+
+AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const AutoSizeOptions& opt,
+                               const std::function<bool(double)>& keep_going) {
+  if (!(opt.mu0 > 0.0) || !(opt.mu1 >= opt.mu0))
+    throw Error("mu0 and mu1 must satisfy 0 < mu0 <= mu1 (got " + std::to_string(opt.mu0) + ", " +
+                std::to_string(opt.mu1) + ")");
+  const double longest = 2.0 * box.half_extents.maxCoeff();
+  double fine = longest / 64.0, coarse = longest / 3.0;
+  // Keep the finest grid within the cap.
+  while (true) {
+    try {
+      (void)make_voxel_frame(box, fine);
+      break;
+    } catch (const Error&) {
+      fine *= 1.25;
+    }
+  }
+  AutoSizeResult result;
+  const double inf = std::numeric_limits<double>::infinity();
+  auto distance = [&](double f) {  // log distance of f to [mu0, mu1]
+    if (f >= opt.mu0 && f <= opt.mu1) return 0.0;
+    if (f <= 0.0 || f == inf) return inf;
+    return f < opt.mu0 ? std::log(opt.mu0 / f) : std::log(f / opt.mu1);
+  };
+  double best_distance = inf;
+  result.voxel_size = std::sqrt(fine * coarse);
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
+    const double s = std::sqrt(fine * coarse);
+    const VoxelGrid grid = voxelize(model, make_voxel_frame(box, s));
+    const Decomposition parts = decompose(model, grid);
+    AutoSizeIteration step;
+    step.voxel_size = s;
+    step.narrow_parts = parts.narrow_parts;
+    step.inner_voxels = grid.count(VoxelClass::Inner);
+    if (step.inner_voxels == 0) step.f = inf;
+    else if (parts.narrow_parts == 0) step.f = 0.0;
+    else {
+      double sum = 0.0;
+      for (const OrientedBox& b : parts.narrow_boxes) sum += b.shortest_edge() / s;
+      step.f = sum / parts.narrow_parts;
+    }
+    result.iterations.push_back(step);
+    const double d = distance(step.f);
+    if (d < best_distance || (d == best_distance && d < inf && s > result.voxel_size)) {
+      best_distance = d;
+      result.voxel_size = s;
+    }
+    if (d == 0.0) {
+      result.converged = true;
+      result.voxel_size = s;
+      break;
+    }
+    if (step.f < opt.mu0) fine = s;
+    else coarse = s;
+  }
+  if (best_distance == inf) {
+    // Never a usable f: prefer the coarsest size that still had inner voxels, else the finest.
+    double pick = 0.0;
+    for (const auto& step : result.iterations)
+      if (step.inner_voxels > 0 && step.voxel_size > pick) pick = step.voxel_size;
+    result.voxel_size = pick > 0.0 ? pick : result.iterations.empty() ? fine : result.iterations.front().voxel_size;
+  }
+  return result;
+}
+
+}  // namespace cagekit

@@ -1,0 +1,43 @@
+// Automatic voxel size (paper, section 3.6, Algorithm 1): bisection on the voxel size until the
+// guidance function f(s) = mean over narrow-part boxes of (shortest box edge) / s is in [mu0, mu1].
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "mesh.hpp"
+#include "oriented_box.hpp"
+
+namespace cagekit {
+
+struct AutoSizeOptions {
+  double mu0 = 0.8;        // lower end of the accepted range of f
+  double mu1 = 1.2;        // upper end
+  int max_iterations = 14; // cap; the best candidate seen is kept when f never enters the range
+};
+
+struct AutoSizeIteration {
+  double voxel_size = 0.0;
+  double f = 0.0;          // guidance value (see choices below)
+  int narrow_parts = 0;
+  int64_t inner_voxels = 0;
+};
+
+struct AutoSizeResult {
+  double voxel_size = 0.0;            // the chosen size
+  bool converged = false;             // f(voxel_size) in [mu0, mu1]
+  std::vector<AutoSizeIteration> iterations;
+};
+
+// Choices where the paper is silent:
+//  - start: s_f = L / 64 and s_c = L / 3 (L: longest model box edge), s_f raised if the grid
+//    would exceed the voxel cap; each step takes the geometric mean (sizes span decades);
+//  - no inner voxel at s (all narrow): f = +infinity, i.e. s is too coarse and moves s_c down;
+//  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
+//  - best candidate: in range, else the one whose f is nearest to the range in log scale, and
+//    among equals the coarser one (fewer cage vertices).
+// Throws Error for mu0 <= 0 or mu1 < mu0, Cancelled when `keep_going` returns false.
+AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& model_box,
+                               const AutoSizeOptions& options,
+                               const std::function<bool(double)>& keep_going = {});
+
+}  // namespace cagekit

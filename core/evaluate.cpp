@@ -1,0 +1,28 @@
+#include "evaluate.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "mesh_topology.hpp"
+#include "shape_similarity.hpp"
+
+namespace cagekit {
+
+Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
+  Evaluation e;
+  e.model_vertices = int(model.V.rows());
+  e.cage_vertices = int(cage.V.rows());
+  e.cage_faces = int(cage.F.rows());
+  e.model_volume = std::abs(signed_volume(model));
+  e.cage_volume = std::abs(signed_volume(cage));
+  e.similarity = shape_similarity(cage, model);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  e.volume_ratio = e.model_volume > 0.0 ? e.cage_volume / e.model_volume : nan;
+  e.quality = e.model_volume > 0.0
+                  ? (1.0 - double(e.cage_vertices) / e.model_vertices) * std::exp(1.0 - e.volume_ratio) * e.similarity
+                  : nan;
+  e.checks = check_cage(cage, model);
+  return e;
+}
+
+}  // namespace cagekit

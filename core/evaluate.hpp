@@ -1,0 +1,22 @@
+// Cage quality E_c (paper, section 4) and the enclosure checks.
+#pragma once
+#include "cage_checks.hpp"
+#include "mesh.hpp"
+
+namespace cagekit {
+
+struct Evaluation {
+  int model_vertices = 0;
+  int cage_vertices = 0;
+  int cage_faces = 0;
+  double model_volume = 0.0;   // |volume| of the model solid (0 for a point cloud)
+  double cage_volume = 0.0;
+  double volume_ratio = 0.0;   // Vc / Vm (NaN when Vm = 0)
+  double similarity = 0.0;     // S(C, M), see shape_similarity.hpp
+  double quality = 0.0;        // E_c = (1 - Nc/Nm) exp(1 - Vc/Vm) S (NaN when Vm = 0)
+  CageChecks checks;
+};
+
+Evaluation evaluate_cage(const Mesh& cage, const Mesh& model);
+
+}  // namespace cagekit

@@ -1,0 +1,120 @@
+#include "generate_cage.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "model_clearance.hpp"
+#include "voxelize.hpp"
+
+namespace cagekit {
+namespace {
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+OrientedBox validated_model_box(const Mesh& model) {
+  if (model.V.rows() == 0) throw Error("the model has no vertices");
+  if (!model.V.allFinite()) throw Error("the model has NaN or infinite coordinates");
+  for (Eigen::Index f = 0; f < model.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (model.F(f, k) < 0 || model.F(f, k) >= model.V.rows())
+        throw Error("face " + std::to_string(f) + " refers to a vertex that does not exist");
+  const OrientedBox box = pca_oriented_box(model.V);
+  const double largest = box.half_extents.maxCoeff();
+  if (!(largest > 0.0)) throw Error("the model is a single point: nothing to enclose");
+  if (box.half_extents.minCoeff() <= 1e-9 * largest)
+    throw Error("the model is flat (no thickness along one axis): a cage needs a solid model");
+  return box;
+}
+
+VoxelLayers compute_voxel_layers(const Mesh& model, double voxel_size) {
+  VoxelLayers layers;
+  layers.model_box = validated_model_box(model);
+  layers.grid = voxelize(model, make_voxel_frame(layers.model_box, voxel_size));
+  layers.parts = decompose(model, layers.grid);
+  return layers;
+}
+
+CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const ProgressCallback& progress) {
+  auto step = [&](double fraction, const char* stage) {
+    if (progress && !progress(fraction, stage)) throw Cancelled();
+  };
+  Stopwatch clock, total;
+  CageResult r;
+  r.model_box = validated_model_box(model);
+
+  step(0.0, "choosing voxel size");
+  if (opt.voxel_size != 0.0) {
+    r.voxel_size = opt.voxel_size;
+  } else if (opt.resolution != 0) {
+    r.voxel_size = voxel_size_for_resolution(r.model_box, opt.resolution);
+  } else {
+    r.auto_sized = true;
+    r.auto_size = auto_voxel_size(model, r.model_box, opt.auto_size,
+                                  [&](double f) { return !progress || progress(0.4 * f, "auto voxel size"); });
+    r.voxel_size = r.auto_size.voxel_size;
+  }
+  const VoxelFrame frame = make_voxel_frame(r.model_box, r.voxel_size);
+  r.ms.auto_size = clock.lap();
+
+  step(0.4, "voxelizing");
+  r.grid = voxelize(model, frame);
+  r.ms.voxelize = clock.lap();
+
+  step(0.45, "decomposing");
+  r.parts = decompose(model, r.grid);
+  r.ms.decompose = clock.lap();
+
+  step(0.5, "building partial cages");
+  r.partial = build_partial_cages(r.grid, r.parts);
+  std::vector<Mesh> pieces;
+  if (r.partial.voxel_hull.F.rows() > 0)  // exact in grid coordinates: merge its flat faces first
+    pieces.push_back(merge_coplanar_faces(r.partial.voxel_hull, 1e-9));
+  for (const Mesh& b : r.partial.boxes) pieces.push_back(b);
+  r.ms.partial_cages = clock.lap();
+
+  step(0.55, "uniting partial cages");
+  UnionResult u = union_meshes(pieces, opt.union_method);
+  r.union_path = u.path;
+  r.union_fallback_reason = u.fallback_reason;
+  r.initial_cage = grid_to_world(frame, u.mesh);
+  r.ms.union_ = clock.lap();
+
+  step(0.75, "refining");
+  if (opt.refine) {
+    Mesh merged = merge_coplanar_faces(u.mesh, 1e-7, &r.refine_stats);
+    const double delta = opt.delta == 0.0 ? r.voxel_size : opt.delta;
+    Mesh world = grid_to_world(frame, merged);
+    if (delta > 0.0) {
+      const ModelClearance clearance(model);
+      world = merge_close_vertices(world, delta, clearance, &r.refine_stats);
+    }
+    r.cage = std::move(world);
+  } else {
+    r.cage = r.initial_cage;
+  }
+  r.ms.refine = clock.lap();
+
+  if (opt.evaluate) {
+    step(0.9, "checking the cage");
+    r.evaluation = evaluate_cage(r.cage, model);
+  }
+  r.ms.evaluate = clock.lap();
+  r.ms.total = total.lap();
+  step(1.0, "done");
+  return r;
+}
+
+}  // namespace cagekit

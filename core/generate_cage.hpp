@@ -1,0 +1,71 @@
+// The whole method, stage by stage: model -> voxels -> parts -> partial cages -> union -> refine.
+// Every intermediate result is kept for the viewer's layers and the report.
+#pragma once
+#include <functional>
+#include <string>
+
+#include "auto_voxel_size.hpp"
+#include "cage_union.hpp"
+#include "decompose.hpp"
+#include "evaluate.hpp"
+#include "partial_cages.hpp"
+#include "refine.hpp"
+#include "voxel_grid.hpp"
+
+namespace cagekit {
+
+struct GenerateOptions {
+  double voxel_size = 0.0;   // > 0: fixed voxel edge length (model units)
+  int resolution = 0;        // > 0 (and no voxel_size): voxels along the longest box axis
+                             // neither: automatic voxel size (Algorithm 1)
+  AutoSizeOptions auto_size; // mu0, mu1, iteration cap
+  double delta = 0.0;        // close-vertex merge distance: 0 means the voxel size, < 0 none
+  UnionMethod union_method = UnionMethod::Corefine;
+  bool refine = true;        // false: the cage is the union itself
+  bool evaluate = true;      // false: skip E_c and the checks (the editor's live preview)
+};
+
+struct StageTimings {  // milliseconds
+  double auto_size = 0, voxelize = 0, decompose = 0, partial_cages = 0, union_ = 0, refine = 0,
+         evaluate = 0, total = 0;
+};
+
+struct CageResult {
+  OrientedBox model_box;      // PCA box of the model's vertices
+  double voxel_size = 0.0;
+  bool auto_sized = false;
+  AutoSizeResult auto_size;   // iterations, when auto_sized
+  VoxelGrid grid;
+  Decomposition parts;
+  PartialCages partial;       // grid coordinates (grid.frame)
+  Mesh initial_cage;          // world coordinates: the union, before refinement
+  Mesh cage;                  // world coordinates: the final cage
+  std::string union_path;     // "corefine", "nef", or "a->b" after a fallback
+  std::string union_fallback_reason;
+  RefineStats refine_stats;
+  Evaluation evaluation;      // E_c and checks of `cage` (when options.evaluate)
+  StageTimings ms;
+};
+
+// Progress: called between stages with the fraction done and the stage name; returning false
+// cancels (generate_cage then throws Cancelled and nothing is changed anywhere).
+using ProgressCallback = std::function<bool(double fraction, const char* stage)>;
+
+// Throws Error with a one-line message when the model cannot be caged: no vertex, non-finite
+// coordinates, a flat or degenerate model (a box extent below 1e-9 of its largest), an invalid
+// option, a grid over the voxel cap, or a union that fails with both methods.
+CageResult generate_cage(const Mesh& model, const GenerateOptions& options,
+                         const ProgressCallback& progress = {});
+
+// The cheap stages alone (box, voxels, parts), for previews while a slider moves.
+struct VoxelLayers {
+  OrientedBox model_box;
+  VoxelGrid grid;
+  Decomposition parts;
+};
+VoxelLayers compute_voxel_layers(const Mesh& model, double voxel_size);
+
+// Checks that the model can be voxelized (see generate_cage) and returns its PCA box.
+OrientedBox validated_model_box(const Mesh& model);
+
+}  // namespace cagekit

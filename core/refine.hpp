@@ -1,0 +1,27 @@
+// Cage refinement by edge collapses (paper, section 3.5): coplanar merge, then close-vertex merge.
+#pragma once
+#include "mesh.hpp"
+#include "model_clearance.hpp"
+
+namespace cagekit {
+
+struct RefineStats {
+  int coplanar_merges = 0;  // collapses that kept the surface exactly (within the tolerance)
+  int close_merges = 0;     // collapses of edges shorter than delta
+  int refused = 0;          // close-vertex collapses refused because they would break enclosure
+};
+
+// Collapses edges whose removal leaves the surface unchanged: the kept vertex lies on the plane
+// of every face around the removed one (within `plane_tolerance`, model units) and no face
+// flips. Merges coplanar faces and vertices inside straight crease lines; corners stay.
+// Precondition: closed, 2-manifold, oriented triangle mesh. Throws Error otherwise.
+Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, RefineStats* stats = nullptr);
+
+// Collapses edges no longer than `delta` (shortest first, repeated until none is accepted).
+// A collapse is accepted only if the region it sweeps meets no part of the model, no face flips
+// or degenerates, and no new face meets another face of the cage. So a cage that strictly
+// enclosed the model and was free of self-intersections stays so.
+Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& model,
+                          RefineStats* stats = nullptr);
+
+}  // namespace cagekit
