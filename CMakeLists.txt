@@ -28,6 +28,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(app)
 add_subdirectory(bench)
+add_subdirectory(tools)
 
 if(CAGEKIT_BUILD_TESTS)
   enable_testing()

@@ -42,11 +42,13 @@ struct CapturedOpenMeshErrors {
   CapturedOpenMeshErrors() {
     omerr().disconnect(std::cerr);
     omerr().connect(text);
+    omlog().disable();  // "[OBJWriter] : write file" and the like
   }
   ~CapturedOpenMeshErrors() {
     omerr().flush();
     omerr().disconnect(text);
     omerr().connect(std::cerr);
+    omlog().enable();
   }
 };
 
