@@ -84,9 +84,39 @@ Decomposition decompose(const Mesh& model, const VoxelGrid& grid) {
     else if (touched[id] >= 0) d.broad_part[id] = broad_id(touched[id]);
   }
 
-  d.narrow_parts = label_components(
+  std::vector<int> candidate(n, -1);
+  const int candidates = label_components(
       frame, [&](int64_t id) { return is(id, VoxelClass::Surface) && d.broad_part[size_t(id)] < 0; },
-      d.narrow_part);
+      candidate);
+  // Shell remnants: candidates whose every voxel touches a broad voxel join a broad part.
+  std::vector<int> joins(size_t(candidates), -1);   // broad part a candidate touches first
+  std::vector<uint8_t> remnant(size_t(candidates), 1);
+  for (int64_t id = 0; id < frame.count(); ++id) {
+    const int c = candidate[size_t(id)];
+    if (c < 0 || !remnant[size_t(c)]) continue;
+    const Eigen::Vector3i cell = frame.cell(id);
+    int touched_part = -1;
+    for (const auto& o : kNeighbourOffsets) {
+      const int i = cell.x() + o[0], j = cell.y() + o[1], k = cell.z() + o[2];
+      if (frame.in_grid(i, j, k) && d.broad_part[size_t(frame.index(i, j, k))] >= 0) {
+        touched_part = d.broad_part[size_t(frame.index(i, j, k))];
+        break;
+      }
+    }
+    if (touched_part < 0) remnant[size_t(c)] = 0;
+    else if (joins[size_t(c)] < 0) joins[size_t(c)] = touched_part;
+  }
+  std::vector<int> narrow_id(size_t(candidates), -1);
+  for (int c = 0; c < candidates; ++c) {
+    if (remnant[size_t(c)]) ++d.absorbed_parts;
+    else narrow_id[size_t(c)] = d.narrow_parts++;
+  }
+  for (size_t id = 0; id < n; ++id) {
+    const int c = candidate[id];
+    if (c < 0) continue;
+    if (remnant[size_t(c)]) d.broad_part[id] = joins[size_t(c)];
+    else d.narrow_part[id] = narrow_id[size_t(c)];
+  }
 
   // Points of each narrow part: all vertices of every triangle overlapping one of its voxels.
   std::vector<std::vector<Vec3>> part_points(size_t(d.narrow_parts));

@@ -15,6 +15,7 @@ struct Decomposition {
   int inner_groups = 0;          // groups before merging
   int broad_parts = 0;           // dilated groups after merging
   int narrow_parts = 0;
+  int absorbed_parts = 0;        // shell remnants joined to a broad part (see decompose)
   // One box per narrow part, holding every vertex of every triangle that overlaps the part's
   // voxels (for a point cloud: the part's points); tight, no margin added.
   std::vector<OrientedBox> narrow_boxes;
@@ -27,6 +28,10 @@ struct Decomposition {
 // merges groups whose dilations share a surface voxel, groups the remaining surface voxels into
 // narrow parts and bounds each by a PCA box. A grid without inner voxels gives no broad part; a
 // model without narrow parts gives no box.
+// One addition to the paper: a would-be narrow part all of whose voxels touch (26-neighbourhood)
+// a dilated group is the second layer of a thick surface shell, not a limb; it joins that group
+// (the first one it touches). This keeps enclosure (a triangle meeting only broad voxels lies in
+// their union) and avoids dozens of tiny boxes around every broad part.
 Decomposition decompose(const Mesh& model, const VoxelGrid& grid);
 
 }  // namespace cagekit

@@ -69,6 +69,47 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
   }
 }
 
+// OpenMesh reads ASCII coordinates as float and stops at a token it cannot parse, which then
+// surfaces as an unrelated error (or as infinity for 1e300). Scan text files first so that such
+// files get an error that names the real problem.
+void check_ascii_numbers(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[512];
+  in.read(head, sizeof head);
+  const std::streamsize n = in.gcount();
+  for (std::streamsize i = 0; i < n; ++i)
+    if (head[i] == 0) return;  // binary file: checked after loading
+  in.clear();
+  in.seekg(0);
+  std::string token;
+  long line = 1;
+  char c;
+  auto check = [&]() {
+    if (token.empty()) return;
+    std::string t = token;
+    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    if (t[0] == '-' || t[0] == '+') t = t.substr(1);
+    if (t == "nan" || t == "inf" || t == "infinity" || t.rfind("nan(", 0) == 0)
+      throw Error("cannot use '" + path + "': line " + std::to_string(line) +
+                  " has a NaN or infinite coordinate");
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    if (end && *end == '\0' && std::abs(v) > kMaxAbsCoordinate)
+      throw Error("cannot use '" + path + "': line " + std::to_string(line) +
+                  " has a coordinate beyond 1e150; rescale the model");
+    token.clear();
+  };
+  while (in.get(c)) {
+    if (c == '\n' || c == ' ' || c == '\t' || c == '\r' || c == '/') {
+      check();
+      line += (c == '\n');
+    } else {
+      token += c;
+    }
+  }
+  check();
+}
+
 }  // namespace
 
 bool is_supported_mesh_extension(const std::string& path) {
@@ -89,6 +130,7 @@ Mesh load_mesh(const std::string& path) {
     if (probe.peek() == std::ifstream::traits_type::eof())
       throw Error("cannot open '" + path + "': the file is empty");
   }
+  check_ascii_numbers(path);
 
   OMesh om;
   std::string messages;

@@ -102,7 +102,7 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
       .integer("outer", r.grid.count(VoxelClass::Outer))
       .close();
   j.integer("inner_groups", r.parts.inner_groups).integer("broad_parts", r.parts.broad_parts)
-      .integer("narrow_parts", r.parts.narrow_parts);
+      .integer("narrow_parts", r.parts.narrow_parts).integer("absorbed_parts", r.parts.absorbed_parts);
   j.open("obbs", '[');
   for (const OrientedBox& b : r.parts.narrow_boxes) {
     j.open().vec("center", b.center);

@@ -1,0 +1,78 @@
+// cagekit-cli end to end: exit codes, reports, and no output file on failure.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_shapes.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch() {
+  fs::path d = fs::temp_directory_path() / ("cagekit-cli-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+int run(const std::string& args, std::string* err = nullptr) {
+  const std::string errfile = (scratch() / "stderr.txt").string();
+  const int status = std::system((std::string(CAGEKIT_CLI) + " " + args + " >/dev/null 2>" + errfile).c_str());
+  if (err) {
+    std::ifstream in(errfile);
+    std::stringstream s;
+    s << in.rdbuf();
+    *err = s.str();
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string cow = cagekit::test::cgal_model("cow.off");
+
+}  // namespace
+
+TEST(Cli, GenerateWritesCageAndReportAndEvaluateAgrees) {
+  const fs::path cage = scratch() / "cow-cage.obj", report = scratch() / "cow.json";
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string() + " --report " + report.string()), 0);
+  ASSERT_TRUE(fs::exists(cage));
+  const std::string json = slurp(report);
+  for (const char* key : {"\"model\"", "\"voxel_size\"", "\"grid\"", "\"voxels\"", "\"inner_groups\"",
+                          "\"broad_parts\"", "\"narrow_parts\"", "\"obbs\"", "\"union_path\"", "\"auto\"",
+                          "\"timings_ms\"", "\"cage\"", "\"volume_ratio\"", "\"S\"", "\"E_c\"", "\"checks\"",
+                          "\"encloses\": true", "\"vertices_outside\": 0"})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_EQ(run("evaluate " + cow + " " + cage.string()), 0);
+}
+
+TEST(Cli, CageThatDoesNotEncloseExitsThree) {
+  const fs::path small = scratch() / "small.off";
+  std::ofstream(small) << "OFF\n4 4 0\n0 0 0\n0.01 0 0\n0 0.01 0\n0 0 0.01\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  EXPECT_EQ(run("evaluate " + cow + " " + small.string()), 3);
+}
+
+TEST(Cli, BadInputGivesMessageAndNoOutput) {
+  const fs::path out = scratch() / "never.obj";
+  std::string err;
+  EXPECT_EQ(run("generate /nonexistent.off -o " + out.string(), &err), 1);
+  EXPECT_NE(err.find("no such file"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size -1", &err), 1);
+  EXPECT_NE(err.find("positive"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --resolution 0", &err), 2);
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0.00001", &err), 1);
+  EXPECT_NE(err.find("cap"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o /nonexistent-dir/cage.obj --voxel-size 0.1", &err), 1);
+  EXPECT_NE(err.find("cannot write"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --union magic", &err), 2);
+  EXPECT_EQ(run("frobnicate", &err), 2);
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/mesh_io.hpp"
+#include "test_shapes.hpp"
+
+using namespace cagekit;
+using namespace cagekit::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch() {
+  fs::path d = fs::temp_directory_path() / ("cagekit-io-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write_text(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    load_mesh(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(MeshIo, RoundTripsEveryFormat) {
+  const Mesh m = sphere({1, 2, 3}, 0.5, 2);
+  for (const char* ext : {".obj", ".off", ".ply", ".stl"}) {
+    const std::string path = (scratch() / (std::string("ball") + ext)).string();
+    save_mesh(m, path);
+    const Mesh back = load_mesh(path);
+    EXPECT_EQ(back.F.rows(), m.F.rows()) << ext;
+    if (std::string(ext) != ".stl") {  // STL has no shared vertices; OpenMesh re-merges them
+      ASSERT_EQ(back.V.rows(), m.V.rows()) << ext;
+      EXPECT_LT((back.V - m.V).cwiseAbs().maxCoeff(), 1e-5) << ext;
+    }
+  }
+}
+
+TEST(MeshIo, BadFilesAreClearErrors) {
+  EXPECT_NE(error_of("/nonexistent/x.off").find("no such file"), std::string::npos);
+  EXPECT_NE(error_of(write_text("empty.off", "")).find("empty"), std::string::npos);
+  EXPECT_NE(error_of(write_text("x.xyz", "1 2 3")).find("unsupported"), std::string::npos);
+  EXPECT_FALSE(error_of(write_text("garbage.off", "\x01\x02garbage\xff\xfe")).empty());
+  EXPECT_FALSE(error_of(write_text("truncated.off", "OFF\n8 12 0\n0 0 0\n1 0 0\n")).empty());
+  EXPECT_NE(error_of(write_text("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")).find("NaN"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_text("huge.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n")).find("1e150"),
+            std::string::npos);
+  EXPECT_FALSE(error_of(write_text("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")).empty());
+  EXPECT_FALSE(error_of(scratch().string() + "/").empty());
+}
+
+TEST(MeshIo, PointCloudLoadsWithoutFaces) {
+  const Mesh m = load_mesh(write_text("cloud.off", "OFF\n4 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"));
+  EXPECT_EQ(m.V.rows(), 4);
+  EXPECT_EQ(m.F.rows(), 0);
+}
+
+TEST(MeshIo, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
+  const Mesh m = sphere({0, 0, 0}, 1.0, 1);
+  EXPECT_THROW(save_mesh(m, "/nonexistent-dir/cage.obj"), Error);
+  EXPECT_FALSE(fs::exists("/nonexistent-dir/cage.obj"));
+  // Overwriting replaces the file whole and leaves no temporary behind.
+  const fs::path dir = scratch() / "atomic";
+  fs::create_directories(dir);
+  save_mesh(m, (dir / "cage.off").string());
+  save_mesh(sphere({0, 0, 0}, 1.0, 2), (dir / "cage.off").string());
+  EXPECT_EQ(load_mesh((dir / "cage.off").string()).F.rows(), 320);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+}

@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include "core/cage_checks.hpp"
+#include "core/mesh_topology.hpp"
+#include "core/partial_cages.hpp"
+#include "core/refine.hpp"
+#include "core/voxelize.hpp"
+#include "test_shapes.hpp"
+
+using namespace cagekit;
+using namespace cagekit::test;
+
+TEST(MergeCoplanarFaces, KeepsTheVolumeExactlyAndRemovesFlatVertices) {
+  // The voxel hull of a ball: a staircase of unit squares with exact integer corners.
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
+  const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
+  const PartialCages p = build_partial_cages(g, decompose(ball, g));
+  RefineStats stats;
+  const Mesh merged = merge_coplanar_faces(p.voxel_hull, 1e-9, &stats);
+  EXPECT_GT(stats.coplanar_merges, 0);
+  EXPECT_LT(merged.V.rows(), p.voxel_hull.V.rows() / 2);
+  EXPECT_DOUBLE_EQ(signed_volume(merged), signed_volume(p.voxel_hull));
+  const TopologyReport t = check_topology(merged);
+  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+}
+
+TEST(MergeCloseVertices, NeverLetsTheCageMeetTheModel) {
+  // A cage hugging a ball closely: collapsing its edges would cut into the ball.
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 2);
+  const Mesh cage = sphere({0, 0, 0}, 1.08, 2);
+  ASSERT_TRUE(check_cage(cage, ball).encloses);
+  const ModelClearance clearance(ball);
+  RefineStats stats;
+  const Mesh refined = merge_close_vertices(cage, 0.5, clearance, &stats);
+  EXPECT_GT(stats.refused, 0);
+  const CageChecks c = check_cage(refined, ball);
+  EXPECT_TRUE(c.encloses) << c.failures();
+}
+
+TEST(MergeCloseVertices, CollapsesFreelyWhenNothingIsNear) {
+  const Mesh tiny = sphere({0, 0, 0}, 0.1, 1);
+  const Mesh cage = sphere({0, 0, 0}, 2.0, 2);
+  const ModelClearance clearance(tiny);
+  RefineStats stats;
+  const Mesh refined = merge_close_vertices(cage, 1.0, clearance, &stats);
+  EXPECT_GT(stats.close_merges, 0);
+  EXPECT_LT(refined.V.rows(), cage.V.rows());
+  EXPECT_TRUE(check_cage(refined, tiny).encloses);
+}
+
+TEST(ModelClearance, DetectsModelInsideAndOnTheSweptRegion) {
+  const Mesh ball = sphere({0, 0, 0}, 0.2, 1);
+  const ModelClearance c(ball);
+  // A tetrahedron holding the whole ball (no surface crossing) is not clear.
+  EXPECT_FALSE(c.hull_is_clear({-5, -5, -5}, {5, -5, -5}, {0, 5, -5}, {0, 0, 5}));
+  EXPECT_TRUE(c.hull_is_clear({1, 1, 1}, {2, 1, 1}, {1, 2, 1}, {1, 1, 2}));
+  // A flat quad through the ball's centre.
+  EXPECT_FALSE(c.hull_is_clear({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));
+}

@@ -1,0 +1,117 @@
+// Shapes whose decomposition is known: a box, two balls joined by a thin rod, a torus.
+#include <gtest/gtest.h>
+
+#include "core/generate_cage.hpp"
+#include "test_shapes.hpp"
+
+using namespace cagekit;
+using namespace cagekit::test;
+
+namespace {
+
+CageResult cage_at(const Mesh& m, double voxel_size) {
+  GenerateOptions opt;
+  opt.voxel_size = voxel_size;
+  return generate_cage(m, opt);
+}
+
+void expect_encloses(const CageResult& r) {
+  const CageChecks& c = r.evaluation.checks;
+  EXPECT_TRUE(c.closed);
+  EXPECT_TRUE(c.manifold);
+  EXPECT_TRUE(c.oriented_outward);
+  EXPECT_FALSE(c.self_intersecting);
+  EXPECT_EQ(c.vertices_outside, 0);
+  EXPECT_FALSE(c.surfaces_intersect);
+  EXPECT_TRUE(c.encloses) << c.failures();
+}
+
+Mesh dumbbell() {
+  return concatenate(concatenate(sphere({-2.5, 0, 0}, 1.0), sphere({2.5, 0, 0}, 1.0)),
+                     cylinder({-1.8, 0, 0}, {1.8, 0, 0}, 0.08));
+}
+
+}  // namespace
+
+TEST(SyntheticCages, BoxIsOneBroadPartWithoutBoxes) {
+  const Mesh box = axis_box({0, 0, 0}, {3, 2, 1.5});
+  const CageResult r = cage_at(box, 0.25);
+  EXPECT_EQ(r.parts.inner_groups, 1);
+  EXPECT_EQ(r.parts.broad_parts, 1);
+  EXPECT_EQ(r.parts.narrow_parts, 0);
+  EXPECT_TRUE(r.parts.narrow_boxes.empty());
+  expect_encloses(r);
+  // Refinement of a box-shaped hull ends in a box: 8 corners.
+  EXPECT_EQ(r.cage.V.rows(), 8);
+}
+
+TEST(SyntheticCages, DumbbellHasTwoBroadPartsAndOneNarrowRod) {
+  const CageResult r = cage_at(dumbbell(), 0.2);
+  EXPECT_EQ(r.parts.broad_parts, 2);
+  EXPECT_EQ(r.parts.narrow_parts, 1);
+  ASSERT_EQ(r.parts.narrow_boxes.size(), 1u);
+  // The rod's box runs along x and is thin.
+  const OrientedBox& rod = r.parts.narrow_boxes[0];
+  EXPECT_GT(std::abs(rod.axes.col(0).x()), 0.99);
+  EXPECT_LT(rod.shortest_edge(), 0.6);
+  expect_encloses(r);
+}
+
+TEST(SyntheticCages, TorusHasNoBox) {
+  const CageResult r = cage_at(torus(2.0, 0.8), 0.2);
+  EXPECT_EQ(r.parts.narrow_parts, 0);
+  EXPECT_EQ(r.parts.broad_parts, 1);
+  expect_encloses(r);
+}
+
+// (Voxel counts may differ: the dumbbell is symmetric about its axis, so its PCA frame may turn
+// about it; the decomposition must not.)
+TEST(SyntheticCages, RotatedAndTranslatedInputGivesSameParts) {
+  const Mesh m = dumbbell();
+  const CageResult a = cage_at(m, 0.2);
+  const CageResult b = cage_at(transformed(m, rotation(0.5, 1.0, -0.3), {100, -40, 7}), 0.2);
+  EXPECT_EQ(a.parts.inner_groups, b.parts.inner_groups);
+  EXPECT_EQ(a.parts.broad_parts, b.parts.broad_parts);
+  EXPECT_EQ(a.parts.narrow_parts, b.parts.narrow_parts);
+  expect_encloses(b);
+}
+
+TEST(SyntheticCages, NefPathGivesAnEnclosingCageToo) {
+  GenerateOptions opt;
+  opt.voxel_size = 0.25;
+  opt.union_method = UnionMethod::Nef;
+  const CageResult r = generate_cage(dumbbell(), opt);
+  EXPECT_EQ(r.union_path, "nef");
+  expect_encloses(r);
+}
+
+TEST(SyntheticCages, AutoSizeReportsIterationsAndStaysInCap) {
+  GenerateOptions opt;  // auto
+  const CageResult r = generate_cage(dumbbell(), opt);
+  ASSERT_FALSE(r.auto_size.iterations.empty());
+  EXPECT_LE(int(r.auto_size.iterations.size()), opt.auto_size.max_iterations);
+  EXPECT_GT(r.voxel_size, 0.0);
+  expect_encloses(r);
+}
+
+TEST(SyntheticCages, DegenerateModelsAreClearErrors) {
+  Mesh flat = axis_box({0, 0, 0}, {1, 1, 1});
+  flat.V.col(2).setZero();
+  EXPECT_THROW(cage_at(flat, 0.1), Error);
+  Mesh point;
+  point.V = Points::Zero(1, 3);
+  EXPECT_THROW(cage_at(point, 0.1), Error);
+  Mesh empty;
+  EXPECT_THROW(cage_at(empty, 0.1), Error);
+  Mesh bad = axis_box({0, 0, 0}, {1, 1, 1});
+  bad.V(0, 0) = std::nan("");
+  EXPECT_THROW(cage_at(bad, 0.1), Error);
+}
+
+TEST(SyntheticCages, CancelLeavesNothingHalfDone) {
+  GenerateOptions opt;
+  opt.voxel_size = 0.2;
+  int calls = 0;
+  EXPECT_THROW(generate_cage(dumbbell(), opt, [&](double, const char*) { return ++calls < 3; }), Cancelled);
+  EXPECT_EQ(calls, 3);
+}
