@@ -1,1 +1,3 @@
-
+add_executable(cagekit-bench bench_main.cpp)
+target_link_libraries(cagekit-bench PRIVATE core)
+target_compile_definitions(cagekit-bench PRIVATE CAGEKIT_DATA_DIR="${CAGEKIT_DATA_DIR}")

@@ -47,6 +47,13 @@ VoxelLayers compute_voxel_layers(const Mesh& model, double voxel_size) {
   return layers;
 }
 
+std::vector<Mesh> union_inputs(const PartialCages& partial) {
+  std::vector<Mesh> pieces;
+  if (partial.voxel_hull.F.rows() > 0) pieces.push_back(merge_coplanar_faces(partial.voxel_hull, 1e-9));
+  for (const Mesh& b : partial.boxes) pieces.push_back(b);
+  return pieces;
+}
+
 CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const ProgressCallback& progress) {
   auto step = [&](double fraction, const char* stage) {
     if (progress && !progress(fraction, stage)) throw Cancelled();
@@ -79,10 +86,7 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
 
   step(0.5, "building partial cages");
   r.partial = build_partial_cages(r.grid, r.parts);
-  std::vector<Mesh> pieces;
-  if (r.partial.voxel_hull.F.rows() > 0)  // exact in grid coordinates: merge its flat faces first
-    pieces.push_back(merge_coplanar_faces(r.partial.voxel_hull, 1e-9));
-  for (const Mesh& b : r.partial.boxes) pieces.push_back(b);
+  const std::vector<Mesh> pieces = union_inputs(r.partial);
   r.ms.partial_cages = clock.lap();
 
   step(0.55, "uniting partial cages");

@@ -65,6 +65,10 @@ struct VoxelLayers {
 };
 VoxelLayers compute_voxel_layers(const Mesh& model, double voxel_size);
 
+// The meshes that go into the union: the voxel hull with its flat faces merged (exact in grid
+// coordinates) and the narrow boxes.
+std::vector<Mesh> union_inputs(const PartialCages& partial);
+
 // Checks that the model can be voxelized (see generate_cage) and returns its PCA box.
 OrientedBox validated_model_box(const Mesh& model);
 

@@ -1,0 +1,127 @@
+// cagekit-bench: the paper's Table 1 on this machine. Not a test: it prints figures.
+// Per model: auto-sized run (voxel size chosen by Algorithm 1), then a fixed-size run at that
+// size (the timings in the table), then the Nef union of the same partial cages.
+// Usage: cagekit-bench [--no-nef] [--no-big] [MODEL.off ...]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+
+#include "core/generate_cage.hpp"
+#include "core/mesh_io.hpp"
+
+using namespace cagekit;
+
+namespace {
+
+double now_ms() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+// Midpoint subdivision (each triangle into four): same surface, four times the triangles.
+Mesh subdivide(const Mesh& m) {
+  std::map<std::pair<int, int>, int> mid;
+  std::vector<Vec3> v;
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) v.push_back(vertex(m, int(i)));
+  auto midpoint = [&](int a, int b) {
+    auto key = std::minmax(a, b);
+    auto it = mid.find(key);
+    if (it != mid.end()) return it->second;
+    v.push_back(0.5 * (v[a] + v[b]));
+    return mid[key] = int(v.size()) - 1;
+  };
+  Mesh out;
+  out.F.resize(m.F.rows() * 4, 3);
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const int a = m.F(f, 0), b = m.F(f, 1), c = m.F(f, 2);
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    out.F.row(4 * f) << a, ab, ca;
+    out.F.row(4 * f + 1) << b, bc, ab;
+    out.F.row(4 * f + 2) << c, ca, bc;
+    out.F.row(4 * f + 3) << ab, bc, ca;
+  }
+  out.V.resize(Eigen::Index(v.size()), 3);
+  for (size_t i = 0; i < v.size(); ++i) out.V.row(Eigen::Index(i)) = v[i].transpose();
+  return out;
+}
+
+struct Model {
+  std::string name;
+  Mesh mesh;
+  double load_ms;
+};
+
+void row(const Model& m, bool nef) {
+  try {
+    GenerateOptions autoopt;
+    const double t0 = now_ms();
+    const CageResult a = generate_cage(m.mesh, autoopt);
+    const double auto_ms = now_ms() - t0;
+
+    GenerateOptions fixed;
+    fixed.voxel_size = a.voxel_size;
+    const double t1 = now_ms();
+    const CageResult r = generate_cage(m.mesh, fixed);
+    const double fixed_ms = now_ms() - t1;
+
+    double nef_ms = -1;
+    if (nef) {
+      const std::vector<Mesh> pieces = union_inputs(r.partial);
+      const double t2 = now_ms();
+      (void)union_meshes(pieces, UnionMethod::Nef);
+      nef_ms = now_ms() - t2;
+    }
+    const Eigen::Vector3i g = r.grid.frame.interior_dims();
+    char grid[32];
+    std::snprintf(grid, sizeof grid, "%dx%dx%d", g.x(), g.y(), g.z());
+    const double gen_ms = fixed_ms - r.ms.evaluate;  // generation without the verification
+    std::printf("| %-14s | %8d | %8d | %5d | %-9s | %8.4g | %7.1f | %7.1f | %7.1f | %7.1f | %7.1f | %8.1f | %8.1f | %5.1f | %5.3f | %-5s |\n",
+                m.name.c_str(), int(m.mesh.V.rows()), int(m.mesh.F.rows()), int(r.cage.V.rows()), grid,
+                r.voxel_size, m.load_ms, r.ms.voxelize, r.ms.union_, r.ms.refine, gen_ms,
+                r.ms.evaluate, nef_ms, auto_ms / fixed_ms, r.evaluation.quality,
+                r.evaluation.checks.encloses ? "pass" : "FAIL");
+    if (nef_ms >= 0) std::printf("|   (union: corefine %.1f ms, nef %.1f ms, %.1fx)\n", r.ms.union_, nef_ms, nef_ms / r.ms.union_);
+  } catch (const std::exception& e) {
+    std::printf("| %-14s | error: %s\n", m.name.c_str(), e.what());
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool nef = true, big = true;
+  std::vector<std::string> paths;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--no-nef")) nef = false;
+    else if (!std::strcmp(argv[i], "--no-big")) big = false;
+    else paths.push_back(argv[i]);
+  }
+  if (paths.empty())
+    for (const char* n : {"cow", "dino", "hand", "elephant", "camel", "bunny00", "armadillo"})
+      paths.push_back(std::string(CAGEKIT_DATA_DIR) + "/" + n + ".off");
+  std::printf("| model          | model V  | model F  | cage V| grid      | voxel    | load ms | vox ms  | union ms| refine ms| gen ms  | check ms | nef ms   | auto/fixed | E_c | checks |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<Model> models;
+  for (const std::string& p : paths) {
+    const double t0 = now_ms();
+    try {
+      Model m{p.substr(p.find_last_of('/') + 1), load_mesh(p), 0};
+      m.load_ms = now_ms() - t0;
+      m.name = m.name.substr(0, m.name.find('.'));
+      row(m, nef);
+      if (big && m.name == "armadillo") {
+        Model b{"armadillo x16", subdivide(subdivide(m.mesh)), 0};
+        row(b, false);
+      }
+      if (big && m.name == "bunny00") {
+        Model b{"bunny00 x16", subdivide(subdivide(m.mesh)), 0};
+        row(b, false);
+      }
+    } catch (const std::exception& e) {
+      std::printf("| %s | error: %s\n", p.c_str(), e.what());
+    }
+  }
+  return 0;
+}
