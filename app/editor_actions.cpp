@@ -1,0 +1,171 @@
+#include "app/editor_actions.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "app/editor_files.hpp"
+#include "core/mesh_io.hpp"
+
+namespace cagekit::editor {
+
+bool open_model(EditorState& s, const std::string& path) {
+  std::shared_ptr<Mesh> mesh;
+  OrientedBox box;
+  try {
+    mesh = std::make_shared<Mesh>(load_mesh(path));
+    box = validated_model_box(*mesh);
+  } catch (const std::exception& e) {
+    s.error = e.what();
+    return false;
+  }
+  s.generation.cancel();
+  s.preview_job.cancel();
+  s.model_path = path;
+  s.model = mesh;
+  s.model_box = box;
+  s.model_extent = 2.0 * box.half_extents.maxCoeff();
+  s.result.reset();
+  s.preview.reset();
+  s.error.clear();
+  s.generation_failed = false;
+  s.slice = SliceControl{};
+  s.params.auto_size = true;
+  s.params.voxel_size = s.model_extent / 20.0;
+  s.model_dirty = s.voxels_dirty = s.cage_dirty = true;
+  s.opened_at = Clock::now();
+  s.awaiting_first_cage = true;
+  s.stats = Stats{};
+  remember_recent(s.recent, path);
+  save_recent_files(s.recent);
+  frame_model(s);
+  request_generation(s);
+  return true;
+}
+
+void frame_model(EditorState& s) {
+  if (!s.model) return;
+  const Vec3 c = s.model_box.center;
+  const float r = float(s.model_box.half_extents.norm());
+  s.camera.frame(glm::vec3(float(c.x()), float(c.y()), float(c.z())), r);
+}
+
+void request_generation(EditorState& s) {
+  if (!s.model) return;
+  GenerateOptions opt;
+  if (!s.params.auto_size) opt.voxel_size = s.params.voxel_size;
+  opt.auto_size.mu0 = s.params.mu0;
+  opt.auto_size.mu1 = s.params.mu1;
+  opt.delta = s.params.delta_is_voxel ? 0.0 : (s.params.delta == 0.0f ? -1.0 : double(s.params.delta));
+  opt.union_method = s.params.union_method == 1 ? UnionMethod::Nef : UnionMethod::Corefine;
+  std::shared_ptr<const Mesh> model = s.model;
+  s.generation.request([model, opt](const LatestJob<std::shared_ptr<const CageResult>>::Progress& p) {
+    return std::shared_ptr<const CageResult>(
+        std::make_shared<CageResult>(generate_cage(*model, opt, p)));
+  });
+  s.generation_failed = false;
+}
+
+void request_preview(EditorState& s, double voxel_size) {
+  if (!s.model) return;
+  std::shared_ptr<const Mesh> model = s.model;
+  s.preview_job.request([model, voxel_size](const LatestJob<std::shared_ptr<const Preview>>::Progress&) {
+    auto p = std::make_shared<Preview>();
+    p->voxel_size = voxel_size;
+    p->layers = compute_voxel_layers(*model, voxel_size);
+    return std::shared_ptr<const Preview>(p);
+  });
+}
+
+void cancel_generation(EditorState& s) { s.generation.cancel(); }
+
+bool generation_pending(const EditorState& s) { return s.generation.busy(); }
+
+void collect_jobs(EditorState& s) {
+  if (auto o = s.preview_job.poll()) {
+    if (o->value) {
+      s.preview = *o->value;
+      s.voxels_dirty = true;
+      s.stats.preview_arrived = true;  // latency measured once the frame showing it is swapped
+      s.stats.preview_requested = o->requested;
+    } else if (!o->cancelled) {
+      s.error = o->error;
+    }
+  }
+  if (auto o = s.generation.poll()) {
+    s.stats.last_generation_ms = o->run_ms;
+    if (o->value) {
+      s.result = *o->value;
+      // A preview requested after this generation started stays (the user is still dragging).
+      if (!s.preview_job.busy()) s.preview.reset();
+      s.error.clear();
+      s.generation_failed = false;
+      if (s.params.auto_size) s.params.voxel_size = s.result->voxel_size;
+      s.voxels_dirty = s.cage_dirty = true;
+      s.model_dirty = true;  // narrow-part colours
+      if (!s.result->evaluation.checks.all_pass() && s.result->evaluation.cage_vertices > 0)
+        s.error = "the cage fails a check: " + s.result->evaluation.checks.failures();
+    } else if (!o->cancelled) {
+      s.error = "generation failed: " + o->error;
+      s.generation_failed = true;
+      s.awaiting_first_cage = false;
+    }
+  }
+}
+
+std::string export_cage(EditorState& s, const std::string& path) {
+  if (!s.result || s.result->cage.F.rows() == 0) {
+    s.error = "no cage to export yet";
+    return s.error;
+  }
+  try {
+    save_mesh(s.result->cage, path);
+  } catch (const std::exception& e) {
+    s.error = e.what();
+    return s.error;
+  }
+  return "";
+}
+
+std::string apply_layer_list(LayerToggles& l, const std::string& list) {
+  LayerToggles n;
+  n.model = n.wireframe = n.voxels = n.inner_groups = n.broad_groups = n.narrow_parts = n.obbs =
+      n.initial_cage = n.cage = false;
+  bool classes_named = false;
+  bool cage_parts_named = false;
+  std::stringstream ss(list);
+  std::string name;
+  auto classes = [&]() {
+    if (!classes_named) n.voxels_surface = n.voxels_inner = n.voxels_outer = false;
+    classes_named = true;
+    n.voxels = true;
+  };
+  auto cage_parts = [&]() {
+    if (!cage_parts_named) n.cage_faces = n.cage_edges = n.cage_vertices = false;
+    cage_parts_named = true;
+    n.cage = true;
+  };
+  while (std::getline(ss, name, ',')) {
+    if (name.empty()) continue;
+    if (name == "model") n.model = true;
+    else if (name == "wireframe") n.wireframe = true, n.model = true;
+    else if (name == "voxels") n.voxels = true;
+    else if (name == "surface") classes(), n.voxels_surface = true;
+    else if (name == "inner") classes(), n.voxels_inner = true;
+    else if (name == "outer") classes(), n.voxels_outer = true;
+    else if (name == "groups") n.inner_groups = true;
+    else if (name == "broad") n.broad_groups = true;
+    else if (name == "narrow") n.narrow_parts = true, n.model = true;
+    else if (name == "obbs") n.obbs = true;
+    else if (name == "initial") n.initial_cage = true;
+    else if (name == "cage") n.cage = true;
+    else if (name == "cage-faces") cage_parts(), n.cage_faces = true;
+    else if (name == "cage-edges") cage_parts(), n.cage_edges = true;
+    else if (name == "cage-vertices") cage_parts(), n.cage_vertices = true;
+    else return name;
+  }
+  l = n;
+  return "";
+}
+
+}  // namespace cagekit::editor

@@ -1,0 +1,37 @@
+// What the editor does, as functions over its state: open a model, (re)generate the cage, live
+// previews, collect background results, export. Called from panels, keys and the test hooks.
+#pragma once
+#include <string>
+
+#include "app/editor_state.hpp"
+
+namespace cagekit::editor {
+
+// Loads the mesh and starts an automatic-size generation. On failure sets state.error and keeps
+// the previous model and cage; returns false.
+bool open_model(EditorState& s, const std::string& path);
+
+// Starts (or restarts, cancelling a running one) the full generation with state.params.
+void request_generation(EditorState& s);
+// Starts the cheap voxel/group/OBB stages for `voxel_size` (slider being dragged).
+void request_preview(EditorState& s, double voxel_size);
+void cancel_generation(EditorState& s);
+
+// UI thread, every frame: swaps in finished results (sets the dirty flags), records errors.
+void collect_jobs(EditorState& s);
+
+// True while the cage shown is not the one for the current model and parameters.
+bool generation_pending(const EditorState& s);
+
+// Writes the final cage; returns "" or the error message (also stored in state.error).
+std::string export_cage(EditorState& s, const std::string& path);
+
+// "voxels,groups,obbs,cage" -> layer toggles (those named on, every other layer off).
+// Names: model wireframe voxels surface inner outer groups broad narrow obbs initial cage
+//        cage-faces cage-edges cage-vertices. Returns "" or the unknown name.
+std::string apply_layer_list(LayerToggles& layers, const std::string& list);
+
+// Frames the model (or nothing) in the camera.
+void frame_model(EditorState& s);
+
+}  // namespace cagekit::editor

@@ -1,0 +1,357 @@
+// cagekit: the editor. A GLFW + Dear ImGui + OpenGL 3.3 core program following imgui's
+// example_glfw_opengl3 loop: poll, new frame, panels, render, swap. Usage: see kUsage.
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/editor_actions.hpp"
+#include "app/editor_files.hpp"
+#include "app/editor_panels.hpp"
+#include "app/editor_scene.hpp"
+#include "app/editor_state.hpp"
+
+namespace {
+
+using namespace cagekit;
+using namespace cagekit::editor;
+
+const char* kUsage =
+    "usage: cagekit [MESH] [options]\n"
+    "  MESH                 OBJ, OFF, PLY or STL file (default: assets/creature.off)\n"
+    "  --voxel-size S       fixed voxel size instead of the automatic one\n"
+    "  --layers L1,L2,...   layers shown: model wireframe voxels surface inner outer groups broad\n"
+    "                       narrow obbs initial cage cage-faces cage-edges cage-vertices\n"
+    "  --view front|side|top  camera preset\n"
+    "  --size WxH           window size (default 1280x800)\n"
+    "  --screenshot OUT.png wait for the cage, save the viewport and exit (1 if generation failed)\n"
+    "  --screenshot-panels  the screenshot includes the panels\n"
+    "  --export-cage OUT    wait for the cage, export it (format from the extension) and exit\n"
+    "  --ui-layout FILE     write the voxel-size slider's position (for tests driving the UI)\n"
+    "  --verbose            print timings to stderr\n";
+
+struct Options {
+  std::string mesh, screenshot, export_cage, layers, view, ui_layout;
+  double voxel_size = 0.0;
+  int width = 1280, height = 800;
+  bool screenshot_panels = false, verbose = false;
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "cagekit: %s needs a value\n%s", a.c_str(), kUsage);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (a == "--screenshot") o.screenshot = value();
+    else if (a == "--screenshot-panels") o.screenshot_panels = true;
+    else if (a == "--export-cage") o.export_cage = value();
+    else if (a == "--layers") o.layers = value();
+    else if (a == "--view") o.view = value();
+    else if (a == "--ui-layout") o.ui_layout = value();
+    else if (a == "--verbose") o.verbose = true;
+    else if (a == "--voxel-size") {
+      const char* v = value();
+      char* end = nullptr;
+      o.voxel_size = std::strtod(v, &end);
+      if (end == v || *end || !(o.voxel_size > 0)) {
+        std::fprintf(stderr, "cagekit: --voxel-size needs a positive number, got '%s'\n", v);
+        return false;
+      }
+    } else if (a == "--size") {
+      if (std::sscanf(value(), "%dx%d", &o.width, &o.height) != 2 || o.width < 200 || o.height < 200) {
+        std::fprintf(stderr, "cagekit: --size needs WxH, at least 200x200\n");
+        return false;
+      }
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "cagekit: unknown option %s\n%s", a.c_str(), kUsage);
+      return false;
+    } else if (o.mesh.empty()) o.mesh = a;
+    else {
+      std::fprintf(stderr, "cagekit: one mesh at a time (got %s and %s)\n", o.mesh.c_str(), a.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+std::vector<std::string> g_dropped;  // filled by the GLFW drop callback, consumed by the loop
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "cagekit: GLFW %d: %s\n", code, text); }
+
+// Reads the framebuffer rectangle (origin bottom-left, pixels) and writes a PNG.
+bool save_png(const std::string& path, int x, int y, int w, int h) {
+  if (w <= 0 || h <= 0) return false;
+  std::vector<unsigned char> px(size_t(w) * size_t(h) * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(x, y, w, h, GL_RGB, GL_UNSIGNED_BYTE, px.data());
+  std::vector<unsigned char> flipped(px.size());
+  const size_t row = size_t(w) * 3;
+  for (int r = 0; r < h; ++r) std::memcpy(&flipped[size_t(r) * row], &px[size_t(h - 1 - r) * row], row);
+  return stbi_write_png(path.c_str(), w, h, 3, flipped.data(), int(row)) != 0;
+}
+
+// Keys and mouse for the viewport; only when ImGui does not want them.
+void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
+  ImGuiIO& io = ImGui::GetIO();
+  // Application shortcuts work even when a text field has focus.
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) ui.want_open = true;
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_E, false)) ui.want_export = true;
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) s.quit = true;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) ui.want_screenshot = true;
+  if (!io.WantCaptureKeyboard && !io.KeyCtrl) {
+    auto pressed = [](int k) { return ImGui::IsKeyPressed(k, false); };
+    LayerToggles& l = s.layers;
+    if (pressed(GLFW_KEY_F)) frame_model(s);
+    if (pressed(GLFW_KEY_1)) s.camera.set_view(render::ViewPreset::Front);
+    if (pressed(GLFW_KEY_3)) s.camera.set_view(render::ViewPreset::Side);
+    if (pressed(GLFW_KEY_7)) s.camera.set_view(render::ViewPreset::Top);
+    if (pressed(GLFW_KEY_M)) l.model = !l.model;
+    if (pressed(GLFW_KEY_W)) l.wireframe = !l.wireframe;
+    if (pressed(GLFW_KEY_V)) l.voxels = !l.voxels;
+    if (pressed(GLFW_KEY_G)) l.inner_groups = !l.inner_groups;
+    if (pressed(GLFW_KEY_B)) l.broad_groups = !l.broad_groups;
+    if (pressed(GLFW_KEY_N)) l.narrow_parts = !l.narrow_parts, s.model_dirty = true;
+    if (pressed(GLFW_KEY_O)) l.obbs = !l.obbs;
+    if (pressed(GLFW_KEY_I)) l.initial_cage = !l.initial_cage;
+    if (pressed(GLFW_KEY_C)) l.cage = !l.cage;
+    if (pressed(GLFW_KEY_A) && s.model) s.params.auto_size = true, request_generation(s);
+    if (pressed(GLFW_KEY_ESCAPE)) cancel_generation(s);
+    const VoxelGrid* g = EditorScene::shown_grid(s);
+    if (pressed(GLFW_KEY_X) && g) {
+      s.slice.axis = s.slice.axis >= 2 ? -1 : s.slice.axis + 1;
+      if (s.slice.axis >= 0) s.slice.lo = 0, s.slice.hi = g->frame.dims[s.slice.axis] - 1;
+    }
+    if (g && s.slice.axis >= 0) {
+      const int n = g->frame.dims[s.slice.axis] - 1;
+      if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET)) s.slice.hi = std::min(n, s.slice.hi + 1);
+      if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET)) s.slice.hi = std::max(s.slice.lo, s.slice.hi - 1);
+    }
+  }
+  if (io.WantCaptureMouse) return;
+  const ImVec2 d = io.MouseDelta;
+  const bool pan = ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) ||
+                   (io.KeyShift && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f));
+  if (pan) s.camera.pan(d.x, d.y, viewport_h);
+  else if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) s.camera.orbit(d.x, d.y);
+  if (io.MouseWheel != 0.0f) s.camera.zoom(io.MouseWheel);
+}
+
+std::string window_title(const EditorState& s) {
+  std::string t = "cagekit";
+  if (s.model) t += " - " + file_name(s.model_path);
+  if (s.generation.busy()) t += " - generating";
+  else if (s.generation_failed) t += " - failed";
+  else if (s.result) t += " - ready";
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  if (!parse(argc, argv, opt)) return 2;
+
+  glfwSetErrorCallback(on_glfw_error);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "cagekit: cannot initialise GLFW (no display?)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  GLFWwindow* window = glfwCreateWindow(opt.width, opt.height, "cagekit", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "cagekit: cannot create an OpenGL 3.3 core window\n");
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  glfwSetDropCallback(window, on_drop);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // fixed layout; nothing to remember between runs
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  int status = 0;
+  {
+    EditorState s;
+    PanelsUi ui;
+    std::unique_ptr<EditorScene> scene;
+    try {
+      scene = std::make_unique<EditorScene>();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "cagekit: %s\n", e.what());
+      return 1;
+    }
+    s.recent = load_recent_files();
+    if (!opt.layers.empty()) {
+      const std::string bad = apply_layer_list(s.layers, opt.layers);
+      if (!bad.empty()) {
+        std::fprintf(stderr, "cagekit: unknown layer '%s' in --layers\n%s", bad.c_str(), kUsage);
+        return 2;
+      }
+    }
+    const bool hook = !opt.screenshot.empty() || !opt.export_cage.empty();
+    const std::string first = opt.mesh.empty() ? default_model_path() : opt.mesh;
+    if (first.empty()) s.error = "no default model found (assets/creature.off); use File > Open";
+    else if (open_model(s, first)) {
+      if (opt.voxel_size > 0) {
+        s.params.auto_size = false;
+        s.params.voxel_size = opt.voxel_size;
+        request_generation(s);
+      }
+    } else {
+      std::fprintf(stderr, "cagekit: %s\n", s.error.c_str());
+      if (hook) return 1;
+    }
+    if (opt.view == "front") s.camera.set_view(render::ViewPreset::Front);
+    else if (opt.view == "side") s.camera.set_view(render::ViewPreset::Side);
+    else if (opt.view == "top") s.camera.set_view(render::ViewPreset::Top);
+
+    std::string title;
+    int frames_since_ready = -1;  // test hook: frames drawn since the cage was on screen
+    bool layout_written = false;
+    Clock::time_point frame_start = Clock::now();
+    while (!glfwWindowShouldClose(window) && !s.quit) {
+      glfwPollEvents();
+      const double frame_ms = ms_since(frame_start);
+      frame_start = Clock::now();
+      const bool busy = s.generation.busy();
+      if (busy) {
+        Stats& st = s.stats;
+        st.frame_ms_busy_avg = (st.frame_ms_busy_avg * st.frames_busy + frame_ms) / (st.frames_busy + 1);
+        st.frame_ms_busy_max = std::max(st.frame_ms_busy_max, frame_ms);
+        ++st.frames_busy;
+      }
+      for (const std::string& p : g_dropped) open_model(s, p);
+      g_dropped.clear();
+      collect_jobs(s);
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      draw_panels(s, ui);
+
+      int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      glfwGetWindowSize(window, &win_w, &win_h);
+      const float sx = win_w > 0 ? float(fb_w) / float(win_w) : 1.0f;
+      const float sy = win_h > 0 ? float(fb_h) / float(win_h) : 1.0f;
+      const int vx = int(ui.panel_width * sx), vw = std::max(1, fb_w - vx);
+      const int vh = std::max(1, fb_h - int(ui.top * sy));
+      handle_input(s, ui, float(vh) / sy);
+      ImGui::Render();
+
+      const bool cage_before = s.cage_dirty && s.result;
+      scene->update(s);
+      glViewport(0, 0, fb_w, fb_h);
+      glClearColor(legend::kBackground.r, legend::kBackground.g, legend::kBackground.b, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glViewport(vx, 0, vw, vh);
+      scene->draw(s, float(vw) / float(vh));
+
+      // Test hook: export and screenshot once the cage has been on screen for a few frames.
+      const bool ready = s.result && !s.generation.busy() && !s.preview_job.busy();
+      if (hook) {
+        if (s.generation_failed && !s.generation.busy()) {
+          std::fprintf(stderr, "cagekit: %s\n", s.error.c_str());
+          status = 1;
+          break;
+        }
+        frames_since_ready = ready ? frames_since_ready + 1 : -1;
+      }
+      const bool hook_now = hook && frames_since_ready >= 3;
+      std::string shot = ui.screenshot_request;
+      bool shot_panels = ui.screenshot_request_panels;
+      ui.screenshot_request.clear();
+      if (hook_now && !opt.screenshot.empty()) shot = opt.screenshot, shot_panels = opt.screenshot_panels;
+      if (!shot.empty() && !shot_panels) {
+        if (!save_png(shot, vx, 0, vw, vh)) s.error = "cannot write " + shot;
+        else if (opt.verbose) std::fprintf(stderr, "cagekit: screenshot %s\n", shot.c_str());
+      }
+      glViewport(0, 0, fb_w, fb_h);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (!shot.empty() && shot_panels) {
+        if (!save_png(shot, 0, 0, fb_w, fb_h)) s.error = "cannot write " + shot;
+      }
+      glfwSwapBuffers(window);
+
+      // Measurements, taken after the swap that put the new content on screen.
+      if (cage_before && s.awaiting_first_cage) {
+        s.awaiting_first_cage = false;
+        s.stats.open_to_cage_ms = ms_since(s.opened_at);
+        if (opt.verbose)
+          std::fprintf(stderr, "cagekit: %s: cage on screen %.0f ms after open (generation %.0f ms)\n",
+                       file_name(s.model_path).c_str(), s.stats.open_to_cage_ms, s.stats.last_generation_ms);
+      }
+      if (s.stats.preview_arrived) {
+        s.stats.preview_arrived = false;
+        s.stats.preview_latency_ms = ms_since(s.stats.preview_requested);
+        if (opt.verbose) std::fprintf(stderr, "cagekit: preview on screen %.1f ms after the slider moved\n", s.stats.preview_latency_ms);
+      }
+      if (opt.verbose && !busy && s.stats.frames_busy > 0 && cage_before)
+        std::fprintf(stderr, "cagekit: frames while generating: %d, avg %.1f ms, max %.1f ms\n", s.stats.frames_busy,
+                     s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
+
+      if (!opt.ui_layout.empty() && ui.slider_seen && !layout_written) {
+        std::ofstream(opt.ui_layout) << "voxel_slider " << int(ui.slider_x0) << " " << int(ui.slider_x1) << " "
+                                     << int(ui.slider_y) << "\n";
+        layout_written = true;
+      }
+      if (const std::string t = window_title(s); t != title) {
+        title = t;
+        glfwSetWindowTitle(window, title.c_str());
+      }
+      if (hook_now) {
+        if (!opt.export_cage.empty()) {
+          const std::string err = export_cage(s, opt.export_cage);
+          if (!err.empty()) {
+            std::fprintf(stderr, "cagekit: %s\n", err.c_str());
+            status = 1;
+          }
+        }
+        break;
+      }
+    }
+    s.generation.cancel();
+    s.preview_job.cancel();
+    scene.reset();  // GL objects go before the context
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return status;
+}

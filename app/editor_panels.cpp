@@ -1,0 +1,465 @@
+#include "app/editor_panels.hpp"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "app/editor_actions.hpp"
+#include "app/editor_files.hpp"
+#include "app/editor_scene.hpp"
+#include "render/layer_data.hpp"
+
+namespace cagekit::editor {
+
+const char* kShortcutsText =
+    "Ctrl+O: open a mesh (OBJ, OFF, PLY, STL)\n"
+    "Ctrl+E: export the cage\n"
+    "F12: save a screenshot of the viewport\n"
+    "Ctrl+Q: quit\n"
+    "Esc: cancel the running generation\n"
+    "F: frame the model\n"
+    "1 / 3 / 7: front / side / top view\n"
+    "Left drag: orbit    Middle or Shift+left drag: pan    Wheel: zoom\n"
+    "M: model    W: wireframe    V: voxels    G: inner groups    B: dilated groups\n"
+    "N: narrow parts    O: OBBs    I: initial cage    C: cage\n"
+    "X: slice axis (off, i, j, k)    [ / ]: move the slice\n"
+    "A: auto voxel size\n";
+
+namespace {
+
+const char* kFormats[] = {"OBJ", "OFF", "PLY", "STL"};
+const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
+
+ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f : c.a); }
+
+void swatch(const char* id, const glm::vec4& c) {
+  ImGui::ColorButton(id, im(c), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
+                     ImVec2(14, 14));
+  ImGui::SameLine();
+}
+
+void palette_swatches(const char* id, int count, int offset) {
+  for (int i = 0; i < count && i < 6; ++i) {
+    ImGui::PushID(i);
+    ImGui::ColorButton(id, im(render::part_color(i + offset)),
+                       ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker, ImVec2(8, 14));
+    ImGui::PopID();
+    ImGui::SameLine(0, 1);
+  }
+  ImGui::SameLine(0, 6);
+}
+
+void pass_fail(const char* label, bool ok) {
+  ImGui::TextColored(ok ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1), "%s %s",
+                     ok ? "[pass]" : "[FAIL]", label);
+}
+
+void menu_bar(EditorState& s, PanelsUi& ui) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) ui.want_open = true;
+    if (ImGui::BeginMenu("Open recent", !s.recent.empty())) {
+      for (size_t i = 0; i < s.recent.size(); ++i) {
+        ImGui::PushID(int(i));
+        if (ImGui::MenuItem(s.recent[i].c_str())) {
+          const std::string p = s.recent[i];  // open_model reorders the list
+          ImGui::PopID();
+          open_model(s, p);
+          break;
+        }
+        ImGui::PopID();
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Export cage...", "Ctrl+E", false, s.result != nullptr)) ui.want_export = true;
+    if (ImGui::MenuItem("Save screenshot...", "F12")) ui.want_screenshot = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quit = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Frame model", "F")) frame_model(s);
+    if (ImGui::MenuItem("Front", "1")) s.camera.set_view(render::ViewPreset::Front);
+    if (ImGui::MenuItem("Side", "3")) s.camera.set_view(render::ViewPreset::Side);
+    if (ImGui::MenuItem("Top", "7")) s.camera.set_view(render::ViewPreset::Top);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Shortcuts")) ui.want_shortcuts = true;
+    ImGui::EndMenu();
+  }
+  ui.top = ImGui::GetWindowSize().y;
+  ImGui::EndMainMenuBar();
+}
+
+void layers_section(EditorState& s) {
+  LayerToggles& l = s.layers;
+  bool model_colors = false, voxels = false;
+  swatch("model", legend::kModel);
+  ImGui::Checkbox("Model (M)", &l.model);
+  ImGui::SameLine(200);
+  ImGui::Checkbox("Wireframe (W)", &l.wireframe);
+  swatch("voxels", legend::kSurface);
+  voxels |= ImGui::Checkbox("Voxels (V)", &l.voxels);
+  ImGui::Indent(22);
+  swatch("surface", legend::kSurface);
+  ImGui::Checkbox("surface", &l.voxels_surface);
+  ImGui::SameLine();
+  swatch("inner", legend::kInner);
+  ImGui::Checkbox("inner", &l.voxels_inner);
+  ImGui::SameLine();
+  swatch("outer", legend::kOuter);
+  ImGui::Checkbox("outer", &l.voxels_outer);
+  ImGui::Unindent(22);
+  palette_swatches("groups", 6, 0);
+  ImGui::Checkbox("Inner groups (G)", &l.inner_groups);
+  palette_swatches("broad", 6, 7);
+  ImGui::Checkbox("Dilated groups (B)", &l.broad_groups);
+  palette_swatches("narrow", 6, 0);
+  model_colors |= ImGui::Checkbox("Narrow parts (N)", &l.narrow_parts);
+  palette_swatches("obbs", 6, 0);
+  ImGui::Checkbox("OBBs (O)", &l.obbs);
+  swatch("initial", legend::kInitialCage);
+  ImGui::Checkbox("Initial cage (I)", &l.initial_cage);
+  swatch("cage", legend::kCageFace);
+  ImGui::Checkbox("Cage (C)", &l.cage);
+  ImGui::Indent(22);
+  ImGui::Checkbox("faces", &l.cage_faces);
+  ImGui::SameLine();
+  ImGui::Checkbox("edges", &l.cage_edges);
+  ImGui::SameLine();
+  ImGui::Checkbox("vertices", &l.cage_vertices);
+  ImGui::SetNextItemWidth(150);
+  ImGui::SliderFloat("face opacity", &s.cage_alpha, 0.05f, 1.0f, "%.2f");
+  ImGui::Unindent(22);
+  if (model_colors) s.model_dirty = true;
+  (void)voxels;
+
+  // Slice control: peel the grid layer by layer along one grid axis.
+  const VoxelGrid* grid = EditorScene::shown_grid(s);
+  const char* axes[] = {"off", "i", "j", "k"};
+  int axis = s.slice.axis + 1;
+  ImGui::SetNextItemWidth(70);
+  if (ImGui::Combo("slice (X)", &axis, axes, 4)) {
+    s.slice.axis = axis - 1;
+    if (grid && s.slice.axis >= 0) s.slice.lo = 0, s.slice.hi = grid->frame.dims[s.slice.axis] - 1;
+  }
+  if (grid && s.slice.axis >= 0) {
+    const int n = grid->frame.dims[s.slice.axis] - 1;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(170);
+    ImGui::DragIntRange2("##range", &s.slice.lo, &s.slice.hi, 0.2f, 0, n, "from %d", "to %d");
+  }
+  ImGui::SetNextItemWidth(150);
+  ImGui::SliderFloat("voxel gap", &s.voxel_shrink, 0.5f, 1.0f, "%.2f");
+}
+
+void cage_section(EditorState& s, PanelsUi& ui) {
+  CageParams& p = s.params;
+  if (!s.model) {
+    ImGui::TextDisabled("no model open");
+    return;
+  }
+  const double lo = s.model_extent / 200.0, hi = s.model_extent / 3.0;
+  double v = p.voxel_size;
+  ImGui::SetNextItemWidth(220);
+  const bool changed = ImGui::SliderScalar("voxel size", ImGuiDataType_Double, &v, &lo, &hi, "%.4g",
+                                           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
+  {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    ui.slider_x0 = a.x;
+    ui.slider_x1 = b.x;
+    ui.slider_y = 0.5f * (a.y + b.y);
+    ui.slider_seen = true;
+  }
+  if (changed && v > 0) {
+    p.voxel_size = v;
+    request_preview(s, v);
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    p.auto_size = false;
+    request_generation(s);
+  }
+  int res = 0;
+  if (const VoxelGrid* g = EditorScene::shown_grid(s)) res = g->frame.interior_dims().maxCoeff();
+  ImGui::SetNextItemWidth(220);
+  if (ImGui::InputInt("resolution", &res, 1, 5, ImGuiInputTextFlags_EnterReturnsTrue) && res >= 1) {
+    try {
+      p.voxel_size = voxel_size_for_resolution(s.model_box, res);
+      p.auto_size = false;
+      request_generation(s);
+    } catch (const std::exception& e) {
+      s.error = e.what();
+    }
+  }
+  if (ImGui::Button(p.auto_size ? "Auto size (on)" : "Auto size (A)")) {
+    p.auto_size = true;
+    request_generation(s);
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled(p.auto_size ? "Algorithm 1 picks the size" : "fixed size");
+  ImGui::SetNextItemWidth(100);
+  ImGui::DragFloat("mu0", &p.mu0, 0.01f, 0.05f, p.mu1, "%.2f");
+  if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(100);
+  ImGui::DragFloat("mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f");
+  if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
+  if (ImGui::Checkbox("delta = voxel size", &p.delta_is_voxel)) request_generation(s);
+  if (!p.delta_is_voxel) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110);
+    ImGui::DragFloat("delta", &p.delta, float(s.model_extent) * 0.002f, 0.0f, float(s.model_extent) * 0.5f, "%.4g");
+    if (ImGui::IsItemDeactivatedAfterEdit()) request_generation(s);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: no close-vertex merge");
+  }
+  const char* methods[] = {"corefine (fast)", "Nef (robust, slow)"};
+  ImGui::SetNextItemWidth(180);
+  if (ImGui::Combo("union", &p.union_method, methods, 2)) request_generation(s);
+
+  if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
+    const auto& as = s.result->auto_size;
+    if (ImGui::TreeNode("auto_iters", "Algorithm 1: %d iterations, %s", int(as.iterations.size()),
+                        as.converged ? "converged" : "best candidate")) {
+      if (ImGui::BeginTable("iters", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        ImGui::TableSetupColumn("s_v");
+        ImGui::TableSetupColumn("f");
+        ImGui::TableSetupColumn("narrow");
+        ImGui::TableSetupColumn("inner");
+        ImGui::TableHeadersRow();
+        for (const auto& it : as.iterations) {
+          ImGui::TableNextRow();
+          const bool chosen = it.voxel_size == as.voxel_size;
+          ImGui::TableNextColumn();
+          ImGui::Text(chosen ? "> %.4g" : "  %.4g", it.voxel_size);
+          ImGui::TableNextColumn();
+          ImGui::Text("%.3g", it.f);
+          ImGui::TableNextColumn();
+          ImGui::Text("%d", it.narrow_parts);
+          ImGui::TableNextColumn();
+          ImGui::Text("%lld", static_cast<long long>(it.inner_voxels));
+        }
+        ImGui::EndTable();
+      }
+      ImGui::TreePop();
+    }
+  }
+}
+
+void stats_section(const EditorState& s) {
+  if (s.model)
+    ImGui::Text("model: %d vertices, %d faces", int(s.model->V.rows()), int(s.model->F.rows()));
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::Text("frame: %.1f ms (%.0f fps)", 1000.0f / std::max(io.Framerate, 1e-3f), io.Framerate);
+  if (s.stats.frames_busy > 0)
+    ImGui::Text("frame while generating: avg %.1f, max %.1f ms", s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
+  if (s.stats.open_to_cage_ms >= 0) ImGui::Text("open -> cage on screen: %.0f ms", s.stats.open_to_cage_ms);
+  if (s.stats.preview_latency_ms >= 0) ImGui::Text("slider -> layers on screen: %.0f ms", s.stats.preview_latency_ms);
+  const CageResult* r = s.result.get();
+  if (!r) return;
+  const Eigen::Vector3i d = r->grid.frame.interior_dims();
+  ImGui::Separator();
+  ImGui::Text("voxel size %.4g%s, grid %dx%dx%d", r->voxel_size, r->auto_sized ? " (auto)" : "", d.x(), d.y(), d.z());
+  ImGui::Text("voxels: %lld surface, %lld inner, %lld outer", static_cast<long long>(r->grid.count(VoxelClass::Surface)),
+              static_cast<long long>(r->grid.count(VoxelClass::Inner)), static_cast<long long>(r->grid.count(VoxelClass::Outer)));
+  ImGui::Text("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
+  ImGui::Text("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
+  ImGui::Text("cage: %d vertices, %d faces", int(r->cage.V.rows()), int(r->cage.F.rows()));
+  ImGui::Text("union: %s", r->union_path.c_str());
+  if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
+  ImGui::Text("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
+              r->refine_stats.close_merges, r->refine_stats.refused);
+  if (ImGui::BeginTable("ms", 2, ImGuiTableFlags_SizingFixedFit)) {
+    auto row = [](const char* name, double ms) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name);
+      ImGui::TableNextColumn();
+      ImGui::Text("%8.1f ms", ms);
+    };
+    if (r->auto_sized) row("auto size", r->ms.auto_size);
+    row("voxelize", r->ms.voxelize);
+    row("decompose", r->ms.decompose);
+    row("partial cages", r->ms.partial_cages);
+    row("union", r->ms.union_);
+    row("refine", r->ms.refine);
+    row("evaluate", r->ms.evaluate);
+    row("total", r->ms.total);
+    ImGui::EndTable();
+  }
+  const Evaluation& e = r->evaluation;
+  ImGui::Text("E_c %.3f  (Vc/Vm %.3f, S %.3f)", e.quality, e.volume_ratio, e.similarity);
+  const CageChecks& c = e.checks;
+  pass_fail("closed", c.closed);
+  ImGui::SameLine(120);
+  pass_fail("manifold", c.manifold);
+  pass_fail("outward", c.oriented_outward);
+  ImGui::SameLine(120);
+  pass_fail("no self-intersection", !c.self_intersecting);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "vertices inside (%lld outside)", static_cast<long long>(c.vertices_outside));
+  pass_fail(buf, c.vertices_outside == 0);
+  pass_fail("surfaces apart", !c.surfaces_intersect);
+  pass_fail("encloses the model", c.encloses);
+}
+
+void side_panel(EditorState& s, PanelsUi& ui) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(vp->WorkPos, ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(ui.panel_width, vp->WorkSize.y), ImGuiCond_Always);
+  ImGui::Begin("cagekit", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                       ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::TextUnformatted(s.model ? file_name(s.model_path).c_str() : "no model (File > Open)");
+  // Progress and errors first: they are what the user waits for.
+  if (s.generation.busy()) {
+    char overlay[96];
+    std::snprintf(overlay, sizeof overlay, "%s %.0f%%", s.generation.stage().c_str(), 100.0 * s.generation.progress());
+    ImGui::ProgressBar(float(s.generation.progress()), ImVec2(ui.panel_width - 90, 0), overlay);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) cancel_generation(s);
+  } else if (s.result) {
+    ImGui::TextColored(s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1),
+                       "cage ready: %d vertices, E_c %.3f", int(s.result->cage.V.rows()), s.result->evaluation.quality);
+  }
+  if (!s.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.38f, 1));
+    ImGui::TextWrapped("%s", s.error.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("dismiss")) s.error.clear();
+  }
+  if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s);
+  if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
+  if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) stats_section(s);
+  ImGui::End();
+}
+
+void open_dialog(EditorState& s, PanelsUi& ui) {
+  if (ui.want_open) {
+    ui.want_open = false;
+    if (ui.browse_dir.empty()) ui.browse_dir = s.model_path.empty() ? absolute_path(".") : parent_dir(s.model_path);
+    std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
+    ImGui::OpenPopup("Open mesh");
+  }
+  ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal("Open mesh", nullptr)) return;
+  bool open = false;
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  ImGui::SetNextItemWidth(-70);
+  if (ImGui::InputText("##path", ui.open_path, sizeof ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue)) open = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Open")) open = true;
+  ImGui::TextDisabled("%s  (OBJ, OFF, PLY, STL)", ui.browse_dir.c_str());
+  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true);
+  if (ImGui::Selectable("../")) {
+    ui.browse_dir = parent_dir(ui.browse_dir + "/.");
+    std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
+  }
+  for (const DirEntry& e : list_mesh_dir(ui.browse_dir)) {
+    const std::string label = e.is_dir ? e.name + "/" : e.name;
+    if (ImGui::Selectable(label.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick | ImGuiSelectableFlags_DontClosePopups)) {
+      const std::string full = ui.browse_dir + "/" + e.name;
+      if (e.is_dir) {
+        ui.browse_dir = absolute_path(full);
+        std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
+      } else {
+        std::snprintf(ui.open_path, sizeof ui.open_path, "%s", full.c_str());
+        if (ImGui::IsMouseDoubleClicked(0)) open = true;
+      }
+    }
+  }
+  ImGui::EndChild();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  if (open) {
+    const std::string path = ui.open_path;
+    if (!path.empty() && path.back() == '/') {
+      ui.browse_dir = absolute_path(path);
+    } else if (open_model(s, path)) {
+      ui.browse_dir = parent_dir(path);
+      ImGui::CloseCurrentPopup();
+    }
+  }
+  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1), "%s", s.error.c_str());
+  ImGui::EndPopup();
+}
+
+void export_dialog(EditorState& s, PanelsUi& ui) {
+  if (ui.want_export) {
+    ui.want_export = false;
+    if (s.result) {
+      const std::string base = s.model_path.empty() ? std::string("cage") : replace_extension(s.model_path, "");
+      std::snprintf(ui.export_path, sizeof ui.export_path, "%s_cage%s", base.c_str(), kFormatExt[ui.export_format]);
+      ImGui::OpenPopup("Export cage");
+    } else {
+      s.error = "no cage to export yet";
+    }
+  }
+  if (!ImGui::BeginPopupModal("Export cage", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  bool go = false;
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  ImGui::SetNextItemWidth(480);
+  if (ImGui::InputText("##export", ui.export_path, sizeof ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
+  ImGui::SetNextItemWidth(100);
+  if (ImGui::Combo("format", &ui.export_format, kFormats, 4)) {
+    const std::string p = replace_extension(ui.export_path, kFormatExt[ui.export_format]);
+    std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
+  }
+  if (ImGui::Button("Export")) go = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  if (go && export_cage(s, ui.export_path).empty()) {
+    s.error.clear();
+    ImGui::CloseCurrentPopup();
+  }
+  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1), "%s", s.error.c_str());
+  ImGui::EndPopup();
+}
+
+void screenshot_dialog(PanelsUi& ui) {
+  if (ui.want_screenshot) {
+    ui.want_screenshot = false;
+    ImGui::OpenPopup("Save screenshot");
+  }
+  if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  bool go = false;
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  ImGui::SetNextItemWidth(480);
+  if (ImGui::InputText("##shot", ui.shot_path, sizeof ui.shot_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
+  ImGui::Checkbox("include the panels", &ui.shot_with_panels);
+  if (ImGui::Button("Save PNG")) go = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  if (go) {
+    ui.screenshot_request = ui.shot_path;
+    ui.screenshot_request_panels = ui.shot_with_panels;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void shortcuts_window(PanelsUi& ui) {
+  if (ui.want_shortcuts) {
+    ui.want_shortcuts = false;
+    ImGui::OpenPopup("Shortcuts");
+  }
+  if (ImGui::BeginPopupModal("Shortcuts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(kShortcutsText);
+    if (ImGui::Button("Close") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace
+
+void draw_panels(EditorState& s, PanelsUi& ui) {
+  menu_bar(s, ui);
+  side_panel(s, ui);
+  open_dialog(s, ui);
+  export_dialog(s, ui);
+  screenshot_dialog(ui);
+  shortcuts_window(ui);
+}
+
+}  // namespace cagekit::editor

@@ -1,0 +1,37 @@
+// The ImGui panels and dialogs over the editor state: menu bar, side panel (layers, cage
+// parameters, statistics), file browser, export and screenshot dialogs, shortcuts.
+#pragma once
+#include <string>
+
+#include "app/editor_state.hpp"
+
+namespace cagekit::editor {
+
+struct PanelsUi {
+  // Dialog requests (set by keys or menus, opened by draw_panels).
+  bool want_open = false, want_export = false, want_screenshot = false, want_shortcuts = false;
+  // File browser
+  char open_path[1024] = "";
+  std::string browse_dir;
+  // Export
+  char export_path[1024] = "";
+  int export_format = 0;  // obj off ply stl
+  // Screenshot
+  char shot_path[1024] = "cagekit-screenshot.png";
+  bool shot_with_panels = false;
+  // Requests to the main loop
+  std::string screenshot_request;
+  bool screenshot_request_panels = false;
+  // Layout, in window coordinates (for the viewport and the test hook)
+  float panel_width = 370.0f;
+  float top = 0.0f;  // menu bar height
+  float slider_x0 = 0, slider_x1 = 0, slider_y = 0;  // voxel-size slider
+  bool slider_seen = false;
+};
+
+void draw_panels(EditorState& s, PanelsUi& ui);
+
+// Text of Help > Shortcuts, one "key: action" a line.
+extern const char* kShortcutsText;
+
+}  // namespace cagekit::editor

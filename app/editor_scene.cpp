@@ -1,0 +1,143 @@
+#include "app/editor_scene.hpp"
+
+#include "render/layer_data.hpp"
+
+namespace cagekit::editor {
+
+EditorScene::EditorScene() = default;
+
+const VoxelGrid* EditorScene::shown_grid(const EditorState& s) {
+  if (s.preview) return &s.preview->layers.grid;
+  if (s.result) return &s.result->grid;
+  return nullptr;
+}
+
+const Decomposition* EditorScene::shown_parts(const EditorState& s) {
+  if (s.preview) return &s.preview->layers.parts;
+  if (s.result) return &s.result->parts;
+  return nullptr;
+}
+
+double EditorScene::update(EditorState& s) {
+  const auto t0 = Clock::now();
+  if (s.model_dirty) upload_model(s), s.model_dirty = false;
+  if (s.voxels_dirty) upload_voxels(s), s.voxels_dirty = false;
+  if (s.cage_dirty) upload_cage(s), s.cage_dirty = false;
+  return ms_since(t0);
+}
+
+void EditorScene::upload_model(const EditorState& s) {
+  if (!s.model) {
+    model_.clear();
+    uploaded_model_ = nullptr;
+    return;
+  }
+  std::vector<glm::vec4> colors;
+  const Decomposition* parts = shown_parts(s);
+  if (s.layers.narrow_parts && parts && parts->vertex_narrow_part.size() == size_t(s.model->V.rows())) {
+    colors.resize(parts->vertex_narrow_part.size());
+    for (size_t i = 0; i < colors.size(); ++i)
+      colors[i] = render::part_color(parts->vertex_narrow_part[i], legend::kBroadPartVertex);
+  } else {
+    colors.assign(size_t(s.model->V.rows()), legend::kModel);
+  }
+  if (uploaded_model_ == s.model.get()) {
+    model_.update_colors(colors);
+  } else {
+    model_.upload_smooth(*s.model, colors, legend::kModel);
+    uploaded_model_ = s.model.get();
+  }
+}
+
+void EditorScene::upload_voxels(const EditorState& s) {
+  const VoxelGrid* grid = shown_grid(s);
+  const Decomposition* parts = shown_parts(s);
+  render::VoxelInstances surface, inner, outer, groups, broad;
+  render::LineData boxes;
+  if (grid) {
+    frame_ = grid->frame;
+    const int64_t n = int64_t(grid->label.size());
+    const bool have_parts = parts && parts->inner_group.size() == size_t(n);
+    for (int64_t i = 0; i < n; ++i) {
+      const VoxelClass c = grid->label[size_t(i)];
+      if (c == VoxelClass::Surface) surface.add(grid->frame, i, legend::kSurface);
+      else if (c == VoxelClass::Inner) inner.add(grid->frame, i, legend::kInner);
+      else {
+        // Outer voxels: skip the padding layer, which only exists for the flood fill.
+        const Eigen::Vector3i v = grid->frame.cell(i);
+        const Eigen::Vector3i d = grid->frame.dims;
+        if (v.minCoeff() > 0 && v.x() < d.x() - 1 && v.y() < d.y() - 1 && v.z() < d.z() - 1)
+          outer.add(grid->frame, i, legend::kOuter);
+      }
+      if (have_parts) {
+        if (parts->inner_group[size_t(i)] >= 0)
+          groups.add(grid->frame, i, render::part_color(parts->inner_group[size_t(i)]));
+        if (parts->broad_part[size_t(i)] >= 0)
+          broad.add(grid->frame, i, render::part_color(parts->broad_part[size_t(i)] + 7));
+      }
+    }
+    if (parts)
+      for (size_t b = 0; b < parts->narrow_boxes.size(); ++b)
+        render::add_box_edges(parts->narrow_boxes[b], render::part_color(int(b)), boxes);
+  }
+  voxels_surface_.upload(surface.cells, surface.colors);
+  voxels_inner_.upload(inner.cells, inner.colors);
+  voxels_outer_.upload(outer.cells, outer.colors);
+  inner_groups_.upload(groups.cells, groups.colors);
+  broad_groups_.upload(broad.cells, broad.colors);
+  obbs_.upload(boxes.points, boxes.colors);
+  // Narrow-part colours of the model follow the shown decomposition.
+  if (s.layers.narrow_parts) upload_model(s);
+}
+
+void EditorScene::upload_cage(const EditorState& s) {
+  render::LineData initial, edges, verts;
+  if (s.result) {
+    render::add_mesh_edges(s.result->initial_cage, legend::kInitialCage, initial);
+    render::add_mesh_edges(s.result->cage, legend::kCageEdge, edges);
+    render::add_mesh_points(s.result->cage, legend::kCageVertex, verts);
+    cage_faces_.upload_flat(s.result->cage, legend::kCageFace);
+  } else {
+    cage_faces_.clear();
+  }
+  initial_edges_.upload(initial.points, initial.colors);
+  cage_edges_.upload(edges.points, edges.colors);
+  cage_vertices_.upload(verts.points, verts.colors);
+}
+
+void EditorScene::draw(const EditorState& s, float aspect) {
+  renderer_.set_camera(s.camera.view(), s.camera.projection(aspect));
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  const LayerToggles& l = s.layers;
+
+  render::VoxelSlice slice;
+  if (s.slice.axis >= 0) {
+    slice.axis = s.slice.axis;
+    slice.lo = s.slice.lo;
+    slice.hi = s.slice.hi;
+  }
+  // Opaque first.
+  if (l.model) {
+    renderer_.draw_shaded(model_);
+    if (l.wireframe) renderer_.draw_wireframe(model_, legend::kWire);
+  }
+  if (l.voxels) {
+    if (l.voxels_surface) renderer_.draw_voxels(voxels_surface_, frame_, slice, s.voxel_shrink);
+    if (l.voxels_inner) renderer_.draw_voxels(voxels_inner_, frame_, slice, s.voxel_shrink);
+  }
+  if (l.inner_groups) renderer_.draw_voxels(inner_groups_, frame_, slice, s.voxel_shrink * 0.98f);
+  if (l.broad_groups) renderer_.draw_voxels(broad_groups_, frame_, slice, s.voxel_shrink);
+  if (l.obbs) renderer_.draw_lines(obbs_, 2.0f, 0.0005f);
+  if (l.initial_cage) renderer_.draw_lines(initial_edges_, 1.0f, 0.0005f);
+  if (l.cage) {
+    if (l.cage_edges) renderer_.draw_lines(cage_edges_, 1.5f, 0.0008f);
+    if (l.cage_vertices) renderer_.draw_points(cage_vertices_, 6.0f);
+  }
+  // Translucent last.
+  if (l.voxels && l.voxels_outer) renderer_.draw_voxels(voxels_outer_, frame_, slice, s.voxel_shrink, 0.25f);
+  if (l.cage && l.cage_faces) renderer_.draw_shaded(cage_faces_, s.cage_alpha);
+}
+
+}  // namespace cagekit::editor
