@@ -14,7 +14,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     throw Error("mu0 and mu1 must satisfy 0 < mu0 <= mu1 (got " + std::to_string(opt.mu0) + ", " +
                 std::to_string(opt.mu1) + ")");
   const double longest = 2.0 * box.half_extents.maxCoeff();
-  double fine = longest / 64.0, coarse = longest / 3.0;
+  double fine = longest / 32.0, coarse = longest / 3.0;
   // Keep the finest grid within the cap.
   while (true) {
     try {
@@ -45,9 +45,19 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     if (step.inner_voxels == 0) step.f = inf;
     else if (parts.narrow_parts == 0) step.f = 0.0;
     else {
+      // The paper's boxes of P_j^n: the model vertices lying in each narrow part's voxels
+      // (the enclosing boxes of decompose() also hold every touching triangle, so they are
+      // about two voxels thicker and would keep f above any mu1).
+      std::vector<std::vector<Vec3>> points(size_t(parts.narrow_parts));
+      for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
+        const int p = parts.vertex_narrow_part[size_t(v)];
+        if (p >= 0) points[size_t(p)].push_back(vertex(model, int(v)));
+      }
       double sum = 0.0;
-      for (const OrientedBox& b : parts.narrow_boxes) sum += b.shortest_edge() / s;
-      step.f = sum / parts.narrow_parts;
+      int counted = 0;
+      for (const auto& pts : points)
+        if (!pts.empty()) sum += pca_oriented_box(pts).shortest_edge() / s, ++counted;
+      step.f = counted > 0 ? sum / counted : 0.0;
     }
     result.iterations.push_back(step);
     const double d = distance(step.f);
@@ -64,11 +74,9 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     else coarse = s;
   }
   if (best_distance == inf) {
-    // Never a usable f: prefer the coarsest size that still had inner voxels, else the finest.
-    double pick = 0.0;
-    for (const auto& step : result.iterations)
-      if (step.inner_voxels > 0 && step.voxel_size > pick) pick = step.voxel_size;
-    result.voxel_size = pick > 0.0 ? pick : result.iterations.empty() ? fine : result.iterations.front().voxel_size;
+    // Never a finite, positive f: the finest size tried (it sees the most of the model).
+    result.voxel_size = fine;
+    for (const auto& step : result.iterations) result.voxel_size = std::min(result.voxel_size, step.voxel_size);
   }
   return result;
 }

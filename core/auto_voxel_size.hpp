@@ -28,13 +28,15 @@ struct AutoSizeResult {
   std::vector<AutoSizeIteration> iterations;
 };
 
+// f uses, like the paper, the PCA box of the model vertices inside each narrow part (P_j^n).
 // Choices where the paper is silent:
-//  - start: s_f = L / 64 and s_c = L / 3 (L: longest model box edge), s_f raised if the grid
+//  - start: s_f = L / 32 and s_c = L / 3 (L: longest model box edge), s_f raised if the grid
 //    would exceed the voxel cap; each step takes the geometric mean (sizes span decades);
 //  - no inner voxel at s (all narrow): f = +infinity, i.e. s is too coarse and moves s_c down;
 //  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
 //  - best candidate: in range, else the one whose f is nearest to the range in log scale, and
-//    among equals the coarser one (fewer cage vertices).
+//    among equals the coarser one (fewer cage vertices); when no step had a finite positive f,
+//    the finest size tried.
 // Throws Error for mu0 <= 0 or mu1 < mu0, Cancelled when `keep_going` returns false.
 AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& model_box,
                                const AutoSizeOptions& options,

@@ -104,6 +104,7 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
     if (delta > 0.0) {
       const ModelClearance clearance(model);
       world = merge_close_vertices(world, delta, clearance, &r.refine_stats);
+      world = shrink_toward_model(world, 0.5 * r.voxel_size, clearance, &r.refine_stats);
     }
     r.cage = std::move(world);
   } else {

@@ -138,79 +138,169 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
   return from_openmesh(m);
 }
 
+namespace {
+
+bool bbox_disjoint(const Vec3* t, const Vec3* u) {
+  for (int k = 0; k < 3; ++k) {
+    const double t_lo = std::min({t[0][k], t[1][k], t[2][k]}), t_hi = std::max({t[0][k], t[1][k], t[2][k]});
+    const double u_lo = std::min({u[0][k], u[1][k], u[2][k]}), u_hi = std::max({u[0][k], u[1][k], u[2][k]});
+    if (t_lo > u_hi || u_lo > t_hi) return true;
+  }
+  return false;
+}
+
+// Triangles t and u (vertex ids ti, ui) meet anywhere but in the corners or edge they share.
+bool improper_contact(const Vec3* t, const int* ti, const Vec3* u, const int* ui) {
+  if (bbox_disjoint(t, u)) return false;
+  int shared_t[3], shared_u[3], n = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (ti[i] == ui[j]) shared_t[n] = i, shared_u[n] = j, ++n;
+  if (n == 0) return triangles_intersect(t[0], t[1], t[2], u[0], u[1], u[2]);
+  if (n == 1) {
+    const int i = shared_t[0], j = shared_u[0];
+    return segment_meets_triangle(t[(i + 1) % 3], t[(i + 2) % 3], u[0], u[1], u[2]) ||
+           segment_meets_triangle(u[(j + 1) % 3], u[(j + 2) % 3], t[0], t[1], t[2]);
+  }
+  if (n == 2) {  // share an edge: a fold if both opposite corners lie in one half-plane
+    const int ta = 3 - shared_t[0] - shared_t[1], ua = 3 - shared_u[0] - shared_u[1];
+    const Vec3 &a = t[shared_t[0]], &b = t[shared_t[1]];
+    if (orientation(a, b, t[ta], u[ua]) != 0) return false;
+    return (b - a).cross(t[ta] - a).dot((b - a).cross(u[ua] - a)) > 0.0;
+  }
+  return false;  // the same face
+}
+
+// Moves of one cage vertex (to a new position, or onto a neighbour by an edge collapse) that
+// keep the cage enclosing and free of self-intersections. Caches face bounding boxes.
+class SafeCageEditor {
+ public:
+  SafeCageEditor(OMesh& m, const ModelClearance& model, double min_area2)
+      : m_(m), model_(model), min_area2_(min_area2) {}
+
+  int refused = 0;
+
+  // v moves to `target`; `vanishing` is the collapsed halfedge (v -> w, target = w's position)
+  // or invalid for a plain move. `probe` >= 1 tests the swept region as if v went probe times
+  // as far (clearance for moves towards the model).
+  bool allows(VH v, const Vec3& target, HH vanishing, double probe = 1.0) {
+    const Vec3 p0 = pos(m_, v);
+    VH w;  // the vertex v merges into, if any
+    if (vanishing.is_valid()) w = m_.to_vertex_handle(vanishing);
+    Fan fan;
+    for (auto h : m_.voh_range(v)) {
+      if (!m_.face_handle(h).is_valid()) continue;
+      const VH a = m_.to_vertex_handle(h), b = m_.to_vertex_handle(m_.next_halfedge_handle(h));
+      if (w.is_valid() && (a == w || b == w)) continue;
+      fan.moved.push_back({a, b});
+    }
+    if (!fan_keeps_orientation(m_, fan, p0, target, min_area2_)) return false;
+    const Vec3 far = p0 + probe * (target - p0);
+    for (const auto& [a, b] : fan.moved)
+      if (!model_.hull_is_clear(p0, far, pos(m_, a), pos(m_, b))) return ++refused, false;
+    const int vid = w.is_valid() ? w.idx() : v.idx();
+    for (const auto& [a, b] : fan.moved) {
+      const Vec3 t[3] = {target, pos(m_, a), pos(m_, b)};
+      const int ti[3] = {vid, a.idx(), b.idx()};
+      const Vec3 lo = t[0].cwiseMin(t[1]).cwiseMin(t[2]), hi = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
+      for (auto f : m_.faces()) {
+        const auto& box = bbox(f);
+        if ((box.first.array() > hi.array()).any() || (box.second.array() < lo.array()).any()) {
+          // The face's old box misses the new face; only faces around v can have moved.
+          bool around_v = false;
+          for (auto x : m_.fv_range(f)) around_v |= (x == v);
+          if (!around_v) continue;
+        }
+        Vec3 u[3];
+        int ui[3], k = 0;
+        bool touches_v = false;
+        for (auto x : m_.fv_range(f)) {
+          touches_v |= (x == v);
+          u[k] = x == v ? target : pos(m_, x);
+          ui[k++] = x == v ? vid : x.idx();
+        }
+        if (touches_v && (ui[0] == ui[1] || ui[1] == ui[2] || ui[0] == ui[2])) continue;  // vanishes
+        if (improper_contact(t, ti, u, ui)) return ++refused, false;
+      }
+    }
+    return true;
+  }
+
+  void moved(VH v) {
+    for (auto f : m_.vf_range(v)) cache_valid_[size_t(f.idx())] = 0;
+  }
+
+ private:
+  const std::pair<Vec3, Vec3>& bbox(OMesh::FaceHandle f) {
+    const size_t i = size_t(f.idx());
+    if (cache_.size() < m_.n_faces()) cache_.resize(m_.n_faces()), cache_valid_.resize(m_.n_faces(), 0);
+    if (!cache_valid_[i]) {
+      Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+      for (auto x : m_.fv_range(f)) lo = lo.cwiseMin(pos(m_, x)), hi = hi.cwiseMax(pos(m_, x));
+      cache_[i] = {lo, hi};
+      cache_valid_[i] = 1;
+    }
+    return cache_[i];
+  }
+
+  OMesh& m_;
+  const ModelClearance& model_;
+  double min_area2_;
+  std::vector<std::pair<Vec3, Vec3>> cache_;
+  std::vector<uint8_t> cache_valid_;
+};
+
+}  // namespace
+
 Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& model,
                           RefineStats* stats) {
   OMesh m = to_openmesh(cage);
-  const double min_area2 = std::pow(1e-6 * delta * delta, 2);
-  int refused = 0;
-
-  auto bbox_disjoint = [](const Vec3* t, const Vec3* u) {
-    for (int k = 0; k < 3; ++k) {
-      const double t_lo = std::min({t[0][k], t[1][k], t[2][k]}), t_hi = std::max({t[0][k], t[1][k], t[2][k]});
-      const double u_lo = std::min({u[0][k], u[1][k], u[2][k]}), u_hi = std::max({u[0][k], u[1][k], u[2][k]});
-      if (t_lo > u_hi || u_lo > t_hi) return true;
-    }
-    return false;
-  };
-  // Triangles t and u (vertex ids ti, ui) meet anywhere but in what they share.
-  auto improper_contact = [&](const Vec3* t, const int* ti, const Vec3* u, const int* ui) {
-    if (bbox_disjoint(t, u)) return false;
-    int shared_t[3], shared_u[3], n = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (ti[i] == ui[j]) shared_t[n] = i, shared_u[n] = j, ++n;
-    if (n == 0) return triangles_intersect(t[0], t[1], t[2], u[0], u[1], u[2]);
-    if (n == 1) {
-      const int i = shared_t[0], j = shared_u[0];
-      return segment_meets_triangle(t[(i + 1) % 3], t[(i + 2) % 3], u[0], u[1], u[2]) ||
-             segment_meets_triangle(u[(j + 1) % 3], u[(j + 2) % 3], t[0], t[1], t[2]);
-    }
-    if (n == 2) {  // share an edge: a fold if both opposite corners lie in one half-plane
-      const int ta = 3 - shared_t[0] - shared_t[1], ua = 3 - shared_u[0] - shared_u[1];
-      const Vec3 &s = t[shared_t[0]], &e = t[shared_t[1]];
-      if (orientation(s, e, t[ta], u[ua]) != 0) return false;
-      return (e - s).cross(t[ta] - s).dot((e - s).cross(u[ua] - s)) > 0.0;
-    }
-    return false;  // the same face (itself, seen from another corner)
-  };
-
+  SafeCageEditor editor(m, model, std::pow(1e-6 * delta * delta, 2));
   const int n = collapse_edges(m, delta, [&](HH h) {
     const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
-    const Vec3 p0 = pos(m, v0), p1 = pos(m, v1);
-    const Fan fan = fan_of(m, h);
-    if (!fan_keeps_orientation(m, fan, p0, p1, min_area2)) return false;
-    // The swept region: the union of tetrahedra (p0, p1, a, b) over the fan.
-    for (const auto& [a, b] : fan.moved)
-      if (!model.hull_is_clear(p0, p1, pos(m, a), pos(m, b))) {
-        ++refused;
-        return false;
-      }
-    // New faces against every face of the cage after the collapse.
-    for (const auto& [a, b] : fan.moved) {
-      const Vec3 t[3] = {p1, pos(m, a), pos(m, b)};
-      const int ti[3] = {v1.idx(), a.idx(), b.idx()};
-      for (auto f : m.faces()) {
-        Vec3 u[3];
-        int ui[3], k = 0;
-        bool touches_v0 = false;
-        for (auto v : m.fv_range(f)) {
-          touches_v0 |= (v == v0);
-          u[k] = v == v0 ? p1 : pos(m, v);
-          ui[k++] = v == v0 ? v1.idx() : v.idx();
-        }
-        if (touches_v0 && (ui[0] == ui[1] || ui[1] == ui[2] || ui[0] == ui[2])) continue;  // vanishes
-        if (improper_contact(t, ti, u, ui)) {
-          ++refused;
-          return false;
-        }
-      }
-    }
+    if (!editor.allows(v0, pos(m, v1), h)) return false;
+    editor.moved(v0);
+    editor.moved(v1);
     return true;
   });
   if (stats) {
     stats->close_merges += n;
-    stats->refused += refused;
+    stats->refused += editor.refused;
   }
+  return from_openmesh(m);
+}
+
+Mesh shrink_toward_model(const Mesh& cage, double step, const ModelClearance& model,
+                         RefineStats* stats) {
+  OMesh m = to_openmesh(cage);
+  SafeCageEditor editor(m, model, std::pow(1e-6 * step * step, 2));
+  int moves = 0;
+  for (int round = 0; round < 4; ++round) {
+    int moved_this_round = 0;
+    for (auto v : m.vertices()) {
+      Vec3 normal = Vec3::Zero();
+      for (auto f : m.vf_range(v)) {
+        Vec3 c[3];
+        int k = 0;
+        for (auto x : m.fv_range(f)) c[k++] = pos(m, x);
+        normal += (c[1] - c[0]).cross(c[2] - c[0]);
+      }
+      if (normal.norm() == 0.0) continue;
+      normal.normalize();
+      for (double t : {step, 0.5 * step, 0.25 * step}) {
+        const Vec3 target = pos(m, v) - t * normal;
+        if (editor.allows(v, target, HH(), 1.25)) {
+          m.set_point(v, {target.x(), target.y(), target.z()});
+          editor.moved(v);
+          ++moved_this_round;
+          break;
+        }
+      }
+    }
+    moves += moved_this_round;
+    if (moved_this_round == 0) break;
+  }
+  if (stats) stats->shrink_moves += moves;
   return from_openmesh(m);
 }
 

@@ -8,7 +8,8 @@ namespace cagekit {
 struct RefineStats {
   int coplanar_merges = 0;  // collapses that kept the surface exactly (within the tolerance)
   int close_merges = 0;     // collapses of edges shorter than delta
-  int refused = 0;          // close-vertex collapses refused because they would break enclosure
+  int refused = 0;          // collapses or moves refused because they would break enclosure
+  int shrink_moves = 0;     // vertex moves towards the model
 };
 
 // Collapses edges whose removal leaves the surface unchanged: the kept vertex lies on the plane
@@ -23,5 +24,12 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
 // enclosed the model and was free of self-intersections stays so.
 Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& model,
                           RefineStats* stats = nullptr);
+
+// Moves each vertex inwards along its normal by `step` (or half, or a quarter), four rounds,
+// accepting a move only under the same conditions as merge_close_vertices, with the swept region
+// tested 25% deeper than the move so the cage keeps some clearance from the model. Tightens the
+// cage, which the voxel hull leaves up to a voxel away from the surface.
+Mesh shrink_toward_model(const Mesh& cage, double step, const ModelClearance& model,
+                         RefineStats* stats = nullptr);
 
 }  // namespace cagekit

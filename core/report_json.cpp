@@ -121,7 +121,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
         .integer("inner_voxels", it.inner_voxels).close();
   j.close(']').close();
   j.open("refine").integer("coplanar_merges", r.refine_stats.coplanar_merges)
-      .integer("close_merges", r.refine_stats.close_merges).integer("refused", r.refine_stats.refused).close();
+      .integer("close_merges", r.refine_stats.close_merges).integer("refused", r.refine_stats.refused)
+      .integer("shrink_moves", r.refine_stats.shrink_moves).close();
   j.open("timings_ms")
       .num("load", model.load_ms)
       .num("auto_size", r.ms.auto_size)
