@@ -199,6 +199,8 @@ class SafeCageEditor {
     for (const auto& [a, b] : fan.moved)
       if (!model_.hull_is_clear(p0, far, pos(m_, a), pos(m_, b))) return ++refused, false;
     const int vid = w.is_valid() ? w.idx() : v.idx();
+    std::vector<int> faces_of_v;
+    for (auto f : m_.vf_range(v)) faces_of_v.push_back(f.idx());
     for (const auto& [a, b] : fan.moved) {
       const Vec3 t[3] = {target, pos(m_, a), pos(m_, b)};
       const int ti[3] = {vid, a.idx(), b.idx()};
@@ -207,9 +209,7 @@ class SafeCageEditor {
         const auto& box = bbox(f);
         if ((box.first.array() > hi.array()).any() || (box.second.array() < lo.array()).any()) {
           // The face's old box misses the new face; only faces around v can have moved.
-          bool around_v = false;
-          for (auto x : m_.fv_range(f)) around_v |= (x == v);
-          if (!around_v) continue;
+          if (std::find(faces_of_v.begin(), faces_of_v.end(), f.idx()) == faces_of_v.end()) continue;
         }
         Vec3 u[3];
         int ui[3], k = 0;
