@@ -22,3 +22,18 @@ if(CAGEKIT_BUILD_EDITOR)
   target_link_libraries(cagekit PRIVATE render core glfw ${IMGUI_STATIC_LIBRARIES} Threads::Threads)
   find_package(Threads REQUIRED)
 endif()
+
+# The editor driven by real X input events under Xvfb (tests/editor/xdotool_test.sh).
+if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
+  find_program(CAGEKIT_XVFB_RUN xvfb-run)
+  find_program(CAGEKIT_XDOTOOL xdotool)
+  find_program(CAGEKIT_CONVERT convert)
+  if(CAGEKIT_XVFB_RUN AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
+    enable_testing()
+    add_test(NAME editor_xdotool
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/xdotool_test.sh
+              $<TARGET_FILE:cagekit> $<TARGET_FILE:cagekit-cli> ${CAGEKIT_DATA_DIR}/cow.off
+              ${CMAKE_BINARY_DIR}/editor-test)
+    set_tests_properties(editor_xdotool PROPERTIES LABELS editor TIMEOUT 120)
+  endif()
+endif()

@@ -85,6 +85,7 @@ void collect_jobs(EditorState& s) {
   if (auto o = s.preview_job.poll()) {
     if (o->value) {
       s.preview = *o->value;
+      ++s.stats.previews;
       s.voxels_dirty = true;
       s.stats.preview_arrived = true;  // latency measured once the frame showing it is swapped
       s.stats.preview_requested = o->requested;
@@ -96,6 +97,7 @@ void collect_jobs(EditorState& s) {
     s.stats.last_generation_ms = o->run_ms;
     if (o->value) {
       s.result = *o->value;
+      ++s.stats.generations;
       // A preview requested after this generation started stays (the user is still dragging).
       if (!s.preview_job.busy()) s.preview.reset();
       s.error.clear();

@@ -38,11 +38,12 @@ const char* kUsage =
     "  --screenshot OUT.png wait for the cage, save the viewport and exit (1 if generation failed)\n"
     "  --screenshot-panels  the screenshot includes the panels\n"
     "  --export-cage OUT    wait for the cage, export it (format from the extension) and exit\n"
-    "  --ui-layout FILE     write the voxel-size slider's position (for tests driving the UI)\n"
+    "  --ui-state FILE      keep FILE up to date with the UI state for tests driving it with X events:\n"
+    "                       voxel_slider X0 X1 Y, status, dialog, generations, previews\n"
     "  --verbose            print timings to stderr\n";
 
 struct Options {
-  std::string mesh, screenshot, export_cage, layers, view, ui_layout;
+  std::string mesh, screenshot, export_cage, layers, view, ui_state;
   double voxel_size = 0.0;
   int width = 1280, height = 800;
   bool screenshot_panels = false, verbose = false;
@@ -66,7 +67,7 @@ bool parse(int argc, char** argv, Options& o) {
     else if (a == "--export-cage") o.export_cage = value();
     else if (a == "--layers") o.layers = value();
     else if (a == "--view") o.view = value();
-    else if (a == "--ui-layout") o.ui_layout = value();
+    else if (a == "--ui-state") o.ui_state = value();
     else if (a == "--verbose") o.verbose = true;
     else if (a == "--voxel-size") {
       const char* v = value();
@@ -99,6 +100,17 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
 }
 
+// Key presses since the last frame. ImGui 1.86 keeps only key-down state per frame, so a press
+// and release between two (slow, software-rendered) frames would be lost; shortcuts read this.
+struct KeyPress {
+  int key, mods;
+};
+std::vector<KeyPress> g_key_presses;
+
+void on_key(GLFWwindow*, int key, int, int action, int mods) {
+  if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
+}
+
 void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "cagekit: GLFW %d: %s\n", code, text); }
 
 // Reads the framebuffer rectangle (origin bottom-left, pixels) and writes a PNG.
@@ -118,39 +130,47 @@ bool save_png(const std::string& path, int x, int y, int w, int h) {
 void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
   ImGuiIO& io = ImGui::GetIO();
   // Application shortcuts work even when a text field has focus.
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) ui.want_open = true;
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_E, false)) ui.want_export = true;
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) s.quit = true;
-  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) ui.want_screenshot = true;
-  if (!io.WantCaptureKeyboard && !io.KeyCtrl) {
-    auto pressed = [](int k) { return ImGui::IsKeyPressed(k, false); };
+  for (const KeyPress& k : g_key_presses) {
+    const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
+    if (ctrl && k.key == GLFW_KEY_O) ui.want_open = true;
+    if (ctrl && k.key == GLFW_KEY_E) ui.want_export = true;
+    if (ctrl && k.key == GLFW_KEY_Q) s.quit = true;
+    if (k.key == GLFW_KEY_F12) ui.want_screenshot = true;
+    if (io.WantCaptureKeyboard || ctrl || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) continue;
     LayerToggles& l = s.layers;
-    if (pressed(GLFW_KEY_F)) frame_model(s);
-    if (pressed(GLFW_KEY_1)) s.camera.set_view(render::ViewPreset::Front);
-    if (pressed(GLFW_KEY_3)) s.camera.set_view(render::ViewPreset::Side);
-    if (pressed(GLFW_KEY_7)) s.camera.set_view(render::ViewPreset::Top);
-    if (pressed(GLFW_KEY_M)) l.model = !l.model;
-    if (pressed(GLFW_KEY_W)) l.wireframe = !l.wireframe;
-    if (pressed(GLFW_KEY_V)) l.voxels = !l.voxels;
-    if (pressed(GLFW_KEY_G)) l.inner_groups = !l.inner_groups;
-    if (pressed(GLFW_KEY_B)) l.broad_groups = !l.broad_groups;
-    if (pressed(GLFW_KEY_N)) l.narrow_parts = !l.narrow_parts, s.model_dirty = true;
-    if (pressed(GLFW_KEY_O)) l.obbs = !l.obbs;
-    if (pressed(GLFW_KEY_I)) l.initial_cage = !l.initial_cage;
-    if (pressed(GLFW_KEY_C)) l.cage = !l.cage;
-    if (pressed(GLFW_KEY_A) && s.model) s.params.auto_size = true, request_generation(s);
-    if (pressed(GLFW_KEY_ESCAPE)) cancel_generation(s);
+    switch (k.key) {
+      case GLFW_KEY_F: frame_model(s); break;
+      case GLFW_KEY_1: s.camera.set_view(render::ViewPreset::Front); break;
+      case GLFW_KEY_3: s.camera.set_view(render::ViewPreset::Side); break;
+      case GLFW_KEY_7: s.camera.set_view(render::ViewPreset::Top); break;
+      case GLFW_KEY_M: l.model = !l.model; break;
+      case GLFW_KEY_W: l.wireframe = !l.wireframe; break;
+      case GLFW_KEY_V: l.voxels = !l.voxels; break;
+      case GLFW_KEY_G: l.inner_groups = !l.inner_groups; break;
+      case GLFW_KEY_B: l.broad_groups = !l.broad_groups; break;
+      case GLFW_KEY_N: l.narrow_parts = !l.narrow_parts; s.model_dirty = true; break;
+      case GLFW_KEY_O: l.obbs = !l.obbs; break;
+      case GLFW_KEY_I: l.initial_cage = !l.initial_cage; break;
+      case GLFW_KEY_C: l.cage = !l.cage; break;
+      case GLFW_KEY_A:
+        if (s.model) s.params.auto_size = true, request_generation(s);
+        break;
+      case GLFW_KEY_ESCAPE: cancel_generation(s); break;
+      default: break;
+    }
     const VoxelGrid* g = EditorScene::shown_grid(s);
-    if (pressed(GLFW_KEY_X) && g) {
+    if (!g) continue;
+    if (k.key == GLFW_KEY_X) {
       s.slice.axis = s.slice.axis >= 2 ? -1 : s.slice.axis + 1;
       if (s.slice.axis >= 0) s.slice.lo = 0, s.slice.hi = g->frame.dims[s.slice.axis] - 1;
     }
-    if (g && s.slice.axis >= 0) {
+    if (s.slice.axis >= 0) {
       const int n = g->frame.dims[s.slice.axis] - 1;
-      if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET)) s.slice.hi = std::min(n, s.slice.hi + 1);
-      if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET)) s.slice.hi = std::max(s.slice.lo, s.slice.hi - 1);
+      if (k.key == GLFW_KEY_RIGHT_BRACKET) s.slice.hi = std::min(n, s.slice.hi + 1);
+      if (k.key == GLFW_KEY_LEFT_BRACKET) s.slice.hi = std::max(s.slice.lo, s.slice.hi - 1);
     }
   }
+  g_key_presses.clear();
   if (io.WantCaptureMouse) return;
   const ImVec2 d = io.MouseDelta;
   const bool pan = ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) ||
@@ -160,12 +180,28 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
   if (io.MouseWheel != 0.0f) s.camera.zoom(io.MouseWheel);
 }
 
+const char* status_word(const EditorState& s) {
+  if (s.generation.busy()) return "generating";
+  if (s.generation_failed) return "failed";
+  if (s.result) return "ready";
+  return "idle";
+}
+
+// The test hook's view of the UI (see --ui-state).
+std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "voxel_slider %d %d %d\nstatus %s\ndialog %s\nmodel %s\ngenerations %d\npreviews %d\n",
+                int(ui.slider_x0), int(ui.slider_x1), int(ui.slider_y), status_word(s),
+                ui.dialog.empty() ? "none" : ui.dialog.c_str(), s.model ? file_name(s.model_path).c_str() : "-",
+                s.stats.generations, s.stats.previews);
+  return buf;
+}
+
 std::string window_title(const EditorState& s) {
   std::string t = "cagekit";
   if (s.model) t += " - " + file_name(s.model_path);
-  if (s.generation.busy()) t += " - generating";
-  else if (s.generation_failed) t += " - failed";
-  else if (s.result) t += " - ready";
+  if (s.model) t += std::string(" - ") + status_word(s);
   return t;
 }
 
@@ -184,7 +220,9 @@ int main(int argc, char** argv) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // Multisampling doubles the frame time of Mesa's software renderer: off there by default.
+  if (const char* e = std::getenv("CAGEKIT_SAMPLES")) glfwWindowHint(GLFW_SAMPLES, std::atoi(e));
+  else glfwWindowHint(GLFW_SAMPLES, std::getenv("LIBGL_ALWAYS_SOFTWARE") ? 0 : 4);
   GLFWwindow* window = glfwCreateWindow(opt.width, opt.height, "cagekit", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "cagekit: cannot create an OpenGL 3.3 core window\n");
@@ -194,6 +232,7 @@ int main(int argc, char** argv) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
   glfwSetDropCallback(window, on_drop);
+  glfwSetKeyCallback(window, on_key);  // before ImGui's backend, which chains to it
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -241,7 +280,8 @@ int main(int argc, char** argv) {
 
     std::string title;
     int frames_since_ready = -1;  // test hook: frames drawn since the cage was on screen
-    bool layout_written = false;
+    std::string ui_state_written;
+    int frames_since_ready_log = -1;
     Clock::time_point frame_start = Clock::now();
     while (!glfwWindowShouldClose(window) && !s.quit) {
       glfwPollEvents();
@@ -324,10 +364,16 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "cagekit: frames while generating: %d, avg %.1f ms, max %.1f ms\n", s.stats.frames_busy,
                      s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
 
-      if (!opt.ui_layout.empty() && ui.slider_seen && !layout_written) {
-        std::ofstream(opt.ui_layout) << "voxel_slider " << int(ui.slider_x0) << " " << int(ui.slider_x1) << " "
-                                     << int(ui.slider_y) << "\n";
-        layout_written = true;
+      if (opt.verbose && frames_since_ready_log >= 0 && ++frames_since_ready_log == 60)
+        std::fprintf(stderr, "cagekit: idle frame %.1f ms\n", 1000.0f / std::max(ImGui::GetIO().Framerate, 1e-3f));
+      if (cage_before) frames_since_ready_log = 0;
+      if (!opt.ui_state.empty()) {
+        const std::string text = ui_state_text(s, ui);
+        if (ui_state_written != text) {  // rewritten atomically whenever it changes
+          std::ofstream(opt.ui_state + ".tmp") << text;
+          std::rename((opt.ui_state + ".tmp").c_str(), opt.ui_state.c_str());
+          ui_state_written = text;
+        }
       }
       if (const std::string t = window_title(s); t != title) {
         title = t;

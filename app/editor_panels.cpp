@@ -164,13 +164,14 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   }
   const double lo = s.model_extent / 200.0, hi = s.model_extent / 3.0;
   double v = p.voxel_size;
-  ImGui::SetNextItemWidth(220);
+  const float slider_width = 220.0f;
+  ImGui::SetNextItemWidth(slider_width);
   const bool changed = ImGui::SliderScalar("voxel size", ImGuiDataType_Double, &v, &lo, &hi, "%.4g",
                                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
   {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     ui.slider_x0 = a.x;
-    ui.slider_x1 = b.x;
+    ui.slider_x1 = a.x + slider_width;  // the frame; the item rect includes the label
     ui.slider_y = 0.5f * (a.y + b.y);
     ui.slider_seen = true;
   }
@@ -345,6 +346,7 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   }
   ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal("Open mesh", nullptr)) return;
+  ui.dialog = "open";
   bool open = false;
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(-70);
@@ -397,6 +399,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     }
   }
   if (!ImGui::BeginPopupModal("Export cage", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ui.dialog = "export";
   bool go = false;
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(480);
@@ -423,6 +426,7 @@ void screenshot_dialog(PanelsUi& ui) {
     ImGui::OpenPopup("Save screenshot");
   }
   if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ui.dialog = "screenshot";
   bool go = false;
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(480);
@@ -445,6 +449,7 @@ void shortcuts_window(PanelsUi& ui) {
     ImGui::OpenPopup("Shortcuts");
   }
   if (ImGui::BeginPopupModal("Shortcuts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ui.dialog = "shortcuts";
     ImGui::TextUnformatted(kShortcutsText);
     if (ImGui::Button("Close") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
@@ -454,6 +459,7 @@ void shortcuts_window(PanelsUi& ui) {
 }  // namespace
 
 void draw_panels(EditorState& s, PanelsUi& ui) {
+  ui.dialog.clear();
   menu_bar(s, ui);
   side_panel(s, ui);
   open_dialog(s, ui);

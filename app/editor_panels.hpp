@@ -27,6 +27,7 @@ struct PanelsUi {
   float top = 0.0f;  // menu bar height
   float slider_x0 = 0, slider_x1 = 0, slider_y = 0;  // voxel-size slider
   bool slider_seen = false;
+  std::string dialog;  // the open dialog this frame: open, export, screenshot, shortcuts; "" none
 };
 
 void draw_panels(EditorState& s, PanelsUi& ui);

@@ -55,6 +55,7 @@ struct Stats {
   double preview_latency_ms = -1; // slider change -> preview layers uploaded (last)
   double frame_ms_busy_avg = 0, frame_ms_busy_max = 0;  // while a generation ran
   int frames_busy = 0;
+  int generations = 0, previews = 0;  // finished since the model opened
   // Set when a preview or the first cage was uploaded; measured after that frame's swap.
   bool preview_arrived = false;
   Clock::time_point preview_requested;

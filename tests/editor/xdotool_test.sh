@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# Drives the real editor with X input events under Xvfb and Mesa's software OpenGL:
+# open a model by path (Ctrl+O), wait for the cage, toggle layers by key, drag the voxel-size
+# slider, export the cage (Ctrl+E), save a screenshot (F12), quit (Ctrl+Q). Then checks that the
+# exported cage passes `cagekit-cli evaluate` and that the screenshot is not one flat colour.
+# The editor's --ui-state file tells where the slider is and when a dialog or the cage is ready.
+# usage: xdotool_test.sh EDITOR CLI MODEL [WORKDIR]
+# CAGEKIT_TEST_SNAPSHOTS=1 saves the screen after each step into WORKDIR.
+set -euo pipefail
+
+EDITOR=$1 CLI=$2 MODEL=$3
+WORK=${4:-$(mktemp -d /tmp/cagekit-editor-test.XXXXXX)}
+
+if [[ -z "${CAGEKIT_IN_XVFB:-}" ]]; then
+  export CAGEKIT_IN_XVFB=1 LIBGL_ALWAYS_SOFTWARE=1
+  exec timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" "$0" "$EDITOR" "$CLI" "$MODEL" "$WORK"
+fi
+
+mkdir -p "$WORK"
+export XDG_CONFIG_HOME="$WORK/config"   # keep the user's recent files out of it
+STATE="$WORK/ui-state.txt" CAGE="$WORK/cage.obj" SHOT="$WORK/shot.png" LOG="$WORK/editor.log"
+rm -f "$STATE" "$CAGE" "$SHOT" "$WORK"/step-*.png
+MODEL=$(realpath "$MODEL")
+MODEL_NAME=$(basename "$MODEL")
+PID=
+
+fail() {
+  echo "FAIL: $*" >&2
+  echo "--- ui state:" >&2; cat "$STATE" >&2 || true
+  echo "--- editor log:" >&2; cat "$LOG" >&2 || true
+  [[ -n "$PID" ]] && kill "$PID" 2>/dev/null || true
+  exit 1
+}
+snap() { if [[ -n "${CAGEKIT_TEST_SNAPSHOTS:-}" ]]; then import -window root "$WORK/step-$1.png"; fi; }
+state() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$STATE" 2>/dev/null || true; }
+# Waits (up to $3 s) until the ui-state line $1 reads $2.
+wait_state() {
+  local deadline=$((SECONDS + ${3:-30}))
+  while (( SECONDS < deadline )); do
+    [[ "$(state "$1")" == "$2" ]] && return 0
+    kill -0 "$PID" 2>/dev/null || fail "the editor died"
+    sleep 0.05
+  done
+  fail "ui state '$1' never became '$2' (it is '$(state "$1")')"
+}
+wait_file() {
+  local deadline=$((SECONDS + ${2:-20}))
+  while (( SECONDS < deadline )); do [[ -s "$1" ]] && return 0; sleep 0.05; done
+  fail "$1 was never written"
+}
+# A key held for 80 ms, as a person would: Dear ImGui 1.86 samples key state once a frame, and
+# software-rendered frames take tens of milliseconds.
+press() {
+  xdotool keydown $(echo "$1" | tr + ' ')
+  sleep 0.08
+  xdotool keyup $(echo "$1" | tr + ' ' | awk '{for (i = NF; i > 0; --i) printf "%s ", $i}')
+  sleep 0.08
+}
+# Replaces the focused text field's content with $1 and presses Return.
+type_path() {
+  press ctrl+a
+  xdotool type --delay 8 "$1"
+  sleep 0.1
+  press Return
+}
+
+# Start with no model argument: the editor opens its default model, then we open MODEL by path.
+"$EDITOR" --ui-state "$STATE" --verbose >"$LOG" 2>&1 &
+PID=$!
+WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"
+xdotool mousemove --window "$WIN" 800 400
+wait_state dialog none 10
+
+echo "open $MODEL_NAME by path (Ctrl+O)"
+press ctrl+o
+wait_state dialog open 10
+type_path "$MODEL"
+wait_state model "$MODEL_NAME" 10
+wait_state dialog none 10
+wait_state status ready 40
+snap 1-open
+
+echo "toggle layers by key: voxels, OBBs, model off and on"
+for k in v o m m; do press "$k"; done
+
+echo "drag the voxel-size slider"
+read -r X0 X1 Y <<< "$(state voxel_slider)"
+GEN=$(state generations) PREVIEWS=$(state previews)
+XA=$(( X0 + (X1 - X0) * 45 / 100 )) XB=$(( X0 + (X1 - X0) * 30 / 100 ))
+xdotool mousemove --window "$WIN" "$XA" "$Y" mousedown 1
+for i in 1 2 3 4 5 6; do
+  xdotool mousemove --window "$WIN" $(( XA + (XB - XA) * i / 6 )) "$Y"; sleep 0.12
+done
+snap 2-dragging
+xdotool mouseup 1
+wait_state generations $((GEN + 1)) 40
+wait_state status ready 40
+(( $(state previews) > PREVIEWS )) || fail "the slider drag produced no live preview"
+snap 3-after-drag
+
+echo "export the cage (Ctrl+E)"
+xdotool mousemove --window "$WIN" 800 400
+press ctrl+e
+wait_state dialog export 10
+type_path "$CAGE"
+wait_file "$CAGE" 10
+wait_state dialog none 10
+
+echo "screenshot (F12)"
+press F12
+wait_state dialog screenshot 10
+type_path "$SHOT"
+wait_file "$SHOT" 10
+wait_state dialog none 10
+
+echo "quit (Ctrl+Q)"
+press ctrl+q
+for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
+kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
+wait "$PID" || fail "the editor exited with status $?"
+PID=
+
+echo "check the exported cage and the screenshot"
+"$CLI" evaluate "$MODEL" "$CAGE" || fail "cagekit-cli evaluate rejected the exported cage"
+COLOURS=$(convert "$SHOT" -format %k info:)
+echo "screenshot colours: $COLOURS"
+(( COLOURS > 20 )) || fail "the screenshot has only $COLOURS colours"
+grep -E "cage on screen|preview on screen|frames while|idle frame" "$LOG" | tail -6 || true
+echo "PASS"
