@@ -89,6 +89,7 @@ void collect_jobs(EditorState& s) {
       s.voxels_dirty = true;
       s.stats.preview_arrived = true;  // latency measured once the frame showing it is swapped
       s.stats.preview_requested = o->requested;
+      s.stats.preview_compute_ms = o->run_ms;
     } else if (!o->cancelled) {
       s.error = o->error;
     }

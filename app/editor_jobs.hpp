@@ -50,8 +50,13 @@ class LatestJob {
   // Queues `task` (replacing a queued one) and asks a running one to stop. Returns its id.
   uint64_t request(Task task) {
     std::lock_guard<std::mutex> lock(mu_);
-    pending_ = Pending{std::move(task), ++last_id_, Clock::now()};
-    if (running_) stop_ = true;
+    Pending p{std::move(task), ++last_id_, Clock::now()};
+    if (!running_) {
+      start(std::move(p));  // idle: no need to wait for the next poll
+    } else {
+      pending_ = std::move(p);
+      stop_ = true;
+    }
     return last_id_;
   }
 

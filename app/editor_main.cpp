@@ -33,8 +33,9 @@ const char* kUsage =
     "  --voxel-size S       fixed voxel size instead of the automatic one\n"
     "  --layers L1,L2,...   layers shown: model wireframe voxels surface inner outer groups broad\n"
     "                       narrow obbs initial cage cage-faces cage-edges cage-vertices\n"
-    "  --view front|side|top  camera preset\n"
+    "  --view front|side|top|back|bottom  camera preset\n"
     "  --size WxH           window size (default 1280x800)\n"
+    "  --slice A:LO:HI      show only voxels with LO <= cell[A] <= HI (A: i, j or k; grid indices)\n"
     "  --screenshot OUT.png wait for the cage, save the viewport and exit (1 if generation failed)\n"
     "  --screenshot-panels  the screenshot includes the panels\n"
     "  --export-cage OUT    wait for the cage, export it (format from the extension) and exit\n"
@@ -43,7 +44,7 @@ const char* kUsage =
     "  --verbose            print timings to stderr\n";
 
 struct Options {
-  std::string mesh, screenshot, export_cage, layers, view, ui_state;
+  std::string slice, mesh, screenshot, export_cage, layers, view, ui_state;
   double voxel_size = 0.0;
   int width = 1280, height = 800;
   bool screenshot_panels = false, verbose = false;
@@ -69,6 +70,7 @@ bool parse(int argc, char** argv, Options& o) {
     else if (a == "--view") o.view = value();
     else if (a == "--ui-state") o.ui_state = value();
     else if (a == "--verbose") o.verbose = true;
+    else if (a == "--slice") o.slice = value();
     else if (a == "--voxel-size") {
       const char* v = value();
       char* end = nullptr;
@@ -135,6 +137,11 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     if (ctrl && k.key == GLFW_KEY_O) ui.want_open = true;
     if (ctrl && k.key == GLFW_KEY_E) ui.want_export = true;
     if (ctrl && k.key == GLFW_KEY_Q) s.quit = true;
+    if (ctrl && !io.WantCaptureKeyboard) {  // opposite views, as in Blender
+      if (k.key == GLFW_KEY_1) s.camera.set_view(render::ViewPreset::Back);
+      if (k.key == GLFW_KEY_3) s.camera.set_view(render::ViewPreset::OtherSide);
+      if (k.key == GLFW_KEY_7) s.camera.set_view(render::ViewPreset::Bottom);
+    }
     if (k.key == GLFW_KEY_F12) ui.want_screenshot = true;
     if (io.WantCaptureKeyboard || ctrl || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) continue;
     LayerToggles& l = s.layers;
@@ -274,9 +281,23 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cagekit: %s\n", s.error.c_str());
       if (hook) return 1;
     }
+    if (!opt.slice.empty()) {
+      char axis = 0;
+      if (std::sscanf(opt.slice.c_str(), "%c:%d:%d", &axis, &s.slice.lo, &s.slice.hi) != 3 || axis < 'i' || axis > 'k') {
+        std::fprintf(stderr, "cagekit: --slice needs A:LO:HI with A one of i, j, k\n");
+        return 2;
+      }
+      s.slice.axis = axis - 'i';
+    }
     if (opt.view == "front") s.camera.set_view(render::ViewPreset::Front);
     else if (opt.view == "side") s.camera.set_view(render::ViewPreset::Side);
     else if (opt.view == "top") s.camera.set_view(render::ViewPreset::Top);
+    else if (opt.view == "back") s.camera.set_view(render::ViewPreset::Back);
+    else if (opt.view == "bottom") s.camera.set_view(render::ViewPreset::Bottom);
+    else if (!opt.view.empty()) {
+      std::fprintf(stderr, "cagekit: --view needs front, side, top, back or bottom\n");
+      return 2;
+    }
 
     std::string title;
     int frames_since_ready = -1;  // test hook: frames drawn since the cage was on screen
@@ -314,7 +335,7 @@ int main(int argc, char** argv) {
       ImGui::Render();
 
       const bool cage_before = s.cage_dirty && s.result;
-      scene->update(s);
+      const double upload_ms = scene->update(s);
       glViewport(0, 0, fb_w, fb_h);
       glClearColor(legend::kBackground.r, legend::kBackground.g, legend::kBackground.b, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -355,10 +376,16 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "cagekit: %s: cage on screen %.0f ms after open (generation %.0f ms)\n",
                        file_name(s.model_path).c_str(), s.stats.open_to_cage_ms, s.stats.last_generation_ms);
       }
+      if (cage_before && opt.verbose)
+        std::fprintf(stderr, "cagekit: cage: voxel size %.4g%s, %d vertices, E_c %.3f, %s\n", s.result->voxel_size,
+                     s.result->auto_sized ? " (auto)" : "", int(s.result->cage.V.rows()), s.result->evaluation.quality,
+                     s.result->evaluation.checks.all_pass() ? "all checks pass"
+                                                           : ("FAILS " + s.result->evaluation.checks.failures()).c_str());
       if (s.stats.preview_arrived) {
         s.stats.preview_arrived = false;
         s.stats.preview_latency_ms = ms_since(s.stats.preview_requested);
-        if (opt.verbose) std::fprintf(stderr, "cagekit: preview on screen %.1f ms after the slider moved\n", s.stats.preview_latency_ms);
+        if (opt.verbose) std::fprintf(stderr, "cagekit: preview on screen %.1f ms after the slider moved (compute_voxel_layers %.1f ms, upload %.1f ms, frame %.1f ms)\n",
+                                     s.stats.preview_latency_ms, s.stats.preview_compute_ms, upload_ms, ms_since(frame_start));
       }
       if (opt.verbose && !busy && s.stats.frames_busy > 0 && cage_before)
         std::fprintf(stderr, "cagekit: frames while generating: %d, avg %.1f ms, max %.1f ms\n", s.stats.frames_busy,

@@ -20,7 +20,7 @@ const char* kShortcutsText =
     "Ctrl+Q: quit\n"
     "Esc: cancel the running generation\n"
     "F: frame the model\n"
-    "1 / 3 / 7: front / side / top view\n"
+    "1 / 3 / 7: front / side / top view (Ctrl: back / other side / bottom)\n"
     "Left drag: orbit    Middle or Shift+left drag: pan    Wheel: zoom\n"
     "M: model    W: wireframe    V: voxels    G: inner groups    B: dilated groups\n"
     "N: narrow parts    O: OBBs    I: initial cage    C: cage\n"

@@ -59,6 +59,7 @@ struct Stats {
   // Set when a preview or the first cage was uploaded; measured after that frame's swap.
   bool preview_arrived = false;
   Clock::time_point preview_requested;
+  double preview_compute_ms = 0;  // compute_voxel_layers alone
 };
 
 struct EditorState {

@@ -48,6 +48,9 @@ void OrbitCamera::set_view(ViewPreset v) {
     case ViewPreset::Front: yaw = 0.0f; pitch = 0.0f; break;
     case ViewPreset::Side: yaw = 1.5707963f; pitch = 0.0f; break;
     case ViewPreset::Top: yaw = 0.0f; pitch = 1.55f; break;
+    case ViewPreset::Back: yaw = 3.1415927f; pitch = 0.0f; break;
+    case ViewPreset::OtherSide: yaw = -1.5707963f; pitch = 0.0f; break;
+    case ViewPreset::Bottom: yaw = 0.0f; pitch = -1.55f; break;
   }
 }
 

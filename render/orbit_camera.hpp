@@ -5,7 +5,7 @@
 
 namespace cagekit::render {
 
-enum class ViewPreset { Front, Side, Top };
+enum class ViewPreset { Front, Side, Top, Back, OtherSide, Bottom };
 
 class OrbitCamera {
  public:
