@@ -1,6 +1,7 @@
 # core: the cage generation method as plain functions of plain data. No OpenGL, GLFW or ImGui.
 add_library(core STATIC
   mesh.cpp
+  icosphere.cpp
   mesh_io.cpp
   mesh_topology.cpp
   oriented_box.cpp

@@ -5,6 +5,7 @@
 #include <map>
 #include <vector>
 
+#include "core/icosphere.hpp"
 #include "core/oriented_box.hpp"
 
 namespace cagekit::test {
@@ -22,35 +23,9 @@ Mesh from_lists(const std::vector<Vec3>& v, const std::vector<std::array<int, 3>
 }  // namespace
 
 Mesh sphere(const Vec3& c, double r, int levels) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
-                                       {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                       {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
-                                       {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  for (auto& p : v) p.normalize();
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto midpoint = [&](int a, int b) {
-      auto key = std::minmax(a, b);
-      auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return mid[key] = int(v.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> next;
-    for (auto [a, b, cc] : f) {
-      const int ab = midpoint(a, b), bc = midpoint(b, cc), ca = midpoint(cc, a);
-      next.push_back({a, ab, ca});
-      next.push_back({b, bc, ab});
-      next.push_back({cc, ca, bc});
-      next.push_back({ab, bc, ca});
-    }
-    f = next;
-  }
-  for (auto& p : v) p = c + r * p;
-  return from_lists(v, f);
+  Mesh m = icosphere(levels);
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) m.V.row(i) = (c + r * vertex(m, int(i))).transpose();
+  return m;
 }
 
 Mesh cylinder(const Vec3& a, const Vec3& b, double r, int sides) {
