@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -74,40 +76,39 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
 // files get an error that names the real problem.
 void check_ascii_numbers(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  char head[512];
-  in.read(head, sizeof head);
-  const std::streamsize n = in.gcount();
-  for (std::streamsize i = 0; i < n; ++i)
-    if (head[i] == 0) return;  // binary file: checked after loading
-  in.clear();
-  in.seekg(0);
-  std::string token;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.find('\0', 0) < std::min<size_t>(text.size(), 512)) return;  // binary: checked after loading
   long line = 1;
-  char c;
-  auto check = [&]() {
-    if (token.empty()) return;
-    std::string t = token;
-    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    if (t[0] == '-' || t[0] == '+') t = t.substr(1);
-    if (t == "nan" || t == "inf" || t == "infinity" || t.rfind("nan(", 0) == 0)
-      throw Error("cannot use '" + path + "': line " + std::to_string(line) +
-                  " has a NaN or infinite coordinate");
-    char* end = nullptr;
-    const double v = std::strtod(token.c_str(), &end);
-    if (end && *end == '\0' && std::abs(v) > kMaxAbsCoordinate)
-      throw Error("cannot use '" + path + "': line " + std::to_string(line) +
-                  " has a coordinate beyond 1e150; rescale the model");
-    token.clear();
-  };
-  while (in.get(c)) {
+  for (size_t i = 0; i < text.size();) {
+    const char c = text[i];
     if (c == '\n' || c == ' ' || c == '\t' || c == '\r' || c == '/') {
-      check();
       line += (c == '\n');
-    } else {
-      token += c;
+      ++i;
+      continue;
     }
+    size_t end = i;
+    while (end < text.size() && !std::strchr(" \t\r\n/", text[end])) ++end;
+    // Only tokens that can be NaN, infinity or a huge number need a closer look.
+    const char* tok = text.c_str() + i;
+    const bool maybe_special = std::memchr(tok, 'n', end - i) || std::memchr(tok, 'N', end - i) ||
+                               std::memchr(tok, 'e', end - i) || std::memchr(tok, 'E', end - i) ||
+                               end - i > 24;
+    if (maybe_special) {
+      std::string t(tok, end - i);
+      std::string lower = t;
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      if (lower[0] == '-' || lower[0] == '+') lower = lower.substr(1);
+      if (lower == "nan" || lower == "inf" || lower == "infinity" || lower.rfind("nan(", 0) == 0)
+        throw Error("cannot use '" + path + "': line " + std::to_string(line) +
+                    " has a NaN or infinite coordinate");
+      char* stop = nullptr;
+      const double v = std::strtod(t.c_str(), &stop);
+      if (stop && *stop == '\0' && std::abs(v) > kMaxAbsCoordinate)
+        throw Error("cannot use '" + path + "': line " + std::to_string(line) +
+                    " has a coordinate beyond 1e150; rescale the model");
+    }
+    i = end;
   }
-  check();
 }
 
 }  // namespace

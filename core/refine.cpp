@@ -49,20 +49,19 @@ Mesh from_openmesh(OMesh& m) {
   return out;
 }
 
-// The faces around v0 that survive collapsing v0 -> v1, as (v0-side corners a, b) in order,
-// i.e. face (v0, a, b) becomes (v1, a, b).
+// The faces around v0 that survive moving v0 (onto v1 by a collapse, or, with v1 invalid,
+// anywhere), as their other corners (a, b) in order: face (v0, a, b) becomes (v1 or v0', a, b).
 struct Fan {
   std::vector<std::array<VH, 2>> moved;
 };
 
-Fan fan_of(const OMesh& m, HH v0v1) {
+Fan fan_of(const OMesh& m, VH v0, VH v1) {
   Fan fan;
-  const VH v0 = m.from_vertex_handle(v0v1), v1 = m.to_vertex_handle(v0v1);
   for (auto h : m.voh_range(v0)) {
     if (!m.face_handle(h).is_valid()) continue;
     const VH a = m.to_vertex_handle(h);
     const VH b = m.to_vertex_handle(m.next_halfedge_handle(h));
-    if (a == v1 || b == v1) continue;  // vanishes
+    if (v1.is_valid() && (a == v1 || b == v1)) continue;  // vanishes
     fan.moved.push_back({a, b});
   }
   return fan;
@@ -132,7 +131,7 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
       if (len == 0.0) return false;
       if (std::abs(normal.dot(p1 - c[0])) > plane_tolerance * len) return false;
     }
-    return fan_keeps_orientation(m, fan_of(m, h), p0, p1, min_area2);
+    return fan_keeps_orientation(m, fan_of(m, v0, v1), p0, p1, min_area2);
   });
   if (stats) stats->coplanar_merges += n;
   return from_openmesh(m);
@@ -187,13 +186,7 @@ class SafeCageEditor {
     const Vec3 p0 = pos(m_, v);
     VH w;  // the vertex v merges into, if any
     if (vanishing.is_valid()) w = m_.to_vertex_handle(vanishing);
-    Fan fan;
-    for (auto h : m_.voh_range(v)) {
-      if (!m_.face_handle(h).is_valid()) continue;
-      const VH a = m_.to_vertex_handle(h), b = m_.to_vertex_handle(m_.next_halfedge_handle(h));
-      if (w.is_valid() && (a == w || b == w)) continue;
-      fan.moved.push_back({a, b});
-    }
+    const Fan fan = fan_of(m_, v, w);
     if (!fan_keeps_orientation(m_, fan, p0, target, min_area2_)) return false;
     const Vec3 far = p0 + probe * (target - p0);
     for (const auto& [a, b] : fan.moved)

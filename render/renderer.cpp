@@ -30,12 +30,16 @@ void restore() {
 
 }  // namespace
 
+void Renderer::use_with_camera(Program& program) {
+  program.use();
+  program.set("u_view", view_);
+  program.set("u_proj", proj_);
+}
+
 void Renderer::draw_shaded(const TriangleBatch& b, float alpha) {
   if (b.empty()) return;
   blend_state(alpha);
-  mesh_.use();
-  mesh_.set("u_view", view_);
-  mesh_.set("u_proj", proj_);
+  use_with_camera(mesh_);
   mesh_.set("u_alpha", alpha);
   mesh_.set("u_override", glm::vec4(0.0f));
   mesh_.set("u_lit", 1);
@@ -49,9 +53,7 @@ void Renderer::draw_shaded(const TriangleBatch& b, float alpha) {
 void Renderer::draw_wireframe(const TriangleBatch& b, const glm::vec4& color) {
   if (b.empty()) return;
   blend_state(color.a);
-  mesh_.use();
-  mesh_.set("u_view", view_);
-  mesh_.set("u_proj", proj_);
+  use_with_camera(mesh_);
   mesh_.set("u_alpha", 1.0f);
   mesh_.set("u_override", color);
   mesh_.set("u_lit", 0);
@@ -64,9 +66,7 @@ void Renderer::draw_lines(const LineBatch& b, float line_width, float depth_bias
   if (b.empty()) return;
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  line_.use();
-  line_.set("u_view", view_);
-  line_.set("u_proj", proj_);
+  use_with_camera(line_);
   line_.set("u_alpha", 1.0f);
   line_.set("u_point_size", 1.0f);
   line_.set("u_depth_bias", depth_bias);
@@ -81,9 +81,7 @@ void Renderer::draw_points(const LineBatch& b, float point_size) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_PROGRAM_POINT_SIZE);
-  line_.use();
-  line_.set("u_view", view_);
-  line_.set("u_proj", proj_);
+  use_with_camera(line_);
   line_.set("u_alpha", 1.0f);
   line_.set("u_point_size", point_size);
   line_.set("u_depth_bias", 0.002f);
@@ -97,9 +95,7 @@ void Renderer::draw_voxels(const VoxelBatch& b, const VoxelFrame& frame, const V
                            float shrink, float alpha) {
   if (b.empty()) return;
   blend_state(alpha);
-  voxel_.use();
-  voxel_.set("u_view", view_);
-  voxel_.set("u_proj", proj_);
+  use_with_camera(voxel_);
   voxel_.set("u_alpha", alpha);
   voxel_.set("u_override", glm::vec4(0.0f));
   voxel_.set("u_lit", 1);

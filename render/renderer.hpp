@@ -31,6 +31,7 @@ class Renderer {
                    float shrink = 0.9f, float alpha = 1.0f);
 
  private:
+  void use_with_camera(Program& program);  // binds it and sets u_view, u_proj
   Program mesh_, voxel_, line_;
   glm::mat4 view_{1.0f}, proj_{1.0f};
 };
