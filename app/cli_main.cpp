@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 
+#include "core/cage_deformer.hpp"
 #include "core/evaluate.hpp"
 #include "core/generate_cage.hpp"
 #include "core/mesh_io.hpp"
@@ -20,6 +22,7 @@ const char* kUsage =
     "                       [--mu0 A --mu1 B] [--delta D] [--union corefine|nef] [--no-refine]\n"
     "                       [--report R.json]\n"
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
+    "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--report R.json]\n"
     "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
     "             1 bad input or failure (message on stderr); 2 bad command line\n";
 
@@ -142,6 +145,57 @@ int run_evaluate(int argc, char** argv) {
   return e.checks.all_pass() ? 0 : 3;
 }
 
+// Binds MESH to CAGE and writes MESH deformed by DEFORMED_CAGE (same vertex order and faces).
+int run_deform(int argc, char** argv) {
+  std::string paths[3], out_path, report_path;
+  int n = 0;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-o" || a == "--output") out_path = value();
+    else if (a == "--report") report_path = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (n < 3) paths[n++] = a;
+    else throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (n < 3) throw UsageError("deform needs MESH, CAGE and DEFORMED_CAGE");
+  if (out_path.empty()) throw UsageError("deform needs -o OUT");
+  if (!is_supported_mesh_extension(out_path))
+    throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  const Loaded model = load(paths[0]), cage = load(paths[1]), moved = load(paths[2]);
+  if (moved.mesh.V.rows() != cage.mesh.V.rows() || moved.mesh.F.rows() != cage.mesh.F.rows() ||
+      moved.mesh.F != cage.mesh.F)
+    throw Error("'" + paths[2] + "' does not match the cage '" + paths[1] + "': it has " +
+                std::to_string(moved.mesh.V.rows()) + " vertices and " + std::to_string(moved.mesh.F.rows()) +
+                " faces (cage: " + std::to_string(cage.mesh.V.rows()) + " and " +
+                std::to_string(cage.mesh.F.rows()) + ") or other faces; the deformed cage must be the cage with moved vertices");
+  const double t0 = now_ms();
+  const CageDeformer deformer(cage.mesh, model.mesh.V);
+  const double t1 = now_ms();
+  Mesh out = model.mesh;
+  out.V = deformer.deform(moved.mesh.V);
+  const double t2 = now_ms();
+  save_mesh(out, out_path);
+  if (!report_path.empty()) {
+    std::ostringstream j;
+    j << "{\"model\": {\"vertices\": " << model.info.vertices << ", \"faces\": " << model.info.faces
+      << "}, \"cage\": {\"vertices\": " << cage.info.vertices << ", \"faces\": " << cage.info.faces
+      << "}, \"encloses\": " << (deformer.encloses() ? "true" : "false")
+      << ", \"weights_bytes\": " << int64_t(deformer.weights().size()) * 4
+      << ", \"timings_ms\": {\"bind\": " << t1 - t0 << ", \"deform\": " << t2 - t1 << "}}\n";
+    write_file_atomically(report_path, j.str());
+  }
+  if (!deformer.encloses())
+    std::fprintf(stderr, "cagekit-cli: warning: the cage does not enclose every model vertex; "
+                         "those vertices follow the cage less predictably\n");
+  std::printf("%s: %d vertices bound to %d cage vertices in %.0f ms, deformed in %.1f ms -> %s\n",
+              paths[0].c_str(), model.info.vertices, cage.info.vertices, t1 - t0, t2 - t1, out_path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -153,6 +207,7 @@ int main(int argc, char** argv) {
     const std::string cmd = argv[1];
     if (cmd == "generate") return run_generate(argc - 2, argv + 2);
     if (cmd == "evaluate") return run_evaluate(argc - 2, argv + 2);
+    if (cmd == "deform") return run_deform(argc - 2, argv + 2);
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "cagekit-cli: %s\n%s", e.what(), kUsage);

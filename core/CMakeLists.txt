@@ -17,6 +17,8 @@ add_library(core STATIC
   evaluate.cpp
   auto_voxel_size.cpp
   generate_cage.cpp
+  mean_value_coordinates.cpp
+  cage_deformer.cpp
   report_json.cpp
 )
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -111,6 +111,44 @@ void check_ascii_numbers(const std::string& path) {
   }
 }
 
+// Plain writers for meshes OpenMesh cannot hold (ASCII OBJ/OFF/PLY, binary STL).
+void write_triangle_soup(const Mesh& m, const std::string& path) {
+  const std::string ext = lower_extension(path);
+  std::ostringstream out;
+  out.precision(17);
+  const Eigen::Index nv = m.V.rows(), nf = m.F.rows();
+  if (ext == ".stl") {
+    std::string bin(80, ' ');
+    auto put = [&](const void* p, size_t n) { bin.append(static_cast<const char*>(p), n); };
+    const uint32_t count = uint32_t(nf);
+    put(&count, 4);
+    for (Eigen::Index f = 0; f < nf; ++f) {
+      const Vec3 a = vertex(m, m.F(f, 0)), b = vertex(m, m.F(f, 1)), c = vertex(m, m.F(f, 2));
+      const Eigen::Vector3f n = (b - a).cross(c - a).normalized().cast<float>();
+      put(n.data(), 12);
+      for (const Vec3* v : {&a, &b, &c}) {
+        const Eigen::Vector3f q = v->cast<float>();
+        put(q.data(), 12);
+      }
+      const uint16_t attr = 0;
+      put(&attr, 2);
+    }
+    write_file_atomically(path, bin);
+    return;
+  }
+  if (ext == ".off") out << "OFF\n" << nv << " " << nf << " 0\n";
+  if (ext == ".ply")
+    out << "ply\nformat ascii 1.0\nelement vertex " << nv << "\nproperty double x\nproperty double y\n"
+        << "property double z\nelement face " << nf << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (Eigen::Index v = 0; v < nv; ++v)
+    out << (ext == ".obj" ? "v " : "") << m.V(v, 0) << " " << m.V(v, 1) << " " << m.V(v, 2) << "\n";
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    if (ext == ".obj") out << "f " << m.F(f, 0) + 1 << " " << m.F(f, 1) + 1 << " " << m.F(f, 2) + 1 << "\n";
+    else out << "3 " << m.F(f, 0) << " " << m.F(f, 1) << " " << m.F(f, 2) << "\n";
+  }
+  write_file_atomically(path, out.str());
+}
+
 }  // namespace
 
 bool is_supported_mesh_extension(const std::string& path) {
@@ -201,8 +239,12 @@ void save_mesh(const Mesh& mesh, const std::string& path) {
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
       om.add_face(vh[mesh.F(f, 0)], vh[mesh.F(f, 1)], vh[mesh.F(f, 2)]);
   }
-  if (static_cast<Eigen::Index>(om.n_faces()) != mesh.F.rows())
-    throw Error("cannot write '" + path + "': the mesh is not manifold");
+  if (static_cast<Eigen::Index>(om.n_faces()) != mesh.F.rows()) {
+    // OpenMesh holds only manifold meshes; a non-manifold model (a deformed input, say) is
+    // written as it is, vertex order and faces unchanged.
+    write_triangle_soup(mesh, path);
+    return;
+  }
 
   const std::string tmp = temporary_sibling(path);
   bool ok = false;

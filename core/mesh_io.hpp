@@ -15,6 +15,8 @@ Mesh load_mesh(const std::string& path);
 // Writes a triangle mesh; the format follows the extension (.obj .off .ply .stl, any case).
 // The file is written to a temporary sibling and renamed into place, so a failure (bad path,
 // full disk) never leaves a half-written file where `path` was. Throws Error on failure.
+// Vertex order and faces are kept; a non-manifold mesh (which OpenMesh cannot hold) goes through
+// plain writers (ASCII OBJ/OFF/PLY, binary STL).
 void save_mesh(const Mesh& mesh, const std::string& path);
 
 // True when the extension is one save_mesh/load_mesh understands.
