@@ -11,6 +11,7 @@ if(CAGEKIT_BUILD_EDITOR)
   add_executable(cagekit
     editor_main.cpp
     editor_actions.cpp
+    editor_deform.cpp
     editor_files.cpp
     editor_panels.cpp
     editor_scene.cpp)

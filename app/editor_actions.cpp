@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
 #include "core/mesh_io.hpp"
 
@@ -21,6 +22,7 @@ bool open_model(EditorState& s, const std::string& path) {
   }
   s.generation.cancel();
   s.preview_job.cancel();
+  clear_deform(s);  // a new model: the old binding and its edits mean nothing for it
   s.model_path = path;
   s.model = mesh;
   s.model_box = box;
@@ -52,6 +54,11 @@ void frame_model(EditorState& s) {
 
 void request_generation(EditorState& s) {
   if (!s.model) return;
+  if (deform_edited(s)) {  // a new cage would throw the edits away: ask first
+    confirm_discard_edits(s, [&s]() { request_generation(s); });
+    return;
+  }
+  s.deform.params_committed = s.params;
   GenerateOptions opt;
   if (!s.params.auto_size) opt.voxel_size = s.params.voxel_size;
   opt.auto_size.mu0 = s.params.mu0;
@@ -77,11 +84,15 @@ void request_preview(EditorState& s, double voxel_size) {
   });
 }
 
-void cancel_generation(EditorState& s) { s.generation.cancel(); }
+void cancel_generation(EditorState& s) {
+  s.generation.cancel();
+  cancel_bind(s);
+}
 
-bool generation_pending(const EditorState& s) { return s.generation.busy(); }
+bool generation_pending(const EditorState& s) { return s.generation.busy() || s.deform.bind_job.busy(); }
 
 void collect_jobs(EditorState& s) {
+  collect_bind(s);
   if (auto o = s.preview_job.poll()) {
     if (o->value) {
       s.preview = *o->value;
@@ -99,6 +110,7 @@ void collect_jobs(EditorState& s) {
     if (o->value) {
       s.result = *o->value;
       ++s.stats.generations;
+      s.stats.cage_arrived = true;
       // A preview requested after this generation started stays (the user is still dragging).
       if (!s.preview_job.busy()) s.preview.reset();
       s.error.clear();
@@ -108,6 +120,11 @@ void collect_jobs(EditorState& s) {
       s.model_dirty = true;  // narrow-part colours
       if (!s.result->evaluation.checks.all_pass() && s.result->evaluation.cage_vertices > 0)
         s.error = "the cage fails a check: " + s.result->evaluation.checks.failures();
+      // Bind the model to the new cage (asking first if the old one has edits).
+      if (s.result->cage.F.rows() > 0) {
+        std::shared_ptr<const Mesh> cage(s.result, &s.result->cage);
+        confirm_discard_edits(s, [&s, cage]() { request_bind(s, cage, "generated"); });
+      }
     } else if (!o->cancelled) {
       s.error = "generation failed: " + o->error;
       s.generation_failed = true;

@@ -9,6 +9,7 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "app/editor_actions.hpp"
+#include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
 #include "app/editor_panels.hpp"
 #include "app/editor_scene.hpp"
@@ -113,6 +115,20 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
   if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
 }
 
+// Mouse button events since the last frame, with the cursor where they happened: a click that
+// goes down and up between two slow frames still selects (ImGui samples the state per frame).
+struct MouseEvent {
+  int button, action, mods;
+  glm::vec2 pos;
+};
+std::vector<MouseEvent> g_mouse_events;
+
+void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
+  double x = 0, y = 0;
+  glfwGetCursorPos(w, &x, &y);
+  g_mouse_events.push_back({button, action, mods, glm::vec2(float(x), float(y))});
+}
+
 void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "cagekit: GLFW %d: %s\n", code, text); }
 
 // Reads the framebuffer rectangle (origin bottom-left, pixels) and writes a PNG.
@@ -143,7 +159,22 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
       if (k.key == GLFW_KEY_7) s.camera.set_view(render::ViewPreset::Bottom);
     }
     if (k.key == GLFW_KEY_F12) ui.want_screenshot = true;
-    if (io.WantCaptureKeyboard || ctrl || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) continue;
+    const bool shift = (k.mods & GLFW_MOD_SHIFT) != 0;
+    const bool popup = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
+    if (ctrl && shift && k.key == GLFW_KEY_E) ui.want_export = false, ui.want_export_deformed = true;
+    if (ctrl && shift && k.key == GLFW_KEY_L) ui.want_load_deformed = true;
+    if (ctrl && !shift && k.key == GLFW_KEY_L) ui.want_load_cage = true;
+    if (ctrl && !io.WantCaptureKeyboard && !popup) {  // cage edits, in any mode
+      if (k.key == GLFW_KEY_Z && !shift) undo_edit(s);
+      if ((k.key == GLFW_KEY_Z && shift) || k.key == GLFW_KEY_Y) redo_edit(s);
+      if (k.key == GLFW_KEY_R) reset_to_rest(s);
+    }
+    if (io.WantCaptureKeyboard || ctrl || popup) continue;
+    if (k.key == GLFW_KEY_TAB) {
+      s.deform.mode = !s.deform.mode;
+      continue;
+    }
+    if (s.deform.mode && deform_key(s, k.key, k.mods)) continue;
     LayerToggles& l = s.layers;
     switch (k.key) {
       case GLFW_KEY_F: frame_model(s); break;
@@ -178,6 +209,31 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     }
   }
   g_key_presses.clear();
+  const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+  if (s.deform.mode && deform_bound(s)) {
+    // Deform mode: the left button edits the cage; the camera is on the middle button, Alt+left
+    // (orbit), Alt+Shift+left or middle (pan) and the wheel. Releases always reach the cage
+    // (a drag may end over a panel), presses only in the viewport.
+    for (const MouseEvent& e : g_mouse_events) {
+      const bool press = e.action == GLFW_PRESS;
+      if (press && io.WantCaptureMouse) continue;
+      deform_mouse_button(s, e.button, press, e.mods, e.pos);
+      deform_mouse_move(s, e.pos);
+    }
+    g_mouse_events.clear();
+    deform_mouse_move(s, mouse);
+    if (io.WantCaptureMouse && !deform_dragging(s)) return;
+    const ImVec2 d = io.MouseDelta;
+    const bool alt_left = io.KeyAlt && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) &&
+                          s.deform.gesture == CageGesture::None;
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || (alt_left && io.KeyShift))
+      s.camera.pan(d.x, d.y, viewport_h);
+    else if (alt_left) s.camera.orbit(d.x, d.y);
+    if (io.MouseWheel != 0.0f && !io.WantCaptureMouse) s.camera.zoom(io.MouseWheel);
+    return;
+  }
+  g_mouse_events.clear();
+  s.deform.mouse = mouse;
   if (io.WantCaptureMouse) return;
   const ImVec2 d = io.MouseDelta;
   const bool pan = ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) ||
@@ -194,14 +250,35 @@ const char* status_word(const EditorState& s) {
   return "idle";
 }
 
+const char* bind_word(const EditorState& s) {
+  if (s.deform.bind_job.busy()) return "binding";
+  if (deform_bound(s)) return "ready";
+  if (s.deform.bind_failed) return "failed";
+  return "none";
+}
+
 // The test hook's view of the UI (see --ui-state).
 std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
+  char buf[1024];
+  int n = std::snprintf(buf, sizeof buf,
                 "voxel_slider %d %d %d\nstatus %s\ndialog %s\nmodel %s\ngenerations %d\npreviews %d\n",
                 int(ui.slider_x0), int(ui.slider_x1), int(ui.slider_y), status_word(s),
                 ui.dialog.empty() ? "none" : ui.dialog.c_str(), s.model ? file_name(s.model_path).c_str() : "-",
                 s.stats.generations, s.stats.previews);
+  const DeformState& d = s.deform;
+  n += std::snprintf(buf + n, sizeof buf - size_t(n), "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\n",
+                     bind_word(s), d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()));
+  if (deform_bound(s)) {
+    // A cage vertex the test can grab: well apart from the others on screen.
+    glm::vec2 at;
+    const int v = well_separated_cage_vertex(s, &at);
+    if (v >= 0)
+      n += std::snprintf(buf + n, sizeof buf - size_t(n), "target_vertex %d %d %d %.9g %.9g %.9g\n", v, int(std::lround(at.x)),
+                         int(std::lround(at.y)), d.cage(v, 0), d.cage(v, 1), d.cage(v, 2));
+    const glm::mat4 inv = glm::inverse(d.viewport.view);
+    n += std::snprintf(buf + n, sizeof buf - size_t(n), "view_right %.6f %.6f %.6f\nview_up %.6f %.6f %.6f\n",
+                       inv[0][0], inv[0][1], inv[0][2], inv[1][0], inv[1][1], inv[1][2]);
+  }
   return buf;
 }
 
@@ -240,6 +317,7 @@ int main(int argc, char** argv) {
   glfwSwapInterval(1);
   glfwSetDropCallback(window, on_drop);
   glfwSetKeyCallback(window, on_key);  // before ImGui's backend, which chains to it
+  glfwSetMouseButtonCallback(window, on_mouse_button);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -303,6 +381,8 @@ int main(int argc, char** argv) {
     int frames_since_ready = -1;  // test hook: frames drawn since the cage was on screen
     std::string ui_state_written;
     int frames_since_ready_log = -1;
+    bool was_dragging = false;
+    double bind_ms_logged = -1;
     Clock::time_point frame_start = Clock::now();
     while (!glfwWindowShouldClose(window) && !s.quit) {
       glfwPollEvents();
@@ -331,10 +411,29 @@ int main(int argc, char** argv) {
       const float sy = win_h > 0 ? float(fb_h) / float(win_h) : 1.0f;
       const int vx = int(ui.panel_width * sx), vw = std::max(1, fb_w - vx);
       const int vh = std::max(1, fb_h - int(ui.top * sy));
+      {
+        ViewportInfo& v = s.deform.viewport;
+        v.x0 = ui.panel_width;
+        v.y0 = ui.top;
+        v.w = std::max(1.0f, float(win_w) - ui.panel_width);
+        v.h = std::max(1.0f, float(win_h) - ui.top);
+        v.view = s.camera.view();
+        v.proj = s.camera.projection(float(vw) / float(vh));
+      }
       handle_input(s, ui, float(vh) / sy);
+      if (s.deform.mode) deform_overlay(s);
+      const bool dragging = deform_dragging(s);
+      if (dragging) record_drag_frame(s, frame_ms);
+      else if (was_dragging && opt.verbose) {
+        const DeformStats& d = s.deform.stats;
+        std::fprintf(stderr, "cagekit: drag: %d frames, frame avg %.1f ms, max %.1f ms; model update avg %.2f ms, max %.2f ms\n",
+                     d.drag_frames, d.drag_frame_avg, d.drag_frame_max, d.update_avg, d.update_max);
+      }
+      was_dragging = dragging;
       ImGui::Render();
 
-      const bool cage_before = s.cage_dirty && s.result;
+      const bool cage_before = s.stats.cage_arrived && s.result;  // a generated cage arrived
+      s.stats.cage_arrived = false;
       const double upload_ms = scene->update(s);
       glViewport(0, 0, fb_w, fb_h);
       glClearColor(legend::kBackground.r, legend::kBackground.g, legend::kBackground.b, 1.0f);
@@ -381,6 +480,12 @@ int main(int argc, char** argv) {
                      s.result->auto_sized ? " (auto)" : "", int(s.result->cage.V.rows()), s.result->evaluation.quality,
                      s.result->evaluation.checks.all_pass() ? "all checks pass"
                                                            : ("FAILS " + s.result->evaluation.checks.failures()).c_str());
+      if (opt.verbose && s.deform.stats.bind_ms >= 0 && s.deform.stats.bind_ms != bind_ms_logged) {
+        bind_ms_logged = s.deform.stats.bind_ms;
+        std::fprintf(stderr, "cagekit: bound %d model vertices to %d cage vertices (%s) in %.0f ms%s\n",
+                     s.deform.stats.bind_points, s.deform.stats.bind_cage_vertices, s.deform.source.c_str(),
+                     s.deform.stats.bind_ms, s.deform.warning.empty() ? "" : " (the cage does not enclose the model)");
+      }
       if (s.stats.preview_arrived) {
         s.stats.preview_arrived = false;
         s.stats.preview_latency_ms = ms_since(s.stats.preview_requested);

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "app/editor_actions.hpp"
+#include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
 #include "app/editor_scene.hpp"
 #include "render/layer_data.hpp"
@@ -25,7 +26,20 @@ const char* kShortcutsText =
     "M: model    W: wireframe    V: voxels    G: inner groups    B: dilated groups\n"
     "N: narrow parts    O: OBBs    I: initial cage    C: cage\n"
     "X: slice axis (off, i, j, k)    [ / ]: move the slice\n"
-    "A: auto voxel size\n";
+    "A: auto voxel size\n"
+    "\n"
+    "Deformation (the model is bound to the cage after each generation or File > Load cage):\n"
+    "Tab: deform mode on / off\n"
+    "Ctrl+L: load a cage and bind it    Ctrl+Shift+L: load a deformed cage and apply it\n"
+    "Ctrl+Shift+E: export the deformed model (or the deformed cage, in the dialog)\n"
+    "Ctrl+Z: undo a cage edit    Ctrl+Shift+Z or Ctrl+Y: redo    Ctrl+R: reset to the rest cage\n"
+    "In deform mode:\n"
+    "  Click: select a cage vertex    Shift+click: add / remove    Drag on empty space: box select\n"
+    "  Drag a vertex: move the selection in the view plane    A: select all / none\n"
+    "  G / R / S: grab / rotate / scale the selection    X / Y / Z: lock to that axis (again: free)\n"
+    "  Enter or left click: confirm    Esc or right click: cancel\n"
+    "  Alt+left drag: orbit    Middle or Alt+Shift+left drag: pan    Wheel: zoom\n"
+    "  H: rest model ghost    I: colour the model by the selected vertex's influence\n";
 
 namespace {
 
@@ -74,6 +88,12 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Export cage...", "Ctrl+E", false, s.result != nullptr)) ui.want_export = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Load cage...", "Ctrl+L", false, s.model != nullptr)) ui.want_load_cage = true;
+    if (ImGui::MenuItem("Load deformed cage...", "Ctrl+Shift+L", false, deform_bound(s))) ui.want_load_deformed = true;
+    if (ImGui::MenuItem("Export deformed model...", "Ctrl+Shift+E", false, deform_bound(s))) ui.want_export_deformed = true;
+    if (ImGui::MenuItem("Export deformed cage...", nullptr, false, deform_bound(s))) ui.want_export_deformed_cage = true;
+    ImGui::Separator();
     if (ImGui::MenuItem("Save screenshot...", "F12")) ui.want_screenshot = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quit = true;
@@ -84,6 +104,14 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     if (ImGui::MenuItem("Front", "1")) s.camera.set_view(render::ViewPreset::Front);
     if (ImGui::MenuItem("Side", "3")) s.camera.set_view(render::ViewPreset::Side);
     if (ImGui::MenuItem("Top", "7")) s.camera.set_view(render::ViewPreset::Top);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const DeformState& d = s.deform;
+    if (ImGui::MenuItem("Deform mode", "Tab", d.mode)) s.deform.mode = !d.mode;
+    if (ImGui::MenuItem("Undo cage edit", "Ctrl+Z", false, !d.undo.empty())) undo_edit(s);
+    if (ImGui::MenuItem("Redo cage edit", "Ctrl+Shift+Z", false, !d.redo.empty())) redo_edit(s);
+    if (ImGui::MenuItem("Reset to rest cage", "Ctrl+R", false, deform_bound(s))) reset_to_rest(s);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -306,6 +334,114 @@ void stats_section(const EditorState& s) {
   pass_fail("encloses the model", c.encloses);
 }
 
+void deform_section(EditorState& s, PanelsUi& ui) {
+  DeformState& d = s.deform;
+  if (d.bind_job.busy()) {
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "binding %.0f%%", 100.0 * d.bind_job.progress());
+    ImGui::ProgressBar(float(d.bind_job.progress()), ImVec2(ui.panel_width - 90, 0), overlay);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel##bind")) cancel_bind(s);
+  } else if (deform_bound(s)) {
+    ImGui::Text("bound to %s cage: %d vertices", d.source.c_str(), int(d.cage.rows()));
+    ImGui::Text("bind: %d model vertices in %.0f ms", d.stats.bind_points, d.stats.bind_ms);
+  } else if (s.model) {
+    ImGui::TextDisabled("not bound");
+    if (s.result && s.result->cage.F.rows() > 0) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Bind")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
+    }
+  }
+  if (!d.warning.empty()) ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s", d.warning.c_str());
+  if (!deform_bound(s)) {
+    if (ImGui::Button("Load cage...")) ui.want_load_cage = true;
+    return;
+  }
+  ImGui::Checkbox("Deform mode (Tab)", &d.mode);
+  ImGui::SameLine();
+  if (ImGui::Checkbox("ghost (H)", &d.ghost)) {}
+  ImGui::SameLine();
+  if (ImGui::Checkbox("influence (I)", &d.influence)) d.colors_dirty = true;
+  const int nsel = selected_count(s);
+  if (nsel > 0) {
+    // The selected vertex's position (the centroid of several); typing moves the selection.
+    Vec3 c = Vec3::Zero();
+    for (int i = 0; i < d.cage.rows(); ++i)
+      if (d.selected[size_t(i)]) c += d.cage.row(i).transpose();
+    c /= nsel;
+    static bool typing = false;  // the field is being edited: keep what is typed
+    if (!typing)
+      for (int k = 0; k < 3; ++k) d.type_in[k] = float(c[k]);
+    ImGui::SetNextItemWidth(250);
+    const bool changed = ImGui::InputFloat3(nsel == 1 ? "position" : "centroid", d.type_in, "%.4f");
+    typing = ImGui::IsItemActive();
+    if (ImGui::IsItemActivated()) d.type_in_before = d.cage;
+    if (changed) {
+      const Vec3 t = Vec3(d.type_in[0], d.type_in[1], d.type_in[2]) - c;
+      Points p = d.cage;
+      for (int i = 0; i < p.rows(); ++i)
+        if (d.selected[size_t(i)]) p.row(i) += t.transpose();
+      set_cage_positions(s, p);
+    }
+    if (ImGui::IsItemDeactivated() && d.type_in_before.rows() == d.cage.rows() && d.type_in_before != d.cage) {
+      push_undo(s, d.type_in_before);
+      set_cage_positions(s, d.cage, true);
+    }
+    ImGui::Text("%d of %d vertices selected (vertex %d)", nsel, int(d.cage.rows()), first_selected(s));
+  } else {
+    ImGui::TextDisabled("click a cage vertex to select it (deform mode)");
+  }
+  ImGui::BeginDisabled(d.undo.empty());
+  if (ImGui::Button("Undo")) undo_edit(s);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(d.redo.empty());
+  if (ImGui::Button("Redo")) redo_edit(s);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Reset to rest")) reset_to_rest(s);
+  ImGui::SameLine();
+  ImGui::TextDisabled("%d edits", int(d.undo.size()));
+  if (ImGui::Button("Export model...")) ui.want_export_deformed = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Export cage...")) ui.want_export_deformed_cage = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Load deformed...")) ui.want_load_deformed = true;
+  if (d.stats.drag_frames > 0)
+    ImGui::Text("drag: frame avg %.1f ms, max %.1f; update %.2f ms", d.stats.drag_frame_avg, d.stats.drag_frame_max,
+                d.stats.update_avg);
+}
+
+void discard_dialog(EditorState& s, PanelsUi& ui) {
+  DeformState& d = s.deform;
+  if (d.ask_discard) {
+    d.ask_discard = false;
+    ImGui::OpenPopup("Discard cage edits?");
+  }
+  if (!ImGui::BeginPopupModal("Discard cage edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ui.dialog = "discard";
+  ImGui::Text("The cage has %d edits. A new cage throws them away.", int(d.undo.size() + d.redo.size()));
+  ImGui::TextDisabled("Export the deformed model or cage first to keep them.");
+  if (ImGui::Button("Discard edits")) {
+    auto action = std::move(d.pending_discard);
+    d.pending_discard = nullptr;
+    d.undo.clear();
+    d.redo.clear();
+    if (deform_bound(s)) set_cage_positions(s, d.rest->V, true);
+    ImGui::CloseCurrentPopup();
+    if (action) action();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Keep editing") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    d.pending_discard = nullptr;
+    s.params = d.params_committed;  // the parameters of the cage being edited
+    s.preview.reset();
+    s.voxels_dirty = true;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
 void side_panel(EditorState& s, PanelsUi& ui) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(vp->WorkPos, ImGuiCond_Always);
@@ -333,20 +469,31 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   }
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s);
   if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
+  if (ImGui::CollapsingHeader("Deform", ImGuiTreeNodeFlags_DefaultOpen)) deform_section(s, ui);
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) stats_section(s);
   ImGui::End();
 }
 
 void open_dialog(EditorState& s, PanelsUi& ui) {
-  if (ui.want_open) {
-    ui.want_open = false;
+  if (ui.want_open || ui.want_load_cage || ui.want_load_deformed) {
+    ui.open_purpose = ui.want_open ? 0 : ui.want_load_cage ? 1 : 2;
+    if (ui.open_purpose == 2 && !deform_bound(s)) ui.open_purpose = -1, s.error = "no bound cage yet to apply a deformed cage to";
+    if (ui.open_purpose == 1 && !s.model) ui.open_purpose = -1, s.error = "open a model before loading a cage";
+    ui.want_open = ui.want_load_cage = ui.want_load_deformed = false;
+  }
+  if (ui.open_purpose >= 0) {
+    const int purpose = ui.open_purpose;
+    ui.open_purpose = -1;  // handled: open the browser once
     if (ui.browse_dir.empty()) ui.browse_dir = s.model_path.empty() ? absolute_path(".") : parent_dir(s.model_path);
     std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
-    ImGui::OpenPopup("Open mesh");
+    ui.browse_purpose = purpose;
+    ImGui::OpenPopup("###Open mesh");
   }
   ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
-  if (!ImGui::BeginPopupModal("Open mesh", nullptr)) return;
-  ui.dialog = "open";
+  const char* titles[] = {"Open mesh###Open mesh", "Load cage (closed triangle mesh) and bind it###Open mesh",
+                          "Load deformed cage (same vertices and faces as the bound cage)###Open mesh"};
+  if (!ImGui::BeginPopupModal(titles[std::clamp(ui.browse_purpose, 0, 2)], nullptr)) return;
+  ui.dialog = ui.browse_purpose == 0 ? "open" : ui.browse_purpose == 1 ? "load_cage" : "load_deformed";
   bool open = false;
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(-70);
@@ -378,7 +525,9 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
     const std::string path = ui.open_path;
     if (!path.empty() && path.back() == '/') {
       ui.browse_dir = absolute_path(path);
-    } else if (open_model(s, path)) {
+    } else if (ui.browse_purpose == 0 ? open_model(s, path)
+               : ui.browse_purpose == 1 ? load_cage_file(s, path).empty()
+                                        : load_deformed_cage(s, path).empty()) {
       ui.browse_dir = parent_dir(path);
       ImGui::CloseCurrentPopup();
     }
@@ -388,17 +537,22 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
 }
 
 void export_dialog(EditorState& s, PanelsUi& ui) {
-  if (ui.want_export) {
-    ui.want_export = false;
-    if (s.result) {
+  if (ui.want_export || ui.want_export_deformed || ui.want_export_deformed_cage) {
+    const int target = ui.want_export_deformed ? 1 : ui.want_export_deformed_cage ? 2 : 0;
+    ui.want_export = ui.want_export_deformed = ui.want_export_deformed_cage = false;
+    const char* suffix[] = {"_cage", "_deformed", "_deformed_cage"};
+    if (target == 0 ? s.result != nullptr : deform_bound(s)) {
+      ui.export_target = target;
       const std::string base = s.model_path.empty() ? std::string("cage") : replace_extension(s.model_path, "");
-      std::snprintf(ui.export_path, sizeof ui.export_path, "%s_cage%s", base.c_str(), kFormatExt[ui.export_format]);
-      ImGui::OpenPopup("Export cage");
+      std::snprintf(ui.export_path, sizeof ui.export_path, "%s%s%s", base.c_str(), suffix[target], kFormatExt[ui.export_format]);
+      ImGui::OpenPopup("###Export cage");
     } else {
-      s.error = "no cage to export yet";
+      s.error = target == 0 ? "no cage to export yet" : "nothing deformed yet: the model is not bound to a cage";
     }
   }
-  if (!ImGui::BeginPopupModal("Export cage", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const char* titles[] = {"Export cage###Export cage", "Export deformed model###Export cage",
+                          "Export deformed cage###Export cage"};
+  if (!ImGui::BeginPopupModal(titles[std::clamp(ui.export_target, 0, 2)], nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "export";
   bool go = false;
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
@@ -412,7 +566,17 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Export")) go = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-  if (go && export_cage(s, ui.export_path).empty()) {
+  if (deform_bound(s)) {
+    const char* targets[] = {"generated cage", "deformed model", "deformed cage"};
+    ImGui::SetNextItemWidth(160);
+    ImGui::Combo("what", &ui.export_target, targets, 3);
+  }
+  const auto run = [&]() {
+    if (ui.export_target == 1) return export_deformed_model(s, ui.export_path);
+    if (ui.export_target == 2) return export_deformed_cage(s, ui.export_path);
+    return export_cage(s, ui.export_path);
+  };
+  if (go && run().empty()) {
     s.error.clear();
     ImGui::CloseCurrentPopup();
   }
@@ -466,6 +630,7 @@ void draw_panels(EditorState& s, PanelsUi& ui) {
   export_dialog(s, ui);
   screenshot_dialog(ui);
   shortcuts_window(ui);
+  discard_dialog(s, ui);
 }
 
 }  // namespace cagekit::editor

@@ -10,6 +10,11 @@ namespace cagekit::editor {
 struct PanelsUi {
   // Dialog requests (set by keys or menus, opened by draw_panels).
   bool want_open = false, want_export = false, want_screenshot = false, want_shortcuts = false;
+  bool want_export_deformed = false, want_export_deformed_cage = false;  // export dialog, other targets
+  bool want_load_cage = false, want_load_deformed = false;               // file browser, other purposes
+  int open_purpose = -1;  // request: 0 open a model, 1 load (and bind) a cage, 2 load a deformed cage
+  int browse_purpose = 0; // what the open browser is for
+  int export_target = 0;  // 0 the generated cage, 1 the deformed model, 2 the deformed cage
   // File browser
   char open_path[1024] = "";
   std::string browse_dir;
@@ -27,7 +32,7 @@ struct PanelsUi {
   float top = 0.0f;  // menu bar height
   float slider_x0 = 0, slider_x1 = 0, slider_y = 0;  // voxel-size slider
   bool slider_seen = false;
-  std::string dialog;  // the open dialog this frame: open, export, screenshot, shortcuts; "" none
+  std::string dialog;  // the open dialog this frame: open, export, screenshot, shortcuts, discard; "" none
 };
 
 void draw_panels(EditorState& s, PanelsUi& ui);

@@ -1,5 +1,6 @@
 #include "app/editor_scene.hpp"
 
+#include "app/editor_deform.hpp"
 #include "render/layer_data.hpp"
 
 namespace cagekit::editor {
@@ -20,10 +21,56 @@ const Decomposition* EditorScene::shown_parts(const EditorState& s) {
 
 double EditorScene::update(EditorState& s) {
   const auto t0 = Clock::now();
-  if (s.model_dirty) upload_model(s), s.model_dirty = false;
-  if (s.voxels_dirty) upload_voxels(s), s.voxels_dirty = false;
+  if (s.model_dirty) upload_model(s), s.model_dirty = false, s.deform.colors_dirty = true;
+  if (s.voxels_dirty) upload_voxels(s), s.voxels_dirty = false, s.deform.colors_dirty = true;
   if (s.cage_dirty) upload_cage(s), s.cage_dirty = false;
+  if (s.deform.model_dirty || s.deform.colors_dirty) upload_deformed(s);
   return ms_since(t0);
+}
+
+std::vector<glm::vec4> EditorScene::model_colors(const EditorState& s) const {
+  std::vector<glm::vec4> colors;
+  const Decomposition* parts = shown_parts(s);
+  const DeformState& d = s.deform;
+  const int sel = first_selected(s);
+  if (d.influence && deform_bound(s) && sel >= 0) {
+    // Influence of the (first) selected cage vertex, scaled to its largest weight.
+    const auto w = d.deformer->weights().col(sel);
+    const float top = std::max(w.maxCoeff(), 1e-6f);
+    colors.resize(size_t(w.size()));
+    for (Eigen::Index i = 0; i < w.size(); ++i) colors[size_t(i)] = render::influence_color(w[i] / top);
+  } else if (s.layers.narrow_parts && parts && parts->vertex_narrow_part.size() == size_t(s.model->V.rows())) {
+    colors.resize(parts->vertex_narrow_part.size());
+    for (size_t i = 0; i < colors.size(); ++i)
+      colors[i] = render::part_color(parts->vertex_narrow_part[i], legend::kBroadPartVertex);
+  } else {
+    colors.assign(size_t(s.model->V.rows()), legend::kModel);
+  }
+  return colors;
+}
+
+void EditorScene::upload_deformed(EditorState& s) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s) || !s.model || d.model.rows() != s.model->V.rows()) {
+    deformed_.clear();
+    uploaded_deformer_ = nullptr;
+    d.model_dirty = d.colors_dirty = false;
+    return;
+  }
+  if (uploaded_deformer_ != d.deformer.get()) {
+    deformed_.upload_smooth(*s.model, model_colors(s), legend::kModel);
+    uploaded_deformer_ = d.deformer.get();
+    d.model_dirty = true;
+  } else if (d.colors_dirty) {
+    deformed_.update_colors(model_colors(s));
+  }
+  if (d.model_dirty) {
+    const Eigen::MatrixXf& m = d.model;
+    positions_.resize(size_t(m.rows()));
+    for (Eigen::Index i = 0; i < m.rows(); ++i) positions_[size_t(i)] = glm::vec3(m(i, 0), m(i, 1), m(i, 2));
+    deformed_.update_positions(positions_);
+  }
+  d.model_dirty = d.colors_dirty = false;
 }
 
 void EditorScene::upload_model(const EditorState& s) {
@@ -32,15 +79,7 @@ void EditorScene::upload_model(const EditorState& s) {
     uploaded_model_ = nullptr;
     return;
   }
-  std::vector<glm::vec4> colors;
-  const Decomposition* parts = shown_parts(s);
-  if (s.layers.narrow_parts && parts && parts->vertex_narrow_part.size() == size_t(s.model->V.rows())) {
-    colors.resize(parts->vertex_narrow_part.size());
-    for (size_t i = 0; i < colors.size(); ++i)
-      colors[i] = render::part_color(parts->vertex_narrow_part[i], legend::kBroadPartVertex);
-  } else {
-    colors.assign(size_t(s.model->V.rows()), legend::kModel);
-  }
+  const std::vector<glm::vec4> colors = model_colors(s);
   if (uploaded_model_ == s.model.get()) {
     model_.update_colors(colors);
   } else {
@@ -92,11 +131,20 @@ void EditorScene::upload_voxels(const EditorState& s) {
 
 void EditorScene::upload_cage(const EditorState& s) {
   render::LineData initial, edges, verts;
-  if (s.result) {
-    render::add_mesh_edges(s.result->initial_cage, legend::kInitialCage, initial);
-    render::add_mesh_edges(s.result->cage, legend::kCageEdge, edges);
-    render::add_mesh_points(s.result->cage, legend::kCageVertex, verts);
-    cage_faces_.upload_flat(s.result->cage, legend::kCageFace);
+  if (s.result) render::add_mesh_edges(s.result->initial_cage, legend::kInitialCage, initial);
+  // The cage shown: the bound one as edited, else the one being bound, else the generated one.
+  const DeformState& d = s.deform;
+  Mesh shown;
+  if (deform_bound(s)) shown.V = d.cage, shown.F = d.rest->F;
+  else if (d.binding) shown = *d.binding;
+  else if (s.result) shown = s.result->cage;
+  if (shown.F.rows() > 0) {
+    render::add_mesh_edges(shown, legend::kCageEdge, edges);
+    render::add_mesh_points(shown, legend::kCageVertex, verts);
+    if (deform_bound(s) && d.selected.size() == verts.colors.size())
+      for (size_t i = 0; i < d.selected.size(); ++i)
+        if (d.selected[i]) verts.colors[i] = legend::kCageSelected;
+    cage_faces_.upload_flat(shown, legend::kCageFace);
   } else {
     cage_faces_.clear();
   }
@@ -119,9 +167,11 @@ void EditorScene::draw(const EditorState& s, float aspect) {
     slice.hi = s.slice.hi;
   }
   // Opaque first.
+  const bool deformed = deform_bound(s) && !deformed_.empty();
   if (l.model) {
-    renderer_.draw_shaded(model_);
-    if (l.wireframe) renderer_.draw_wireframe(model_, legend::kWire);
+    const render::TriangleBatch& m = deformed ? deformed_ : model_;
+    renderer_.draw_shaded(m);
+    if (l.wireframe) renderer_.draw_wireframe(m, legend::kWire);
   }
   if (l.voxels) {
     if (l.voxels_surface) renderer_.draw_voxels(voxels_surface_, frame_, slice, s.voxel_shrink);
@@ -133,10 +183,11 @@ void EditorScene::draw(const EditorState& s, float aspect) {
   if (l.initial_cage) renderer_.draw_lines(initial_edges_, 1.0f, 0.0005f);
   if (l.cage) {
     if (l.cage_edges) renderer_.draw_lines(cage_edges_, 1.5f, 0.0008f);
-    if (l.cage_vertices) renderer_.draw_points(cage_vertices_, 6.0f);
+    if (l.cage_vertices) renderer_.draw_points(cage_vertices_, s.deform.mode ? 9.0f : 6.0f);
   }
   // Translucent last.
   if (l.voxels && l.voxels_outer) renderer_.draw_voxels(voxels_outer_, frame_, slice, s.voxel_shrink, 0.25f);
+  if (deformed && s.deform.ghost) renderer_.draw_shaded(model_, 0.3f);
   if (l.cage && l.cage_faces) renderer_.draw_shaded(cage_faces_, s.cage_alpha);
 }
 

@@ -21,6 +21,8 @@ inline const glm::vec4 kInitialCage{0.95f, 0.45f, 0.10f, 1.0f};
 inline const glm::vec4 kCageFace{0.30f, 0.70f, 0.45f, 1.0f};
 inline const glm::vec4 kCageEdge{0.05f, 0.35f, 0.15f, 1.0f};
 inline const glm::vec4 kCageVertex{0.85f, 0.10f, 0.10f, 1.0f};
+inline const glm::vec4 kCageSelected{1.00f, 0.85f, 0.15f, 1.0f};
+inline const glm::vec4 kGhost{0.55f, 0.65f, 0.85f, 1.0f};
 inline const glm::vec4 kBackground{0.17f, 0.18f, 0.21f, 1.0f};
 }  // namespace legend
 
@@ -40,6 +42,8 @@ class EditorScene {
   void upload_model(const EditorState& s);
   void upload_voxels(const EditorState& s);
   void upload_cage(const EditorState& s);
+  void upload_deformed(EditorState& s);
+  std::vector<glm::vec4> model_colors(const EditorState& s) const;
 
   render::Renderer renderer_;
   render::TriangleBatch model_;
@@ -50,6 +54,9 @@ class EditorScene {
   render::LineBatch initial_edges_;
   render::TriangleBatch cage_faces_;
   render::LineBatch cage_edges_, cage_vertices_;
+  render::TriangleBatch deformed_;  // the model as the cage moves it
+  const CageDeformer* uploaded_deformer_ = nullptr;
+  std::vector<glm::vec3> positions_;  // staging for deformed_
 };
 
 }  // namespace cagekit::editor

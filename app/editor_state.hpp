@@ -5,7 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+
 #include "app/editor_jobs.hpp"
+#include "core/cage_deformer.hpp"
 #include "core/generate_cage.hpp"
 #include "render/orbit_camera.hpp"
 
@@ -58,8 +61,80 @@ struct Stats {
   int generations = 0, previews = 0;  // finished since the model opened
   // Set when a preview or the first cage was uploaded; measured after that frame's swap.
   bool preview_arrived = false;
+  bool cage_arrived = false;  // a generation result was swapped in this frame
   Clock::time_point preview_requested;
   double preview_compute_ms = 0;  // compute_voxel_layers alone
+};
+
+// The viewport rectangle in window coordinates (pixels, origin top-left) and the camera matrices
+// of the last frame: what picking and dragging project with.
+struct ViewportInfo {
+  float x0 = 0, y0 = 0, w = 1, h = 1;
+  glm::mat4 view{1.0f}, proj{1.0f};
+};
+
+// Blender-style modal transforms of the selected cage vertices.
+enum class CageTool { None, Grab, Rotate, Scale };
+// What the left mouse button is doing in deform mode.
+enum class CageGesture { None, Pressed, Dragging, BoxSelect };
+
+struct DeformStats {
+  double bind_ms = -1;            // last successful bind (weights computed)
+  int bind_points = 0, bind_cage_vertices = 0;
+  // While a vertex drag or a G/R/S transform runs: frame time and model update time.
+  int drag_frames = 0;
+  double drag_frame_avg = 0, drag_frame_max = 0;
+  double update_avg = 0, update_max = 0;  // model positions + upload, ms
+  double last_update_ms = 0;
+  bool last_update_columns = false;       // the last update used single columns
+};
+
+// Live deformation: the bound cage, its current positions, the deformed model, the selection,
+// undo/redo and the transform in progress. UI thread only; the bind runs in bind_job.
+struct DeformState {
+  bool mode = false;                             // deform mode (Tab)
+  std::shared_ptr<const Mesh> rest;              // the bound cage at rest (faces, rest positions)
+  std::string source;                            // "generated" or the loaded cage file
+  std::shared_ptr<const CageDeformer> deformer;  // null until bound
+  LatestJob<std::shared_ptr<const CageDeformer>> bind_job;
+  std::shared_ptr<const Mesh> binding;           // the cage being bound
+  std::string binding_source;
+  bool bind_failed = false;
+  std::string warning;                           // the cage does not enclose the model, ...
+
+  Points cage;                 // current cage positions (#cage x 3)
+  Eigen::MatrixXf applied;     // cage positions the model currently reflects (#cage x 3)
+  Eigen::MatrixXf model;       // deformed model positions (#model x 3)
+  std::vector<char> selected;  // per cage vertex
+  std::vector<Points> undo, redo;  // cage positions before each edit / after each undone one
+
+  // Transform in progress (tool) or left-button gesture
+  CageTool tool = CageTool::None;
+  int axis = -1;                       // -1 free, 0..2 world X, Y, Z
+  Points start;                        // cage positions when the transform or drag began
+  glm::vec2 mouse_start{0.0f};         // window pixels
+  glm::vec2 press{0.0f};               // where the left button went down
+  glm::vec2 mouse{0.0f};               // the cursor, last frame
+  CageGesture gesture = CageGesture::None;
+  int press_vertex = -1;
+  bool press_shift = false;
+  float type_in[3] = {0, 0, 0};        // the typed-in position field
+  Points type_in_before;               // cage when the field was activated
+
+  // View
+  bool ghost = false;       // the rest model, translucent
+  bool influence = false;   // colour the model by the weight of the selected vertex
+  ViewportInfo viewport;
+
+  // Asked before generation changes throw the edits away (ImGui modal)
+  std::function<void()> pending_discard;  // what to do when the user agrees
+  bool ask_discard = false;
+  CageParams params_committed;            // parameters of the cage being edited
+
+  // Scene flags (the scene clears them)
+  bool model_dirty = false;    // positions changed
+  bool colors_dirty = false;   // influence colours
+  DeformStats stats;
 };
 
 struct EditorState {
@@ -89,6 +164,8 @@ struct EditorState {
 
   // Scene rebuild flags (the scene clears them)
   bool model_dirty = false, voxels_dirty = false, cage_dirty = false;
+
+  DeformState deform;
 
   Stats stats;
   std::vector<std::string> recent;  // most recent first

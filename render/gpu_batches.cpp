@@ -81,6 +81,25 @@ void TriangleBatch::upload_smooth(const Mesh& mesh, const std::vector<glm::vec4>
   glBindVertexArray(0);
   count_ = GLsizei(idx.size());
   indexed_ = true;
+  indices_ = std::move(idx);
+}
+
+void TriangleBatch::update_positions(const std::vector<glm::vec3>& p) {
+  if (!vao_ || !indexed_ || p.size() != vertices_) return;
+  std::vector<glm::vec3> n(p.size(), glm::vec3(0.0f));
+  for (size_t t = 0; t + 2 < indices_.size(); t += 3) {
+    const GLuint a = indices_[t], b = indices_[t + 1], c = indices_[t + 2];
+    const glm::vec3 fn = glm::cross(p[b] - p[a], p[c] - p[a]);  // area weighted
+    n[a] += fn;
+    n[b] += fn;
+    n[c] += fn;
+  }
+  for (auto& v : n) {
+    const float l = glm::length(v);
+    v = l > 0 ? v / l : glm::vec3(0, 0, 1);
+  }
+  buffer(pos_, p.data(), p.size() * sizeof(glm::vec3));
+  buffer(nrm_, n.data(), n.size() * sizeof(glm::vec3));
 }
 
 void TriangleBatch::upload_flat(const Mesh& mesh, const glm::vec4& color) {
@@ -106,6 +125,7 @@ void TriangleBatch::upload_flat(const Mesh& mesh, const glm::vec4& color) {
   count_ = GLsizei(p.size());
   vertices_ = p.size();
   indexed_ = false;
+  indices_.clear();
 }
 
 void TriangleBatch::update_colors(const std::vector<glm::vec4>& colors) {
@@ -113,7 +133,7 @@ void TriangleBatch::update_colors(const std::vector<glm::vec4>& colors) {
   buffer(col_, colors.data(), colors.size() * sizeof(glm::vec4));
 }
 
-void TriangleBatch::clear() { count_ = 0; vertices_ = 0; }
+void TriangleBatch::clear() { count_ = 0; vertices_ = 0; indices_.clear(); }
 
 void TriangleBatch::draw() const {
   if (!count_) return;

@@ -24,6 +24,9 @@ class TriangleBatch {
   void upload_flat(const Mesh& mesh, const glm::vec4& color);
   // Replaces the per-vertex colours of an upload_smooth batch (same vertex count).
   void update_colors(const std::vector<glm::vec4>& colors);
+  // Replaces the positions of an upload_smooth batch (same vertex count, same triangles) and
+  // recomputes its normals: the deformed model, every frame of a drag.
+  void update_positions(const std::vector<glm::vec3>& positions);
   void clear();
   bool empty() const { return count_ == 0; }
   void draw() const;
@@ -34,6 +37,7 @@ class TriangleBatch {
   GLsizei count_ = 0;    // indices (indexed) or vertices
   bool indexed_ = false;
   size_t vertices_ = 0;
+  std::vector<GLuint> indices_;  // upload_smooth's triangles, for update_positions
 };
 
 // Line segments (pairs of points) or points, per-vertex colour (locations 0, 1).

@@ -1,0 +1,620 @@
+#include "app/editor_deform.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/editor_files.hpp"
+#include "core/mesh_io.hpp"
+
+namespace cagekit::editor {
+namespace {
+
+constexpr size_t kUndoLimit = 500;
+
+glm::vec3 g3(const Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
+Vec3 v3(const glm::vec3& v) { return Vec3(v.x, v.y, v.z); }
+
+// The mouse ray through window pixel `pos`: origin and unit direction.
+void mouse_ray(const ViewportInfo& v, glm::vec2 pos, glm::vec3& origin, glm::vec3& dir) {
+  const float x = (pos.x - v.x0) / v.w * 2.0f - 1.0f;
+  const float y = 1.0f - (pos.y - v.y0) / v.h * 2.0f;
+  const glm::mat4 inv = glm::inverse(v.proj * v.view);
+  glm::vec4 a = inv * glm::vec4(x, y, -1.0f, 1.0f), b = inv * glm::vec4(x, y, 1.0f, 1.0f);
+  a /= a.w;
+  b /= b.w;
+  origin = glm::vec3(a);
+  dir = glm::normalize(glm::vec3(b - a));
+}
+
+glm::vec3 toward_camera(const ViewportInfo& v) {
+  const glm::mat4 inv = glm::inverse(v.view);
+  return glm::normalize(glm::vec3(inv[2]));  // the view's +Z axis, in world coordinates
+}
+
+// Where the mouse ray meets the plane through `p` facing the camera.
+glm::vec3 on_view_plane(const ViewportInfo& v, glm::vec2 pos, const glm::vec3& p) {
+  glm::vec3 o, d;
+  mouse_ray(v, pos, o, d);
+  const glm::vec3 n = toward_camera(v);
+  const float den = glm::dot(d, n);
+  if (std::abs(den) < 1e-8f) return p;
+  return o + d * (glm::dot(p - o, n) / den);
+}
+
+// Parameter along the line (p, axis) of the point closest to the mouse ray.
+float on_axis(const ViewportInfo& v, glm::vec2 pos, const glm::vec3& p, const glm::vec3& axis) {
+  glm::vec3 o, d;
+  mouse_ray(v, pos, o, d);
+  const glm::vec3 w = p - o;
+  const float b = glm::dot(axis, d), den = 1.0f - b * b;
+  if (den < 1e-6f) return 0.0f;  // axis along the view: no motion
+  return (b * glm::dot(d, w) - glm::dot(axis, w)) / den;
+}
+
+Vec3 selection_centroid(const DeformState& d, const Points& p) {
+  Vec3 c = Vec3::Zero();
+  int n = 0;
+  for (int i = 0; i < p.rows(); ++i)
+    if (d.selected[size_t(i)]) c += p.row(i).transpose(), ++n;
+  return n ? Vec3(c / n) : c;
+}
+
+Vec3 axis_vector(int axis) { return axis >= 0 ? Vec3(Vec3::Unit(axis)) : Vec3::Zero(); }
+
+bool has_selection(const DeformState& d) {
+  return std::find(d.selected.begin(), d.selected.end(), char(1)) != d.selected.end();
+}
+
+// Cage positions for the tool at mouse `pos`, from d.start.
+Points tool_positions(const EditorState& s, glm::vec2 pos) {
+  const DeformState& d = s.deform;
+  const ViewportInfo& v = d.viewport;
+  Points p = d.start;
+  const Vec3 c = selection_centroid(d, d.start);
+  Mat3 m = Mat3::Identity();
+  Vec3 t = Vec3::Zero();
+  if (d.tool == CageTool::Grab) {
+    if (d.axis < 0) {
+      t = v3(on_view_plane(v, pos, g3(c)) - on_view_plane(v, d.mouse_start, g3(c)));
+    } else {
+      const glm::vec3 a = g3(axis_vector(d.axis));
+      t = axis_vector(d.axis) * double(on_axis(v, pos, g3(c), a) - on_axis(v, d.mouse_start, g3(c), a));
+    }
+  } else {
+    glm::vec2 cs;
+    if (!project_to_window(v, c, cs)) return p;
+    const glm::vec2 a = d.mouse_start - cs, b = pos - cs;
+    if (d.tool == CageTool::Rotate) {
+      // Screen y points down: negate it for counter-clockwise-positive angles.
+      double angle = std::atan2(-b.y, b.x) - std::atan2(-a.y, a.x);
+      Vec3 axis = v3(toward_camera(v));
+      if (d.axis >= 0) {
+        axis = axis_vector(d.axis);
+        if (glm::dot(g3(axis), toward_camera(v)) < 0) angle = -angle;
+      }
+      m = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    } else {
+      const double f = std::max(glm::length(b), 1.0f) / std::max(glm::length(a), 1.0f);
+      if (d.axis < 0) m *= f;
+      else m(d.axis, d.axis) = f;
+    }
+  }
+  for (int i = 0; i < p.rows(); ++i)
+    if (d.selected[size_t(i)]) p.row(i) = (c + m * (d.start.row(i).transpose() - c) + t).transpose();
+  return p;
+}
+
+void end_tool(EditorState& s, bool confirm) {
+  DeformState& d = s.deform;
+  if (d.tool == CageTool::None) return;
+  if (confirm) {
+    if (d.cage != d.start) push_undo(s, d.start);
+    set_cage_positions(s, d.cage, true);  // one full product: no float drift from many columns
+  } else {
+    set_cage_positions(s, d.start, true);
+  }
+  d.tool = CageTool::None;
+  d.axis = -1;
+}
+
+void select_only(DeformState& d, int v) {
+  std::fill(d.selected.begin(), d.selected.end(), char(0));
+  if (v >= 0) d.selected[size_t(v)] = 1;
+}
+
+}  // namespace
+
+bool project_to_window(const ViewportInfo& v, const Vec3& p, glm::vec2& out, float* depth) {
+  const glm::vec4 c = v.proj * v.view * glm::vec4(g3(p), 1.0f);
+  if (c.w <= 1e-12f) return false;
+  const glm::vec3 n = glm::vec3(c) / c.w;
+  out = glm::vec2(v.x0 + (n.x * 0.5f + 0.5f) * v.w, v.y0 + (0.5f - n.y * 0.5f) * v.h);
+  if (depth) *depth = n.z;
+  return n.z > -1.0f && n.z < 1.0f;
+}
+
+int pick_cage_vertex(const EditorState& s, glm::vec2 pos, float radius_px) {
+  const DeformState& d = s.deform;
+  int best = -1;
+  float best_dist = radius_px, best_depth = 2.0f;
+  for (int i = 0; i < d.cage.rows(); ++i) {
+    glm::vec2 q;
+    float z = 0;
+    if (!project_to_window(d.viewport, d.cage.row(i).transpose(), q, &z)) continue;
+    const float dist = glm::length(q - pos);
+    if (dist > radius_px) continue;
+    // The nearest on screen; among (almost) equally near ones, the one in front.
+    if (dist < best_dist - 2.0f || (dist < best_dist + 2.0f && z < best_depth)) {
+      best = i;
+      best_dist = std::min(dist, best_dist);
+      best_depth = z;
+    }
+  }
+  return best;
+}
+
+int well_separated_cage_vertex(const EditorState& s, glm::vec2* where) {
+  const DeformState& d = s.deform;
+  const ViewportInfo& v = d.viewport;
+  const int n = int(d.cage.rows());
+  std::vector<glm::vec2> q(static_cast<size_t>(n));
+  std::vector<char> ok(static_cast<size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    if (!project_to_window(v, d.cage.row(i).transpose(), q[size_t(i)])) continue;
+    const glm::vec2 p = q[size_t(i)];
+    const float m = 80.0f;  // room to drag
+    ok[size_t(i)] = p.x > v.x0 + m && p.x < v.x0 + v.w - m && p.y > v.y0 + m && p.y < v.y0 + v.h - m;
+  }
+  int best = -1;
+  float best_sep = -1;
+  for (int i = 0; i < n; ++i) {
+    if (!ok[size_t(i)]) continue;
+    float sep = 1e30f;
+    for (int j = 0; j < n; ++j)
+      if (j != i) sep = std::min(sep, glm::length(q[size_t(j)] - q[size_t(i)]));
+    if (sep > best_sep) best_sep = sep, best = i;
+  }
+  if (best >= 0 && where) *where = q[size_t(best)];
+  return best;
+}
+
+void clear_deform(EditorState& s) {
+  DeformState& d = s.deform;
+  d.bind_job.cancel();
+  d.deformer.reset();
+  d.rest.reset();
+  d.binding.reset();
+  d.source.clear();
+  d.warning.clear();
+  d.bind_failed = false;
+  d.cage.resize(0, 3);
+  d.applied.resize(0, 3);
+  d.model.resize(0, 3);
+  d.selected.clear();
+  d.undo.clear();
+  d.redo.clear();
+  d.tool = CageTool::None;
+  d.gesture = CageGesture::None;
+  d.pending_discard = nullptr;
+  d.ask_discard = false;
+  d.stats = DeformStats{};
+  d.model_dirty = d.colors_dirty = true;
+  s.cage_dirty = true;
+}
+
+void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::string& source) {
+  if (!s.model || !cage || cage->F.rows() == 0) return;
+  DeformState& d = s.deform;
+  const bool mode = d.mode;
+  const DeformStats stats = d.stats;
+  clear_deform(s);  // the old binding had no edits (callers ask first)
+  d.mode = mode;
+  d.stats = stats;
+  d.binding = cage;
+  d.binding_source = source;
+  std::shared_ptr<const Mesh> model = s.model;
+  d.bind_job.request([model, cage](const LatestJob<std::shared_ptr<const CageDeformer>>::Progress& p) {
+    BindOptions o;
+    o.progress = [&p](double f) { return p(f, "binding"); };
+    return std::shared_ptr<const CageDeformer>(std::make_shared<CageDeformer>(*cage, model->V, o));
+  });
+}
+
+void cancel_bind(EditorState& s) { s.deform.bind_job.cancel(); }
+
+void collect_bind(EditorState& s) {
+  DeformState& d = s.deform;
+  auto o = d.bind_job.poll();
+  if (!o) return;
+  if (d.bind_job.busy()) return;  // a newer binding is on its way
+  if (o->value && d.binding) {
+    d.deformer = *o->value;
+    d.rest = d.binding;
+    d.source = d.binding_source;
+    d.binding.reset();
+    d.cage = d.rest->V;
+    d.applied = d.cage.cast<float>();
+    d.model.resize(d.deformer->model_points(), 3);
+    d.deformer->deform_into(d.applied, d.model);
+    d.selected.assign(size_t(d.cage.rows()), 0);
+    d.undo.clear();
+    d.redo.clear();
+    d.stats.bind_ms = o->run_ms;
+    d.stats.bind_points = d.deformer->model_points();
+    d.stats.bind_cage_vertices = d.deformer->cage_vertices();
+    d.warning = d.deformer->encloses()
+                    ? ""
+                    : "the cage does not enclose every model vertex: bound anyway (mean value "
+                      "coordinates extend outside), the model may follow it less smoothly";
+    d.params_committed = s.params;
+    d.model_dirty = d.colors_dirty = true;
+    s.cage_dirty = true;
+  } else if (!o->cancelled) {
+    s.error = "binding failed: " + o->error;
+    d.bind_failed = true;
+    d.binding.reset();
+    s.cage_dirty = true;
+  } else {
+    d.binding.reset();
+    s.cage_dirty = true;
+  }
+}
+
+bool deform_bound(const EditorState& s) { return s.deform.deformer && s.deform.rest; }
+
+bool deform_edited(const EditorState& s) {
+  const DeformState& d = s.deform;
+  return deform_bound(s) && (!d.undo.empty() || !d.redo.empty() || d.cage != d.rest->V);
+}
+
+int selected_count(const EditorState& s) {
+  return int(std::count(s.deform.selected.begin(), s.deform.selected.end(), char(1)));
+}
+
+int first_selected(const EditorState& s) {
+  const auto& sel = s.deform.selected;
+  const auto it = std::find(sel.begin(), sel.end(), char(1));
+  return it == sel.end() ? -1 : int(it - sel.begin());
+}
+
+void confirm_discard_edits(EditorState& s, std::function<void()> action) {
+  if (!deform_edited(s)) {
+    action();
+    return;
+  }
+  s.deform.pending_discard = std::move(action);
+  s.deform.ask_discard = true;
+}
+
+void set_cage_positions(EditorState& s, const Points& cage, bool full) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s) || cage.rows() != d.cage.rows()) return;
+  const auto t0 = Clock::now();
+  d.cage = cage;
+  std::vector<int> moved;
+  for (int i = 0; i < cage.rows(); ++i)
+    if ((cage.row(i).cast<float>() - d.applied.row(i)).cwiseAbs().maxCoeff() > 0.0f) moved.push_back(i);
+  const size_t column_limit = std::max<size_t>(4, size_t(cage.rows()) / 8);
+  d.stats.last_update_columns = !full && moved.size() <= column_limit;
+  if (d.stats.last_update_columns) {
+    for (int i : moved) {
+      const Vec3 delta = cage.row(i).transpose() - d.applied.row(i).transpose().cast<double>();
+      d.deformer->apply_vertex_displacement(d.model, i, delta);
+      d.applied.row(i) = cage.row(i).cast<float>();
+    }
+  } else if (!moved.empty() || full) {
+    d.applied = cage.cast<float>();
+    d.deformer->deform_into(d.applied, d.model);
+  }
+  d.stats.last_update_ms = ms_since(t0);
+  d.model_dirty = true;
+  s.cage_dirty = true;
+}
+
+void push_undo(EditorState& s, const Points& before) {
+  DeformState& d = s.deform;
+  d.undo.push_back(before);
+  if (d.undo.size() > kUndoLimit) d.undo.erase(d.undo.begin());
+  d.redo.clear();
+}
+
+void undo_edit(EditorState& s) {
+  DeformState& d = s.deform;
+  end_tool(s, false);
+  if (d.undo.empty()) return;
+  d.redo.push_back(d.cage);
+  const Points p = d.undo.back();
+  d.undo.pop_back();
+  set_cage_positions(s, p, true);
+}
+
+void redo_edit(EditorState& s) {
+  DeformState& d = s.deform;
+  end_tool(s, false);
+  if (d.redo.empty()) return;
+  d.undo.push_back(d.cage);
+  const Points p = d.redo.back();
+  d.redo.pop_back();
+  set_cage_positions(s, p, true);
+}
+
+void reset_to_rest(EditorState& s) {
+  DeformState& d = s.deform;
+  end_tool(s, false);
+  if (!deform_bound(s) || d.cage == d.rest->V) return;
+  push_undo(s, d.cage);
+  set_cage_positions(s, d.rest->V, true);
+}
+
+std::string load_cage_file(EditorState& s, const std::string& path) {
+  if (!s.model) return s.error = "open a model before loading a cage";
+  std::shared_ptr<Mesh> cage;
+  try {
+    cage = std::make_shared<Mesh>(load_mesh(path));
+  } catch (const std::exception& e) {
+    return s.error = e.what();
+  }
+  if (cage->F.rows() == 0) return s.error = file_name(path) + ": no faces; a cage is a closed triangle mesh";
+  const std::string name = file_name(path);
+  confirm_discard_edits(s, [&s, cage, name]() { request_bind(s, cage, name); });
+  return "";
+}
+
+std::string load_deformed_cage(EditorState& s, const std::string& path) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s)) return s.error = "no bound cage yet: a deformed cage applies to the bound one";
+  Mesh m;
+  try {
+    m = load_mesh(path);
+  } catch (const std::exception& e) {
+    return s.error = e.what();
+  }
+  const Mesh& r = *d.rest;
+  const std::string name = file_name(path);
+  if (m.V.rows() != r.V.rows() || m.F.rows() != r.F.rows()) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "%s has %d vertices and %d faces, the bound cage %d and %d: a deformed cage keeps "
+                  "the bound cage's vertices and faces",
+                  name.c_str(), int(m.V.rows()), int(m.F.rows()), int(r.V.rows()), int(r.F.rows()));
+    return s.error = buf;
+  }
+  for (int f = 0; f < r.F.rows(); ++f) {
+    bool same = false;
+    for (int k = 0; k < 3 && !same; ++k)
+      same = m.F(f, 0) == r.F(f, k) && m.F(f, 1) == r.F(f, (k + 1) % 3) && m.F(f, 2) == r.F(f, (k + 2) % 3);
+    if (!same)
+      return s.error = name + ": face " + std::to_string(f) +
+                       " differs from the bound cage's (same counts, other connectivity)";
+  }
+  end_tool(s, false);
+  push_undo(s, d.cage);
+  set_cage_positions(s, m.V, true);
+  return "";
+}
+
+std::string export_deformed_model(EditorState& s, const std::string& path) {
+  if (!deform_bound(s) || !s.model) return s.error = "no deformed model: the model is not bound to a cage yet";
+  Mesh m;
+  m.V = s.deform.model.cast<double>();
+  m.F = s.model->F;
+  try {
+    save_mesh(m, path);
+  } catch (const std::exception& e) {
+    return s.error = e.what();
+  }
+  return "";
+}
+
+std::string export_deformed_cage(EditorState& s, const std::string& path) {
+  if (!deform_bound(s)) return s.error = "no deformed cage: the model is not bound to a cage yet";
+  Mesh m;
+  m.V = s.deform.cage;
+  m.F = s.deform.rest->F;
+  try {
+    save_mesh(m, path);
+  } catch (const std::exception& e) {
+    return s.error = e.what();
+  }
+  return "";
+}
+
+bool deform_key(EditorState& s, int key, int mods) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s) || (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT))) return false;
+  auto start_tool = [&](CageTool t) {
+    if (d.gesture != CageGesture::None || !has_selection(d)) return;
+    if (d.tool == CageTool::None) d.start = d.cage, d.mouse_start = d.mouse;
+    else set_cage_positions(s, d.start);  // switching tools starts over
+    d.tool = t;
+    d.axis = -1;
+    set_cage_positions(s, tool_positions(s, d.mouse));
+  };
+  switch (key) {
+    case GLFW_KEY_G: start_tool(CageTool::Grab); return true;
+    case GLFW_KEY_R: start_tool(CageTool::Rotate); return true;
+    case GLFW_KEY_S: start_tool(CageTool::Scale); return true;
+    case GLFW_KEY_X:
+    case GLFW_KEY_Y:
+    case GLFW_KEY_Z:
+      if (d.tool != CageTool::None) {
+        const int a = key - GLFW_KEY_X;
+        d.axis = d.axis == a ? -1 : a;
+        set_cage_positions(s, tool_positions(s, d.mouse));
+      }
+      return true;
+    case GLFW_KEY_ENTER:
+    case GLFW_KEY_KP_ENTER:
+      end_tool(s, true);
+      return true;
+    case GLFW_KEY_ESCAPE:
+      if (d.gesture == CageGesture::Dragging) {  // a mouse drag: back to where it started
+        set_cage_positions(s, d.start, true);
+        d.gesture = CageGesture::None;
+        return true;
+      }
+      if (d.gesture == CageGesture::BoxSelect) {
+        d.gesture = CageGesture::None;
+        return true;
+      }
+      if (d.tool == CageTool::None) return false;  // falls through to cancelling background work
+      end_tool(s, false);
+      return true;
+    case GLFW_KEY_A:
+      if (d.tool == CageTool::None) {
+        const char v = has_selection(d) ? 0 : 1;
+        std::fill(d.selected.begin(), d.selected.end(), v);
+        d.colors_dirty = true;
+        s.cage_dirty = true;
+      }
+      return true;
+    case GLFW_KEY_H: d.ghost = !d.ghost; return true;
+    case GLFW_KEY_I: d.influence = !d.influence, d.colors_dirty = true; return true;
+    default: return false;
+  }
+}
+
+void deform_mouse_button(EditorState& s, int button, bool press, int mods, glm::vec2 pos) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s)) return;
+  d.mouse = pos;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT && press) {
+    end_tool(s, false);
+    return;
+  }
+  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+  if (press) {
+    if (d.tool != CageTool::None) {
+      end_tool(s, true);
+      return;
+    }
+    if (mods & GLFW_MOD_ALT) return;  // Alt+left is the camera's
+    d.gesture = CageGesture::Pressed;
+    d.press = pos;
+    d.press_vertex = pick_cage_vertex(s, pos);
+    d.press_shift = (mods & GLFW_MOD_SHIFT) != 0;
+    return;
+  }
+  switch (d.gesture) {
+    case CageGesture::Pressed:  // a click
+      if (d.press_vertex >= 0 && d.press_shift) d.selected[size_t(d.press_vertex)] ^= 1;
+      else if (d.press_vertex >= 0) select_only(d, d.press_vertex);
+      else if (!d.press_shift) select_only(d, -1);
+      break;
+    case CageGesture::Dragging:
+      if (d.cage != d.start) push_undo(s, d.start);
+      set_cage_positions(s, d.cage, true);
+      break;
+    case CageGesture::BoxSelect: {
+      const glm::vec2 lo = glm::min(d.press, pos), hi = glm::max(d.press, pos);
+      if (!d.press_shift) select_only(d, -1);
+      for (int i = 0; i < d.cage.rows(); ++i) {
+        glm::vec2 q;
+        if (project_to_window(d.viewport, d.cage.row(i).transpose(), q) && q.x >= lo.x && q.x <= hi.x &&
+            q.y >= lo.y && q.y <= hi.y)
+          d.selected[size_t(i)] = 1;
+      }
+      break;
+    }
+    default: break;
+  }
+  d.gesture = CageGesture::None;
+  d.colors_dirty = true;
+  s.cage_dirty = true;
+}
+
+void deform_mouse_move(EditorState& s, glm::vec2 pos) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s)) return;
+  const bool moved = pos != d.mouse;
+  d.mouse = pos;
+  if (d.tool != CageTool::None) {
+    if (moved) set_cage_positions(s, tool_positions(s, pos));
+    return;
+  }
+  if (d.gesture == CageGesture::Pressed && glm::length(pos - d.press) > 4.0f) {
+    if (d.press_vertex >= 0) {
+      if (!d.selected[size_t(d.press_vertex)]) {
+        if (!d.press_shift) select_only(d, -1);
+        d.selected[size_t(d.press_vertex)] = 1;
+        d.colors_dirty = true;
+      }
+      d.start = d.cage;
+      d.gesture = CageGesture::Dragging;
+    } else {
+      d.gesture = CageGesture::BoxSelect;
+    }
+  }
+  if (d.gesture == CageGesture::Dragging && moved) {
+    // The grabbed vertex stays under the cursor: translate in the view plane through it.
+    const glm::vec3 anchor = g3(d.start.row(d.press_vertex).transpose());
+    const Vec3 t = v3(on_view_plane(d.viewport, pos, anchor) - on_view_plane(d.viewport, d.press, anchor));
+    Points p = d.start;
+    for (int i = 0; i < p.rows(); ++i)
+      if (d.selected[size_t(i)]) p.row(i) += t.transpose();
+    set_cage_positions(s, p);
+  }
+}
+
+void deform_overlay(const EditorState& s) {
+  const DeformState& d = s.deform;
+  const ViewportInfo& v = d.viewport;
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImVec2 corner(v.x0 + 10, v.y0 + 8);
+  if (!deform_bound(s)) {
+    dl->AddText(corner, IM_COL32(255, 200, 120, 255),
+                d.bind_job.busy() ? "Deform mode: binding the model to the cage..."
+                                  : "Deform mode: no bound cage (generate or load one)");
+    return;
+  }
+  if (d.gesture == CageGesture::BoxSelect) {
+    const ImVec2 a(d.press.x, d.press.y), b(d.mouse.x, d.mouse.y);
+    dl->AddRectFilled(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)),
+                      IM_COL32(255, 220, 60, 40));
+    dl->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)),
+                IM_COL32(255, 220, 60, 200));
+  }
+  const char* names[] = {"", "Grab", "Rotate", "Scale"};
+  char hint[256];
+  if (d.tool != CageTool::None) {
+    const char* axes[] = {" along X", " along Y", " along Z"};
+    std::snprintf(hint, sizeof hint, "%s%s   X/Y/Z axis, Enter or click confirms, Esc or right click cancels",
+                  names[int(d.tool)], d.axis >= 0 ? axes[d.axis] : "");
+    if (d.axis >= 0) {
+      const Vec3 c = selection_centroid(d, d.start);
+      const double r = 0.75 * s.model_extent;
+      glm::vec2 a, b;
+      project_to_window(v, c - r * axis_vector(d.axis), a);
+      project_to_window(v, c + r * axis_vector(d.axis), b);
+      const ImU32 col[] = {IM_COL32(240, 80, 80, 220), IM_COL32(110, 220, 90, 220), IM_COL32(90, 140, 250, 220)};
+      dl->PushClipRect(ImVec2(v.x0, v.y0), ImVec2(v.x0 + v.w, v.y0 + v.h));
+      dl->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), col[d.axis], 1.5f);
+      dl->PopClipRect();
+    }
+  } else {
+    std::snprintf(hint, sizeof hint, "Deform mode (Tab): %d of %d cage vertices selected   G/R/S transform, A all",
+                  selected_count(s), int(d.cage.rows()));
+  }
+  dl->AddText(corner, IM_COL32(255, 230, 150, 255), hint);
+}
+
+void record_drag_frame(EditorState& s, double frame_ms) {
+  DeformStats& st = s.deform.stats;
+  const double n = st.drag_frames;
+  st.drag_frame_avg = (st.drag_frame_avg * n + frame_ms) / (n + 1);
+  st.drag_frame_max = std::max(st.drag_frame_max, frame_ms);
+  st.update_avg = (st.update_avg * n + st.last_update_ms) / (n + 1);
+  st.update_max = std::max(st.update_max, st.last_update_ms);
+  ++st.drag_frames;
+}
+
+bool deform_dragging(const EditorState& s) {
+  return s.deform.tool != CageTool::None || s.deform.gesture == CageGesture::Dragging;
+}
+
+}  // namespace cagekit::editor

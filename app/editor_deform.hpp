@@ -1,0 +1,65 @@
+// Live deformation in the editor (issue 4): bind the model to the cage in the background, edit
+// the cage (select, drag, G/R/S with axis locks, typed-in positions), undo/redo, and the files
+// of a deformation (deformed model and cage out, deformed cage in). Functions over EditorState;
+// the numbers come from core's CageDeformer, the drawing from the scene.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "app/editor_state.hpp"
+
+namespace cagekit::editor {
+
+// Starts binding s.model to `cage` in the background (replacing the current binding, which had
+// no edits: callers ask first). `source` is "generated" or the cage's file name.
+void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::string& source);
+void cancel_bind(EditorState& s);
+// UI thread, every frame: swaps in a finished binding.
+void collect_bind(EditorState& s);
+// Forgets the binding and the edits (new model).
+void clear_deform(EditorState& s);
+
+bool deform_bound(const EditorState& s);  // a binding is ready and the model follows the cage
+bool deform_edited(const EditorState& s); // there are edits that a regeneration would lose
+int selected_count(const EditorState& s);
+int first_selected(const EditorState& s); // -1 if none
+
+// Runs `action` now when there are no edits; otherwise asks first (modal, see draw_panels).
+void confirm_discard_edits(EditorState& s, std::function<void()> action);
+
+// Sets the current cage positions and updates the model: one weight column per moved vertex
+// when few moved, the full product otherwise (or when `full`).
+void set_cage_positions(EditorState& s, const Points& cage, bool full = false);
+// Records `before` as an undoable edit (clears redo).
+void push_undo(EditorState& s, const Points& before);
+void undo_edit(EditorState& s);
+void redo_edit(EditorState& s);
+void reset_to_rest(EditorState& s);  // undoable
+
+// Files; each returns "" or the error message (also stored in s.error).
+std::string load_cage_file(EditorState& s, const std::string& path);        // bind a cage file
+std::string load_deformed_cage(EditorState& s, const std::string& path);    // apply (undoable)
+std::string export_deformed_model(EditorState& s, const std::string& path);
+std::string export_deformed_cage(EditorState& s, const std::string& path);
+
+// Input in deform mode. `key` is a GLFW key code; returns true when it was used.
+bool deform_key(EditorState& s, int key, int mods);
+// Mouse: button events queued since the last frame, then the per-frame cursor position.
+void deform_mouse_button(EditorState& s, int button, bool press, int mods, glm::vec2 pos);
+void deform_mouse_move(EditorState& s, glm::vec2 pos);
+
+// Screen helpers (window pixels).
+bool project_to_window(const ViewportInfo& v, const Vec3& p, glm::vec2& out, float* depth = nullptr);
+int pick_cage_vertex(const EditorState& s, glm::vec2 pos, float radius_px = 12.0f);
+// A cage vertex well apart from the others on screen (for the test hook), -1 if none.
+int well_separated_cage_vertex(const EditorState& s, glm::vec2* where = nullptr);
+
+// Draws the box-selection rectangle, the axis of a locked transform and the tool's hint over the
+// viewport (ImGui foreground list; call between NewFrame and Render).
+void deform_overlay(const EditorState& s);
+
+// Statistics of a drag frame (ms); called by the main loop while a drag or transform runs.
+void record_drag_frame(EditorState& s, double frame_ms);
+bool deform_dragging(const EditorState& s);
+
+}  // namespace cagekit::editor
