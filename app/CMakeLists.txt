@@ -37,4 +37,12 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
               ${CMAKE_BINARY_DIR}/editor-test)
     set_tests_properties(editor_xdotool PROPERTIES LABELS editor TIMEOUT 120)
   endif()
+  # Live deformation: bind, drag a cage vertex, export, undo (tests/editor/deform_test.sh).
+  find_program(CAGEKIT_PYTHON3 python3)
+  if(CAGEKIT_XVFB_RUN AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND CAGEKIT_PYTHON3 AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
+    add_test(NAME editor_deform
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/deform_test.sh
+              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-deform-test)
+    set_tests_properties(editor_deform PROPERTIES LABELS editor TIMEOUT 90)
+  endif()
 endif()

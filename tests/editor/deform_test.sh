@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# Live deformation driven by real X input events under Xvfb and Mesa's software OpenGL: open a
+# model, wait for the cage and the bind, enter deform mode (Tab), export the deformed model at rest
+# (Ctrl+Shift+E), drag a cage vertex with the mouse, export again, undo (Ctrl+Z), export again.
+# deform_check.py then checks that model vertices near the cage vertex moved along the drag,
+# distant ones barely moved, and the undone model is back at rest (1e-4 of the diagonal).
+# The editor's --ui-state file says when the bind is ready and where a cage vertex to grab is.
+# usage: deform_test.sh EDITOR MODEL [WORKDIR]
+# CAGEKIT_TEST_SNAPSHOTS=1 saves the screen after each step into WORKDIR.
+set -euo pipefail
+
+EDITOR=$1 MODEL=$2
+WORK=${3:-$(mktemp -d /tmp/cagekit-deform-test.XXXXXX)}
+HERE=$(cd "$(dirname "$0")" && pwd)
+
+if [[ -z "${CAGEKIT_IN_XVFB:-}" ]]; then
+  export CAGEKIT_IN_XVFB=1 LIBGL_ALWAYS_SOFTWARE=1
+  exec timeout 90 xvfb-run -a -s "-screen 0 1280x800x24" "$0" "$EDITOR" "$MODEL" "$WORK"
+fi
+
+mkdir -p "$WORK"
+export XDG_CONFIG_HOME="$WORK/config"   # keep the user's recent files out of it
+STATE="$WORK/ui-state.txt" LOG="$WORK/editor.log" SHOT="$WORK/deformed.png"
+REST="$WORK/rest.obj" MOVED="$WORK/moved.obj" UNDONE="$WORK/undone.obj"
+rm -f "$STATE" "$REST" "$MOVED" "$UNDONE" "$SHOT" "$WORK"/step-*.png
+MODEL=$(realpath "$MODEL")
+PID=
+
+fail() {
+  echo "FAIL: $*" >&2
+  echo "--- ui state:" >&2; cat "$STATE" >&2 || true
+  echo "--- editor log:" >&2; cat "$LOG" >&2 || true
+  [[ -n "$PID" ]] && kill "$PID" 2>/dev/null || true
+  exit 1
+}
+snap() { if [[ -n "${CAGEKIT_TEST_SNAPSHOTS:-}" ]]; then import -window root "$WORK/step-$1.png"; fi; }
+state() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$STATE" 2>/dev/null || true; }
+wait_state() {
+  local deadline=$((SECONDS + ${3:-30}))
+  while (( SECONDS < deadline )); do
+    [[ "$(state "$1")" == "$2" ]] && return 0
+    kill -0 "$PID" 2>/dev/null || fail "the editor died"
+    sleep 0.05
+  done
+  fail "ui state '$1' never became '$2' (it is '$(state "$1")')"
+}
+wait_file() {
+  local deadline=$((SECONDS + ${2:-20}))
+  while (( SECONDS < deadline )); do [[ -s "$1" ]] && return 0; sleep 0.05; done
+  fail "$1 was never written"
+}
+# A key held for 80 ms, as a person would (Dear ImGui 1.86 samples key state once a frame).
+press() {
+  xdotool keydown $(echo "$1" | tr + ' ')
+  sleep 0.08
+  xdotool keyup $(echo "$1" | tr + ' ' | awk '{for (i = NF; i > 0; --i) printf "%s ", $i}')
+  sleep 0.08
+}
+# Exports the deformed model through its dialog (Ctrl+Shift+E) to $1.
+export_deformed() {
+  press ctrl+shift+e
+  wait_state dialog export 10
+  press ctrl+a
+  xdotool type --delay 8 "$1"
+  sleep 0.1
+  press Return
+  wait_file "$1" 10
+  wait_state dialog none 10
+}
+
+"$EDITOR" "$MODEL" --ui-state "$STATE" --verbose >"$LOG" 2>&1 &
+PID=$!
+WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"
+xdotool mousemove --window "$WIN" 820 120
+echo "wait for the cage and the bind"
+wait_state status ready 40
+wait_state bind ready 30
+
+echo "deform mode (Tab), export the model at rest"
+press Tab
+wait_state deform_mode 1 10
+export_deformed "$REST"
+snap 1-rest
+
+read -r V X Y CX CY CZ <<< "$(state target_vertex)"
+[[ -n "${Y:-}" ]] || fail "no cage vertex to grab in the ui state"
+read -r RX RY RZ <<< "$(state view_right)"
+read -r UX UY UZ <<< "$(state view_up)"
+DX=70 DY=-35
+echo "drag cage vertex $V from ($X, $Y) by ($DX, $DY) pixels"
+xdotool mousemove --window "$WIN" "$X" "$Y"
+sleep 0.15
+xdotool mousedown 1
+sleep 0.15
+for i in 1 2 3 4 5 6 7; do
+  xdotool mousemove --window "$WIN" $(( X + DX * i / 7 )) $(( Y + DY * i / 7 )); sleep 0.1
+done
+sleep 0.2
+snap 2-dragging
+xdotool mouseup 1
+wait_state undo 1 10
+[[ "$(state selected)" == 1 ]] || fail "the drag did not select exactly the grabbed vertex"
+import -window root "$SHOT"
+export_deformed "$MOVED"
+
+echo "undo (Ctrl+Z), export again"
+press ctrl+z
+wait_state undo 0 10
+wait_state redo 1 10
+export_deformed "$UNDONE"
+snap 3-undone
+
+press ctrl+q
+for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
+kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
+wait "$PID" || fail "the editor exited with status $?"
+PID=
+
+echo "check the exported models"
+python3 "$HERE/deform_check.py" "$REST" "$MOVED" "$UNDONE" "$CX" "$CY" "$CZ" "$RX" "$RY" "$RZ" "$UX" "$UY" "$UZ" "$DX" "$DY" "$MODEL" ||
+  fail "deform_check.py rejected the exported models"
+COLOURS=$(convert "$SHOT" -format %k info:)
+(( COLOURS > 20 )) || fail "the screenshot while deformed has only $COLOURS colours"
+grep -E "bound |drag:" "$LOG" || true
+echo "PASS"
