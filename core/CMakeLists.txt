@@ -19,6 +19,9 @@ add_library(core STATIC
   generate_cage.cpp
   mean_value_coordinates.cpp
   cage_deformer.cpp
+  mvc_kernel.cpp
+  mvc_kernel_avx2.cpp
+  mvc_kernel_generic.cpp
   report_json.cpp
 )
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -27,3 +30,10 @@ target_compile_definitions(core PUBLIC _USE_MATH_DEFINES)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(core PUBLIC OpenMP::OpenMP_CXX)
 endif()
+
+# The MVC kernel is vectorised over cage faces with glibc's vector math, which GCC uses only under
+# -ffast-math (the kernel is written for it). Built for AVX2+FMA and for plain x86-64, chosen at
+# run time.
+set(CAGEKIT_KERNEL_FLAGS -O3 -ffast-math -fopenmp-simd)
+set_source_files_properties(mvc_kernel_generic.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS}")
+set_source_files_properties(mvc_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS};-mavx2;-mfma")

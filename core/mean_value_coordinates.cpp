@@ -21,10 +21,11 @@ Eigen::VectorXd mean_value_coordinates(const Mesh& cage, const Vec3& x) {
   }
   for (Eigen::Index f = 0; f < cage.F.rows(); ++f) {
     const int id[3] = {cage.F(f, 0), cage.F(f, 1), cage.F(f, 2)};
-    double theta[3], c[3], s[3], l[3];
+    double theta[3], c[3], s[3];
     for (int k = 0; k < 3; ++k) {
-      l[k] = (u[size_t(id[(k + 1) % 3])] - u[size_t(id[(k + 2) % 3])]).norm();
-      theta[k] = 2.0 * std::asin(std::min(1.0, l[k] / 2.0));
+      // The paper's 2 asin(|u_a - u_b| / 2), in a form that stays accurate near pi.
+      const Vec3 &a = u[size_t(id[(k + 1) % 3])], &b = u[size_t(id[(k + 2) % 3])];
+      theta[k] = std::atan2(a.cross(b).norm(), a.dot(b));
     }
     const double h = (theta[0] + theta[1] + theta[2]) / 2.0;
     if (M_PI - h < 1e-8) {  // x on the face: its barycentric coordinates

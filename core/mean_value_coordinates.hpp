@@ -12,7 +12,8 @@ namespace cagekit {
 // triangle mesh): w has cage.V.rows() entries, sums to one, and reproduces linear functions
 // (sum_i w_i p_i = x). At a cage vertex (within 1e-12 of the cage diagonal) w is that vertex's
 // unit vector; on a face or edge, the face's barycentric coordinates. Defined outside the cage too.
-// This is the plain double-precision evaluation, straight from the paper's pseudocode; the
+// This is the plain double-precision evaluation of the paper's pseudocode (angles by atan2, which
+// stays accurate near pi, instead of 2 asin(l / 2)); the
 // binding in cage_deformer.hpp uses a faster version of the same formulas.
 Eigen::VectorXd mean_value_coordinates(const Mesh& cage, const Vec3& x);
 

@@ -7,6 +7,7 @@
 #include "core/generate_cage.hpp"
 #include "core/mean_value_coordinates.hpp"
 #include "core/mesh_io.hpp"
+#include "core/mvc_kernel.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;
@@ -162,4 +163,28 @@ TEST(CageDeformer, CancelStopsTheBinding) {
   BindOptions opt;
   opt.progress = [](double) { return false; };
   EXPECT_THROW(CageDeformer(cage, pts, opt), Cancelled);
+}
+
+TEST(CageDeformer, BothKernelBuildsMatchTheReferenceOnVerticesEdgesFacesAndInside) {
+  const Bound b = generated("cow");
+  const Mesh& cage = b.cage;
+  std::vector<Vec3> pts = jittered(b.model, 100, 0.003 * bounding_diagonal(b.model.V), 3);
+  for (int f = 0; f < 20; ++f) {
+    const Vec3 pa = vertex(cage, cage.F(f, 0)), pb = vertex(cage, cage.F(f, 1)), pc = vertex(cage, cage.F(f, 2));
+    pts.push_back(pa);                                // at a vertex
+    pts.push_back(0.5 * (pa + pb));                   // on an edge
+    pts.push_back(0.2 * pa + 0.3 * pb + 0.5 * pc);   // on a face
+  }
+  const detail::MvcCage soa(cage);
+  detail::MvcScratch scratch(soa);
+  const bool has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  for (const Vec3& x : pts) {
+    const Eigen::VectorXd ref = mean_value_coordinates(cage, x);
+    detail::mvc_evaluate_generic(soa, x, scratch);
+    EXPECT_LT((Eigen::Map<const Eigen::VectorXd>(scratch.w.data(), ref.size()) - ref).cwiseAbs().maxCoeff(), 1e-8);
+    if (has_avx2) {
+      detail::mvc_evaluate_avx2(soa, x, scratch);
+      EXPECT_LT((Eigen::Map<const Eigen::VectorXd>(scratch.w.data(), ref.size()) - ref).cwiseAbs().maxCoeff(), 1e-8);
+    }
+  }
 }
