@@ -1,3 +1,7 @@
 add_executable(cagekit-bench bench_main.cpp)
 target_link_libraries(cagekit-bench PRIVATE core)
 target_compile_definitions(cagekit-bench PRIVATE CAGEKIT_DATA_DIR="${CAGEKIT_DATA_DIR}")
+
+add_executable(cagekit-bench-deform bench_deform.cpp)
+target_link_libraries(cagekit-bench-deform PRIVATE core)
+target_compile_definitions(cagekit-bench-deform PRIVATE CAGEKIT_DATA_DIR="${CAGEKIT_DATA_DIR}")
