@@ -22,7 +22,35 @@ using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_pr
 
 K::Point_3 P(const Mesh& m, int i) { return K::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2)); }
 
+SurfaceMesh to_surface_mesh(const Mesh& m) {
+  SurfaceMesh sm;
+  std::vector<SurfaceMesh::Vertex_index> vi;
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) vi.push_back(sm.add_vertex(P(m, int(i))));
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    if (sm.add_face(vi[m.F(f, 0)], vi[m.F(f, 1)], vi[m.F(f, 2)]) == SurfaceMesh::null_face())
+      return SurfaceMesh();  // not manifold: callers treat an empty mesh as failing
+  return sm;
+}
+
+int64_t count_points_not_inside(const SurfaceMesh& sm, const Points& points) {
+  if (sm.number_of_faces() == 0) return points.rows();
+  // Each thread owns its query object (it builds an AABB tree on first use).
+  int64_t outside = 0;
+#pragma omp parallel reduction(+ : outside)
+  {
+    CGAL::Side_of_triangle_mesh<SurfaceMesh, K> inside(sm);
+#pragma omp for schedule(static)
+    for (Eigen::Index v = 0; v < points.rows(); ++v)
+      if (inside(K::Point_3(points(v, 0), points(v, 1), points(v, 2))) != CGAL::ON_BOUNDED_SIDE) ++outside;
+  }
+  return outside;
+}
+
 }  // namespace
+
+int64_t count_points_not_inside(const Mesh& closed_mesh, const Points& points) {
+  return count_points_not_inside(to_surface_mesh(closed_mesh), points);
+}
 
 std::string CageChecks::failures() const {
   std::string s;
@@ -46,22 +74,11 @@ CageChecks check_cage(const Mesh& cage, const Mesh& model) {
   c.oriented_outward = topo.oriented && signed_volume(cage) > 0.0;
   if (!c.closed || !c.manifold || !topo.oriented) return c;
 
-  SurfaceMesh sm;
-  std::vector<SurfaceMesh::Vertex_index> vi;
-  for (Eigen::Index i = 0; i < cage.V.rows(); ++i) vi.push_back(sm.add_vertex(P(cage, int(i))));
-  for (Eigen::Index f = 0; f < cage.F.rows(); ++f)
-    if (sm.add_face(vi[cage.F(f, 0)], vi[cage.F(f, 1)], vi[cage.F(f, 2)]) == SurfaceMesh::null_face())
-      return c;
+  const SurfaceMesh sm = to_surface_mesh(cage);
+  if (sm.number_of_faces() == 0) return c;
   c.self_intersecting = CGAL::Polygon_mesh_processing::does_self_intersect(sm);
 
-  // Strictly inside: ON_BOUNDED_SIDE for every model vertex (a vertex on the cage is outside).
-  {
-    CGAL::Side_of_triangle_mesh<SurfaceMesh, K> inside(sm);
-    int64_t outside = 0;
-    for (Eigen::Index v = 0; v < model.V.rows(); ++v)
-      if (inside(P(model, int(v))) != CGAL::ON_BOUNDED_SIDE) ++outside;
-    c.vertices_outside = outside;
-  }
+  c.vertices_outside = count_points_not_inside(sm, model.V);
   // Surfaces disjoint: no cage triangle meets a model triangle.
   {
     std::vector<Triangle> model_tris;

@@ -26,4 +26,8 @@ struct CageChecks {
 // cage that cannot be examined fails the checks it could not pass.
 CageChecks check_cage(const Mesh& cage, const Mesh& model);
 
+// Points not strictly inside a closed, oriented triangle mesh (CGAL Side_of_triangle_mesh; a
+// point on the surface counts as outside). Parallel (OpenMP).
+int64_t count_points_not_inside(const Mesh& closed_mesh, const Points& points);
+
 }  // namespace cagekit

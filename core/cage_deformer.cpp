@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cage_checks.hpp"
 #include "mesh_topology.hpp"
 #include "mvc_kernel.hpp"
 
@@ -21,16 +22,13 @@ CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOpti
   const detail::MvcCage soa(cage);
   std::atomic<bool> cancelled{false};
   std::atomic<int64_t> done{0};
-  std::atomic<int> outside{0};
-  const double sign = signed_volume(cage) < 0 ? -1.0 : 1.0;  // inward cages wind -1
 #pragma omp parallel
   {
     detail::MvcScratch scratch(soa);
 #pragma omp for schedule(dynamic, 256)
     for (Eigen::Index p = 0; p < np; ++p) {
       if (cancelled.load(std::memory_order_relaxed)) continue;
-      const double winding = sign * detail::mvc_evaluate(soa, model.row(p).transpose(), scratch);
-      if (winding < 0.5) outside.fetch_add(1, std::memory_order_relaxed);
+      detail::mvc_evaluate(soa, model.row(p).transpose(), scratch);
       for (Eigen::Index j = 0; j < nc; ++j) weights_(p, j) = float(scratch.w[size_t(j)]);
       const int64_t k = done.fetch_add(1, std::memory_order_relaxed) + 1;
       if (options.progress && (k & 4095) == 0) {
@@ -41,7 +39,7 @@ CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOpti
   }
   if (cancelled) throw Cancelled();
   if (options.progress && !options.progress(1.0)) throw Cancelled();
-  encloses_ = outside.load() == 0;
+  encloses_ = signed_volume(cage) > 0.0 && count_points_not_inside(cage, model) == 0;
 }
 
 Points CageDeformer::deform(const Points& cage_positions) const {

@@ -18,11 +18,12 @@ MvcCage::MvcCage(const Mesh& cage) {
 
 MvcScratch::MvcScratch(const MvcCage& cage)
     : d(cage.px.size()), ux(cage.px.size()), uy(cage.px.size()), uz(cage.px.size()),
-      face_out(5 * cage.i0.size()), corners(12 * cage.i0.size()), w(cage.px.size()) {}
+      face_out(4 * cage.i0.size()), corners(12 * cage.i0.size()), w(cage.px.size()) {}
 
-double mvc_evaluate(const MvcCage& cage, const Vec3& x, MvcScratch& scratch) {
+void mvc_evaluate(const MvcCage& cage, const Vec3& x, MvcScratch& scratch) {
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return avx2 ? mvc_evaluate_avx2(cage, x, scratch) : mvc_evaluate_generic(cage, x, scratch);
+  if (avx2) mvc_evaluate_avx2(cage, x, scratch);
+  else mvc_evaluate_generic(cage, x, scratch);
 }
 
 }  // namespace cagekit::detail

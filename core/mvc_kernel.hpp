@@ -17,17 +17,17 @@ struct MvcCage {
 
 struct MvcScratch {
   std::vector<double> d, ux, uy, uz;           // per vertex
-  std::vector<double> face_out;                // per face: on-face flag, solid angle, 3 weights
+  std::vector<double> face_out;                // per face: on-face flag, 3 weight contributions
   std::vector<double> corners;                 // per face: gathered corner data (12 x faces)
   std::vector<double> w;                       // result, per vertex
   explicit MvcScratch(const MvcCage& cage);
 };
 
-// Fills scratch.w with the normalised weights of x; returns the cage's winding number around x
-// (1 on the cage surface). Same formulas as mean_value_coordinates() (Ju et al. 2005).
-double mvc_evaluate(const MvcCage& cage, const Vec3& x, MvcScratch& scratch);
+// Fills scratch.w with the normalised weights of x. Same formulas as mean_value_coordinates()
+// (Ju et al. 2005).
+void mvc_evaluate(const MvcCage& cage, const Vec3& x, MvcScratch& scratch);
 // The two builds mvc_evaluate() chooses from (AVX2 only where the CPU has it); for tests.
-double mvc_evaluate_avx2(const MvcCage& cage, const Vec3& x, MvcScratch& scratch);
-double mvc_evaluate_generic(const MvcCage& cage, const Vec3& x, MvcScratch& scratch);
+void mvc_evaluate_avx2(const MvcCage& cage, const Vec3& x, MvcScratch& scratch);
+void mvc_evaluate_generic(const MvcCage& cage, const Vec3& x, MvcScratch& scratch);
 
 }  // namespace cagekit::detail

@@ -8,7 +8,7 @@
 
 namespace cagekit::detail {
 
-double MVC_KERNEL_NAME(const MvcCage& cage, const Vec3& x, MvcScratch& s) {
+void MVC_KERNEL_NAME(const MvcCage& cage, const Vec3& x, MvcScratch& s) {
   const int n = int(cage.px.size()), m = int(cage.i0.size());
   const double* px = cage.px.data(), *py = cage.py.data(), *pz = cage.pz.data();
   double* d = s.d.data(), *ux = s.ux.data(), *uy = s.uy.data(), *uz = s.uz.data();
@@ -32,15 +32,14 @@ double MVC_KERNEL_NAME(const MvcCage& cage, const Vec3& x, MvcScratch& s) {
         s.w[size_t(j)] = 1.0;
         break;
       }
-    return 1.0;
+    return;
   }
   const int* f0 = cage.i0.data(), *f1 = cage.i1.data(), *f2 = cage.i2.data();
-  double* __restrict o = s.face_out.data();  // 5 arrays of m: on_face, solid, c0, c1, c2
+  double* __restrict o = s.face_out.data();  // 4 arrays of m: on_face, c0, c1, c2
   double* on_face = o;
-  double* solid = o + m;
-  double* c0 = o + 2 * m;
-  double* c1 = o + 3 * m;
-  double* c2 = o + 4 * m;
+  double* c0 = o + m;
+  double* c1 = o + 2 * m;
+  double* c2 = o + 3 * m;
   const double pi = 3.14159265358979323846;
   // Gather the corners once (plain loop), so that the math below runs on contiguous arrays.
   double* __restrict g = s.corners.data();  // 12 arrays of m: ux, uy, uz, d of corners a, b, c
@@ -66,7 +65,6 @@ double MVC_KERNEL_NAME(const MvcCage& cage, const Vec3& x, MvcScratch& s) {
     const double s2 = std::sqrt(n2x * n2x + n2y * n2y + n2z * n2z);
     const double t0 = std::atan2(s0, dot0), t1 = std::atan2(s1, dot1), t2 = std::atan2(s2, dot2);
     const double det = ax * n0x + ay * n0y + az * n0z;  // a . (b x c)
-    o[m + f] = 2.0 * std::atan2(det, 1.0 + dot0 + dot1 + dot2);
     const double h = 0.5 * (t0 + t1 + t2);
     const double on = (pi - h < 1e-8) ? 1.0 : 0.0;
     o[f] = on;
@@ -94,9 +92,9 @@ double MVC_KERNEL_NAME(const MvcCage& cage, const Vec3& x, MvcScratch& s) {
     const double w0 = (t0 - e1 * t2 - e2 * t1) / std::fmax(std::fabs(da * s1 * q2), tiny) * sign;
     const double w1 = (t1 - e2 * t0 - e0 * t2) / std::fmax(std::fabs(db * s2 * q0), tiny) * sign;
     const double w2 = (t2 - e0 * t1 - e1 * t0) / std::fmax(std::fabs(dc * s0 * q1), tiny) * sign;
-    o[2 * m + f] = keep * w0;
-    o[3 * m + f] = keep * w1;
-    o[4 * m + f] = keep * w2;
+    o[m + f] = keep * w0;
+    o[2 * m + f] = keep * w1;
+    o[3 * m + f] = keep * w2;
   }
   double* w = s.w.data();
   double any_on_face = 0.0;
@@ -116,21 +114,18 @@ double MVC_KERNEL_NAME(const MvcCage& cage, const Vec3& x, MvcScratch& s) {
       w[a] = wa / sum;
       w[b] = wb / sum;
       w[c] = wc / sum;
-      return 1.0;
+      return;
     }
   }
-  double total_solid = 0.0;
   for (int f = 0; f < m; ++f) {
     w[f0[f]] += c0[f];
     w[f1[f]] += c1[f];
     w[f2[f]] += c2[f];
-    total_solid += solid[f];
   }
   double sum = 0.0;
   for (int j = 0; j < n; ++j) sum += w[j];
   const double inv = 1.0 / sum;
   for (int j = 0; j < n; ++j) w[j] *= inv;
-  return total_solid / (4.0 * pi);
 }
 
 }  // namespace cagekit::detail
