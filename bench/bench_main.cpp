@@ -1,7 +1,7 @@
 // cagekit-bench: the paper's Table 1 on this machine. Not a test: it prints figures.
 // Per model: auto-sized run (voxel size chosen by Algorithm 1), then a fixed-size run at that
 // size (the timings in the table), then the Nef union of the same partial cages.
-// Usage: cagekit-bench [--no-nef] [--no-big] [MODEL.off ...]
+// Usage: cagekit-bench [--no-nef] [--no-big] [--iterations] [MODEL.off ...]
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +13,8 @@
 using namespace cagekit;
 
 namespace {
+
+bool g_iterations = false;  // --iterations: print Algorithm 1's steps per model
 
 double now_ms() {
   using namespace std::chrono;
@@ -58,6 +60,9 @@ void row(const Model& m, bool nef) {
     const double t0 = now_ms();
     const CageResult a = generate_cage(m.mesh, autoopt);
     const double auto_ms = now_ms() - t0;
+    if (g_iterations)
+      for (const auto& it : a.auto_size.iterations)
+        std::printf("|   s %.4g f %.3f narrow %d inner %lld\n", it.voxel_size, it.f, it.narrow_parts, (long long)it.inner_voxels);
 
     GenerateOptions fixed;
     fixed.voxel_size = a.voxel_size;
@@ -96,6 +101,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--no-nef")) nef = false;
     else if (!std::strcmp(argv[i], "--no-big")) big = false;
+    else if (!std::strcmp(argv[i], "--iterations")) g_iterations = true;
     else paths.push_back(argv[i]);
   }
   if (paths.empty())

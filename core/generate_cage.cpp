@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <future>
+#include <memory>
 
 #include "model_clearance.hpp"
 #include "voxelize.hpp"
@@ -62,6 +64,11 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
   CageResult r;
   r.model_box = validated_model_box(model);
 
+  // The model's AABB tree for refinement builds on a second thread while the voxels and the
+  // union are computed.
+  std::future<std::unique_ptr<ModelClearance>> clearance_future;
+  if (opt.refine)
+    clearance_future = std::async(std::launch::async, [&model] { return std::make_unique<ModelClearance>(model); });
   step(0.0, "choosing voxel size");
   if (opt.voxel_size != 0.0) {
     r.voxel_size = opt.voxel_size;
@@ -102,8 +109,9 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
     const double delta = opt.delta == 0.0 ? r.voxel_size : opt.delta;
     Mesh world = grid_to_world(frame, merged);
     if (delta > 0.0) {
-      const ModelClearance clearance(model);
-      world = merge_close_vertices(world, delta, clearance, &r.refine_stats);
+      const std::unique_ptr<ModelClearance> clearance_ptr = clearance_future.get();
+      const ModelClearance& clearance = *clearance_ptr;
+      world = simplify_cage(world, opt.simplify_distance * delta, clearance, &r.refine_stats);
       world = shrink_toward_model(world, 0.5 * r.voxel_size, clearance, &r.refine_stats);
     }
     r.cage = std::move(world);

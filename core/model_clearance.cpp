@@ -5,6 +5,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <cmath>
+#include <iterator>
 #include <vector>
 
 namespace cagekit {
@@ -25,6 +27,7 @@ Point P(const Vec3& v) { return Point(v.x(), v.y(), v.z()); }
 
 struct ModelClearance::Impl {
   std::vector<Triangle> triangles;
+  std::vector<std::array<Vec3, 3>> corners;  // the same triangles, for the floating-point filter
   std::vector<Point> points;  // point cloud only
   Tree tree;
 };
@@ -43,6 +46,10 @@ ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>
   }
   if (model.F.rows() == 0)
     for (Eigen::Index v = 0; v < model.V.rows(); ++v) impl_->points.push_back(P(vertex(model, int(v))));
+  impl_->corners.reserve(impl_->triangles.size());
+  for (const Triangle& t : impl_->triangles)
+    impl_->corners.push_back({Vec3(t[0].x(), t[0].y(), t[0].z()), Vec3(t[1].x(), t[1].y(), t[1].z()),
+                              Vec3(t[2].x(), t[2].y(), t[2].z())});
   impl_->tree.insert(impl_->triangles.begin(), impl_->triangles.end());
   impl_->tree.build();
 }
@@ -80,6 +87,99 @@ bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, 
           if (s.has_on(p)) return false;
       }
     }
+  }
+  return true;
+}
+
+namespace {
+
+// The closed tetrahedron `tet` and the closed triangle `tri` are certainly disjoint: a face
+// plane of the tetrahedron or the triangle's plane separates them by more than a margin far
+// above floating-point error. False means "maybe not" (the exact test decides).
+bool clearly_disjoint(const Vec3* tet, const Vec3* tri, double scale) {
+  static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 &a = tet[face[i][0]], &b = tet[face[i][1]], &c = tet[face[i][2]];
+    const Vec3 e0 = b - a, e1 = c - a;
+    const Vec3 n = e0.cross(e1);
+    const double margin = 1e-9 * e0.norm() * e1.norm() * scale;
+    const double inside = n.dot(tet[i] - a);
+    if (std::abs(inside) <= margin) continue;
+    const double sign = inside > 0.0 ? -1.0 : 1.0;  // sign * n points outwards
+    if (sign * n.dot(tri[0] - a) > margin && sign * n.dot(tri[1] - a) > margin &&
+        sign * n.dot(tri[2] - a) > margin)
+      return true;
+  }
+  const Vec3 e0 = tri[1] - tri[0], e1 = tri[2] - tri[0];
+  const Vec3 n = e0.cross(e1);
+  const double margin = 1e-9 * e0.norm() * e1.norm() * scale;
+  int above = 0, below = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double d = n.dot(tet[k] - tri[0]);
+    above += d > margin;
+    below += d < -margin;
+  }
+  if (above == 4 || below == 4) return true;
+  // Axes across a tetrahedron edge and a triangle edge.
+  static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  for (const auto& te : edge) {
+    const Vec3 d = tet[te[1]] - tet[te[0]];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = tri[(k + 1) % 3] - tri[k];
+      const Vec3 axis = d.cross(e);
+      const double margin = 1e-9 * d.norm() * e.norm() * scale;
+      double tlo = 1e300, thi = -1e300, rlo = 1e300, rhi = -1e300;
+      for (int i = 0; i < 4; ++i) {
+        const double x = axis.dot(tet[i] - tri[0]);
+        tlo = std::min(tlo, x), thi = std::max(thi, x);
+      }
+      for (int i = 0; i < 3; ++i) {
+        const double x = axis.dot(tri[i] - tri[0]);
+        rlo = std::min(rlo, x), rhi = std::max(rhi, x);
+      }
+      if (tlo > rhi + 2.0 * margin || rlo > thi + 2.0 * margin) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
+                                  const std::vector<std::array<Vec3, 2>>& fan) const {
+  if (fan.empty()) return true;
+  Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+  for (const auto& ab : fan) lo = lo.cwiseMin(ab[0]).cwiseMin(ab[1]), hi = hi.cwiseMax(ab[0]).cwiseMax(ab[1]);
+  const double scale = (hi - lo).norm() + 1e-300;
+  const double pad = 1e-9 * scale;  // closed sets: keep touching candidates
+  const CGAL::Bbox_3 box(lo.x() - pad, lo.y() - pad, lo.z() - pad, hi.x() + pad, hi.y() + pad, hi.z() + pad);
+  std::vector<Primitive::Id> near;
+  if (!impl_->triangles.empty()) impl_->tree.all_intersected_primitives(box, std::back_inserter(near));
+  std::vector<const Point*> near_points;
+  for (const Point& pt : impl_->points)
+    if (CGAL::do_overlap(box, pt.bbox())) near_points.push_back(&pt);
+  if (near.empty() && near_points.empty()) return true;
+  const Point pp = P(p), pq = P(q);
+  for (const auto& ab : fan) {
+    const Vec3 tet[4] = {p, q, ab[0], ab[1]};
+    const Point pa = P(ab[0]), pb = P(ab[1]);
+    if (CGAL::orientation(pp, pq, pa, pb) == CGAL::COPLANAR) {
+      if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
+      continue;
+    }
+    const Vec3 tlo = p.cwiseMin(q).cwiseMin(ab[0]).cwiseMin(ab[1]);
+    const Vec3 thi = p.cwiseMax(q).cwiseMax(ab[0]).cwiseMax(ab[1]);
+    const Tetrahedron tetra(pp, pq, pa, pb);
+    for (const Primitive::Id& id : near) {
+      const Triangle& t = *id;
+      const Vec3* tri = impl_->corners[size_t(id - impl_->triangles.begin())].data();
+      const Vec3 rlo = tri[0].cwiseMin(tri[1]).cwiseMin(tri[2]), rhi = tri[0].cwiseMax(tri[1]).cwiseMax(tri[2]);
+      if ((rlo.array() > thi.array() + pad).any() || (rhi.array() < tlo.array() - pad).any()) continue;
+      if (clearly_disjoint(tet, tri, (thi.cwiseMax(rhi) - tlo.cwiseMin(rlo)).norm())) continue;
+      if (CGAL::do_intersect(tetra, t)) return false;
+    }
+    for (const Point* pt : near_points)
+      if (!tetra.has_on_unbounded_side(*pt)) return false;
   }
   return true;
 }

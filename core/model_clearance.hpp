@@ -1,6 +1,8 @@
 // Exact queries of "does this region meet the model?", used to keep refinement enclosing.
 #pragma once
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "mesh.hpp"
 
@@ -18,6 +20,12 @@ class ModelClearance {
   // True when the convex hull of a, b, c, d (a solid tetrahedron, or a flat or degenerate one)
   // meets no model triangle and holds no model point.
   bool hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const;
+
+  // True when every hull (p, q, a_i, b_i) is clear, as hull_is_clear for each i: the region a
+  // fan of faces (p, a_i, b_i) sweeps when p moves to q. Faster than one query per hull: the
+  // model triangles near the fan are gathered once, and a triangle is tested exactly only when
+  // a floating-point separating plane (with a wide error margin) does not already rule it out.
+  bool fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan) const;
 
  private:
   struct Impl;

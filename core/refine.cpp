@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 namespace cagekit {
@@ -87,29 +89,65 @@ bool fan_keeps_orientation(const OMesh& m, const Fan& fan, const Vec3& p0, const
   return true;
 }
 
-template <class Accept>
-int collapse_edges(OMesh& m, double max_length, Accept accept) {
+// Edge collapses in order of increasing cost(h) (h: v0 -> v1, v0 merges into v1), up to
+// max_cost, from a lazy priority queue: an entry is stale once either endpoint's version
+// changed. After a collapse the halfedges around v1 and its neighbours (whose fans changed) get
+// new costs; a refused edge is tried again only when its neighbourhood changes.
+// before(v0, v1) runs just before the collapse, after(v0, v1) just after it.
+template <class Cost, class Accept, class Before, class After>
+int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before before, After after) {
+  struct Item {
+    double cost;
+    int h;
+    uint32_t v0, v1;
+    bool operator<(const Item& o) const { return cost > o.cost || (cost == o.cost && h > o.h); }
+  };
+  std::vector<uint32_t> version(m.n_vertices(), 0);
+  std::vector<Item> heap;
+  auto push = [&](HH h) {
+    if (m.status(m.edge_handle(h)).deleted()) return;
+    const double c = cost(h);
+    if (!(c <= max_cost)) return;
+    heap.push_back({c, h.idx(), version[size_t(m.from_vertex_handle(h).idx())],
+                    version[size_t(m.to_vertex_handle(h).idx())]});
+    std::push_heap(heap.begin(), heap.end());
+  };
+  for (auto h : m.halfedges()) push(h);
   int collapses = 0;
-  for (bool progress = true; progress;) {
-    progress = false;
-    std::vector<std::pair<double, HH>> candidates;
-    for (auto h : m.halfedges()) {
-      if (m.status(h).deleted()) continue;
-      const double len = (pos(m, m.to_vertex_handle(h)) - pos(m, m.from_vertex_handle(h))).norm();
-      if (len <= max_length) candidates.emplace_back(len, h);
+  std::vector<VH> ring;
+  std::vector<int> halfedges;
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end());
+    const Item it = heap.back();
+    heap.pop_back();
+    const HH h = m.halfedge_handle(it.h);
+    if (m.status(m.edge_handle(h)).deleted()) continue;
+    const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
+    if (version[size_t(v0.idx())] != it.v0 || version[size_t(v1.idx())] != it.v1) continue;
+    if (!topology_allows(m, h) || !accept(h)) continue;
+    before(v0, v1);
+    m.collapse(h);
+    after(v0, v1);
+    ++collapses;
+    ring.assign(1, v1);
+    for (auto u : m.vv_range(v1)) ring.push_back(u);
+    halfedges.clear();
+    for (VH u : ring) {
+      ++version[size_t(u.idx())];
+      for (auto g : m.voh_range(u)) {
+        halfedges.push_back(g.idx());
+        halfedges.push_back(m.opposite_halfedge_handle(g).idx());
+      }
     }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (const auto& [len0, h] : candidates) {
-      if (m.status(h).deleted() || m.status(m.edge_handle(h)).deleted()) continue;
-      const double len = (pos(m, m.to_vertex_handle(h)) - pos(m, m.from_vertex_handle(h))).norm();
-      if (len > max_length || !topology_allows(m, h) || !accept(h)) continue;
-      m.collapse(h);
-      ++collapses;
-      progress = true;
-    }
+    std::sort(halfedges.begin(), halfedges.end());
+    halfedges.erase(std::unique(halfedges.begin(), halfedges.end()), halfedges.end());
+    for (int g : halfedges) push(m.halfedge_handle(g));
   }
   return collapses;
+}
+
+double edge_length(const OMesh& m, HH h) {
+  return (pos(m, m.to_vertex_handle(h)) - pos(m, m.from_vertex_handle(h))).norm();
 }
 
 }  // namespace
@@ -118,7 +156,7 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
   OMesh m = to_openmesh(closed_mesh);
   const double diag = bounding_diagonal(closed_mesh.V);
   const double min_area2 = std::pow(1e-12 * diag * diag, 2);
-  const int n = collapse_edges(m, std::numeric_limits<double>::infinity(), [&](HH h) {
+  auto on_planes = [&](HH h) {
     const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
     const Vec3 p0 = pos(m, v0), p1 = pos(m, v1);
     // p1 on the plane of every face around v0 (including the two that vanish).
@@ -132,7 +170,12 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
       if (std::abs(normal.dot(p1 - c[0])) > plane_tolerance * len) return false;
     }
     return fan_keeps_orientation(m, fan_of(m, v0, v1), p0, p1, min_area2);
-  });
+  };
+  // Shortest first; an edge whose collapse would change the surface waits for its neighbourhood to change.
+  const int n = queue_collapse(
+      m, std::numeric_limits<double>::infinity(),
+      [&](HH h) { return edge_length(m, h); },
+      [&](HH h) { return on_planes(h); }, [](VH, VH) {}, [](VH, VH) {});
   if (stats) stats->coplanar_merges += n;
   return from_openmesh(m);
 }
@@ -170,12 +213,117 @@ bool improper_contact(const Vec3* t, const int* ti, const Vec3* u, const int* ui
   return false;  // the same face
 }
 
+// A uniform grid over the cage's bounding box holding each face in the cells its bounding box
+// overlaps (faces spanning many cells go to a short list that every query scans). Positions
+// outside the box clamp to the border cells, so queries stay exact supersets.
+class FaceGrid {
+ public:
+  FaceGrid(const OMesh& m) {
+    Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+    for (auto v : m.vertices()) lo = lo.cwiseMin(pos(m, v)), hi = hi.cwiseMax(pos(m, v));
+    const Vec3 ext = (hi - lo).cwiseMax(Vec3::Constant(1e-12 * ((hi - lo).norm() + 1.0)));
+    const double cells = std::max(1.0, 2.0 * double(m.n_faces()));
+    double h = std::cbrt(ext.prod() / cells);
+    h = std::max(h, ext.maxCoeff() / 64.0);
+    origin_ = lo;
+    inv_h_ = 1.0 / h;
+    for (int k = 0; k < 3; ++k) dims_[k] = std::clamp(int(std::ceil(ext[k] * inv_h_)), 1, 64);
+    cells_.resize(size_t(dims_[0]) * dims_[1] * dims_[2]);
+    boxes_.resize(m.n_faces());
+    where_.assign(m.n_faces(), Absent);
+    stamp_.assign(m.n_faces(), 0);
+  }
+
+  struct Box {
+    Vec3 lo, hi;
+  };
+
+  void insert(int f, const Box& b) {
+    if (where_[size_t(f)] != Absent) return;
+    boxes_[size_t(f)] = b;
+    const auto [c0, c1] = cell_range(b);
+    const long n = long(c1[0] - c0[0] + 1) * (c1[1] - c0[1] + 1) * (c1[2] - c0[2] + 1);
+    if (n > 64) {
+      where_[size_t(f)] = Big;
+      big_.push_back(f);
+      return;
+    }
+    where_[size_t(f)] = InCells;
+    for (int z = c0[2]; z <= c1[2]; ++z)
+      for (int y = c0[1]; y <= c1[1]; ++y)
+        for (int x = c0[0]; x <= c1[0]; ++x) cells_[index(x, y, z)].push_back(f);
+  }
+
+  void remove(int f) {
+    const int w = where_[size_t(f)];
+    if (w == Absent) return;
+    where_[size_t(f)] = Absent;
+    auto erase = [f](std::vector<int>& list) {
+      auto it = std::find(list.begin(), list.end(), f);
+      if (it != list.end()) *it = list.back(), list.pop_back();
+    };
+    if (w == Big) return erase(big_);
+    const auto [c0, c1] = cell_range(boxes_[size_t(f)]);
+    for (int z = c0[2]; z <= c1[2]; ++z)
+      for (int y = c0[1]; y <= c1[1]; ++y)
+        for (int x = c0[0]; x <= c1[0]; ++x) erase(cells_[index(x, y, z)]);
+  }
+
+  // Calls visit(f) once for every face whose box overlaps b; stops when visit returns false.
+  template <class Visit>
+  bool for_each_near(const Box& b, Visit visit) {
+    ++query_;
+    auto test = [&](int f) {
+      if (stamp_[size_t(f)] == query_) return true;
+      stamp_[size_t(f)] = query_;
+      const Box& fb = boxes_[size_t(f)];
+      if ((fb.lo.array() > b.hi.array()).any() || (fb.hi.array() < b.lo.array()).any()) return true;
+      return visit(f);
+    };
+    for (int f : big_)
+      if (!test(f)) return false;
+    const auto [c0, c1] = cell_range(b);
+    for (int z = c0[2]; z <= c1[2]; ++z)
+      for (int y = c0[1]; y <= c1[1]; ++y)
+        for (int x = c0[0]; x <= c1[0]; ++x)
+          for (int f : cells_[index(x, y, z)])
+            if (!test(f)) return false;
+    return true;
+  }
+
+ private:
+  enum : uint8_t { Absent, InCells, Big };
+  std::pair<std::array<int, 3>, std::array<int, 3>> cell_range(const Box& b) const {
+    std::array<int, 3> c0, c1;
+    for (int k = 0; k < 3; ++k) {
+      c0[k] = std::clamp(int(std::floor((b.lo[k] - origin_[k]) * inv_h_)), 0, dims_[k] - 1);
+      c1[k] = std::clamp(int(std::floor((b.hi[k] - origin_[k]) * inv_h_)), 0, dims_[k] - 1);
+    }
+    return {c0, c1};
+  }
+  size_t index(int x, int y, int z) const { return (size_t(z) * dims_[1] + y) * dims_[0] + x; }
+
+  Vec3 origin_;
+  double inv_h_ = 1.0;
+  int dims_[3] = {1, 1, 1};
+  std::vector<std::vector<int>> cells_;
+  std::vector<int> big_;
+  std::vector<Box> boxes_;
+  std::vector<uint8_t> where_;
+  std::vector<uint32_t> stamp_;
+  uint32_t query_ = 0;
+};
+
 // Moves of one cage vertex (to a new position, or onto a neighbour by an edge collapse) that
-// keep the cage enclosing and free of self-intersections. Caches face bounding boxes.
+// keep the cage enclosing and free of self-intersections. Keeps a grid of face boxes: call
+// before_change(v) before moving v or collapsing it away, after_change(w) afterwards (w: the
+// moved or surviving vertex).
 class SafeCageEditor {
  public:
   SafeCageEditor(OMesh& m, const ModelClearance& model, double min_area2)
-      : m_(m), model_(model), min_area2_(min_area2) {}
+      : m_(m), model_(model), min_area2_(min_area2), grid_(m) {
+    for (auto f : m_.faces()) grid_.insert(f.idx(), box_of(f));
+  }
 
   int refused = 0;
 
@@ -188,59 +336,65 @@ class SafeCageEditor {
     if (vanishing.is_valid()) w = m_.to_vertex_handle(vanishing);
     const Fan fan = fan_of(m_, v, w);
     if (!fan_keeps_orientation(m_, fan, p0, target, min_area2_)) return false;
-    const Vec3 far = p0 + probe * (target - p0);
-    for (const auto& [a, b] : fan.moved)
-      if (!model_.hull_is_clear(p0, far, pos(m_, a), pos(m_, b))) return ++refused, false;
     const int vid = w.is_valid() ? w.idx() : v.idx();
-    std::vector<int> faces_of_v;
-    for (auto f : m_.vf_range(v)) faces_of_v.push_back(f.idx());
+    faces_of_v_.clear();
+    for (auto f : m_.vf_range(v)) faces_of_v_.push_back(f.idx());
     for (const auto& [a, b] : fan.moved) {
       const Vec3 t[3] = {target, pos(m_, a), pos(m_, b)};
       const int ti[3] = {vid, a.idx(), b.idx()};
-      const Vec3 lo = t[0].cwiseMin(t[1]).cwiseMin(t[2]), hi = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
-      for (auto f : m_.faces()) {
-        const auto& box = bbox(f);
-        if ((box.first.array() > hi.array()).any() || (box.second.array() < lo.array()).any()) {
-          // The face's old box misses the new face; only faces around v can have moved.
-          if (std::find(faces_of_v.begin(), faces_of_v.end(), f.idx()) == faces_of_v.end()) continue;
-        }
-        Vec3 u[3];
-        int ui[3], k = 0;
-        bool touches_v = false;
-        for (auto x : m_.fv_range(f)) {
-          touches_v |= (x == v);
-          u[k] = x == v ? target : pos(m_, x);
-          ui[k++] = x == v ? vid : x.idx();
-        }
-        if (touches_v && (ui[0] == ui[1] || ui[1] == ui[2] || ui[0] == ui[2])) continue;  // vanishes
-        if (improper_contact(t, ti, u, ui)) return ++refused, false;
-      }
+      const FaceGrid::Box tb{t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
+      // Faces around v move with it: test them at their new place.
+      for (int fi : faces_of_v_)
+        if (!face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti)) return ++refused, false;
+      const bool clear = grid_.for_each_near(tb, [&](int fi) {
+        if (std::find(faces_of_v_.begin(), faces_of_v_.end(), fi) != faces_of_v_.end()) return true;
+        return face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti);
+      });
+      if (!clear) return ++refused, false;
     }
+    const Vec3 far = p0 + probe * (target - p0);
+    fan_points_.clear();
+    for (const auto& [a, b] : fan.moved) fan_points_.push_back({pos(m_, a), pos(m_, b)});
+    if (!model_.fan_is_clear(p0, far, fan_points_)) return ++refused, false;
     return true;
   }
 
-  void moved(VH v) {
-    for (auto f : m_.vf_range(v)) cache_valid_[size_t(f.idx())] = 0;
+  void before_change(VH v) {
+    for (auto f : m_.vf_range(v)) grid_.remove(f.idx());
+  }
+  void after_change(VH w) {
+    for (auto f : m_.vf_range(w)) {
+      grid_.remove(f.idx());
+      grid_.insert(f.idx(), box_of(f));
+    }
   }
 
  private:
-  const std::pair<Vec3, Vec3>& bbox(OMesh::FaceHandle f) {
-    const size_t i = size_t(f.idx());
-    if (cache_.size() < m_.n_faces()) cache_.resize(m_.n_faces()), cache_valid_.resize(m_.n_faces(), 0);
-    if (!cache_valid_[i]) {
-      Vec3 lo = Vec3::Constant(1e300), hi = -lo;
-      for (auto x : m_.fv_range(f)) lo = lo.cwiseMin(pos(m_, x)), hi = hi.cwiseMax(pos(m_, x));
-      cache_[i] = {lo, hi};
-      cache_valid_[i] = 1;
+  bool face_is_clear(OMesh::FaceHandle f, VH v, const Vec3& target, int vid, const Vec3* t, const int* ti) {
+    Vec3 u[3];
+    int ui[3], k = 0;
+    bool touches_v = false;
+    for (auto x : m_.fv_range(f)) {
+      touches_v |= (x == v);
+      u[k] = x == v ? target : pos(m_, x);
+      ui[k++] = x == v ? vid : x.idx();
     }
-    return cache_[i];
+    if (touches_v && (ui[0] == ui[1] || ui[1] == ui[2] || ui[0] == ui[2])) return true;  // vanishes
+    return !improper_contact(t, ti, u, ui);
+  }
+
+  FaceGrid::Box box_of(OMesh::FaceHandle f) const {
+    Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+    for (auto x : m_.fv_range(f)) lo = lo.cwiseMin(pos(m_, x)), hi = hi.cwiseMax(pos(m_, x));
+    return {lo, hi};
   }
 
   OMesh& m_;
   const ModelClearance& model_;
   double min_area2_;
-  std::vector<std::pair<Vec3, Vec3>> cache_;
-  std::vector<uint8_t> cache_valid_;
+  FaceGrid grid_;
+  std::vector<int> faces_of_v_;
+  std::vector<std::array<Vec3, 2>> fan_points_;
 };
 
 }  // namespace
@@ -249,13 +403,73 @@ Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& 
                           RefineStats* stats) {
   OMesh m = to_openmesh(cage);
   SafeCageEditor editor(m, model, std::pow(1e-6 * delta * delta, 2));
-  const int n = collapse_edges(m, delta, [&](HH h) {
-    const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
-    if (!editor.allows(v0, pos(m, v1), h)) return false;
-    editor.moved(v0);
-    editor.moved(v1);
-    return true;
-  });
+  const int n = queue_collapse(
+      m, delta, [&](HH h) { return edge_length(m, h); },
+      [&](HH h) { return editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h); },
+      [&](VH v0, VH) { editor.before_change(v0); }, [&](VH, VH v1) { editor.after_change(v1); });
+  if (stats) {
+    stats->close_merges += n;
+    stats->refused += editor.refused;
+  }
+  return from_openmesh(m);
+}
+
+namespace {
+
+// Sum of squared distances to a set of planes, as the symmetric 4x4 matrix of Garland and
+// Heckbert's quadric error metric.
+using Quadric = Eigen::Matrix4d;
+
+double quadric_error(const Quadric& q, const Vec3& p) {
+  const Eigen::Vector4d x(p.x(), p.y(), p.z(), 1.0);
+  return std::max(0.0, x.dot(q * x));
+}
+
+// Per vertex: the distinct planes of the faces around it (a plane counts once however many
+// faces lie on it), so the error of a point is the sum of its squared distances to the cage
+// surface's planes near the vertex.
+std::vector<Quadric> vertex_quadrics(const OMesh& m) {
+  std::vector<Quadric> q(m.n_vertices(), Quadric::Zero());
+  std::vector<Eigen::Vector4d> planes;
+  for (auto v : m.vertices()) {
+    planes.clear();
+    for (auto f : m.vf_range(v)) {
+      Vec3 c[3];
+      int k = 0;
+      for (auto x : m.fv_range(f)) c[k++] = pos(m, x);
+      Vec3 n = (c[1] - c[0]).cross(c[2] - c[0]);
+      if (n.norm() == 0.0) continue;
+      n.normalize();
+      const Eigen::Vector4d pl(n.x(), n.y(), n.z(), -n.dot(c[0]));
+      bool seen = false;
+      for (const auto& o : planes) seen |= (o - pl).cwiseAbs().maxCoeff() < 1e-9 * (1.0 + std::abs(pl[3]));
+      if (seen) continue;
+      planes.push_back(pl);
+      q[size_t(v.idx())] += pl * pl.transpose();
+    }
+  }
+  return q;
+}
+
+}  // namespace
+
+Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& model,
+                   RefineStats* stats) {
+  OMesh m = to_openmesh(cage);
+  SafeCageEditor editor(m, model, std::pow(1e-6 * max_distance * max_distance, 2));
+  std::vector<Quadric> q = vertex_quadrics(m);
+  const int n = queue_collapse(
+      m, max_distance * max_distance,
+      [&](HH h) {
+        const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
+        return quadric_error(q[size_t(v0.idx())] + q[size_t(v1.idx())], pos(m, v1));
+      },
+      [&](HH h) { return editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h); },
+      [&](VH v0, VH) { editor.before_change(v0); },
+      [&](VH v0, VH v1) {
+        editor.after_change(v1);
+        q[size_t(v1.idx())] += q[size_t(v0.idx())];
+      });
   if (stats) {
     stats->close_merges += n;
     stats->refused += editor.refused;
@@ -268,9 +482,14 @@ Mesh shrink_toward_model(const Mesh& cage, double step, const ModelClearance& mo
   OMesh m = to_openmesh(cage);
   SafeCageEditor editor(m, model, std::pow(1e-6 * step * step, 2));
   int moves = 0;
+  // A vertex is tried again in the next round only if it or a neighbour moved in this one
+  // (otherwise the same moves would be refused again).
+  std::vector<uint8_t> active(m.n_vertices(), 1), next(m.n_vertices(), 0);
   for (int round = 0; round < 4; ++round) {
     int moved_this_round = 0;
+    std::fill(next.begin(), next.end(), 0);
     for (auto v : m.vertices()) {
+      if (!active[size_t(v.idx())]) continue;
       Vec3 normal = Vec3::Zero();
       for (auto f : m.vf_range(v)) {
         Vec3 c[3];
@@ -280,17 +499,25 @@ Mesh shrink_toward_model(const Mesh& cage, double step, const ModelClearance& mo
       }
       if (normal.norm() == 0.0) continue;
       normal.normalize();
+      // The shortest move first: when it is refused (the common case) the longer ones almost
+      // always are too, so each refused vertex costs one test.
+      const Vec3 p0 = pos(m, v);
+      if (!editor.allows(v, p0 - 0.25 * step * normal, HH(), 1.25)) continue;
       for (double t : {step, 0.5 * step, 0.25 * step}) {
-        const Vec3 target = pos(m, v) - t * normal;
-        if (editor.allows(v, target, HH(), 1.25)) {
+        const Vec3 target = p0 - t * normal;
+        if (t == 0.25 * step || editor.allows(v, target, HH(), 1.25)) {
+          editor.before_change(v);
           m.set_point(v, {target.x(), target.y(), target.z()});
-          editor.moved(v);
+          editor.after_change(v);
           ++moved_this_round;
+          next[size_t(v.idx())] = 1;
+          for (auto u : m.vv_range(v)) next[size_t(u.idx())] = 1;
           break;
         }
       }
     }
     moves += moved_this_round;
+    active.swap(next);
     if (moved_this_round == 0) break;
   }
   if (stats) stats->shrink_moves += moves;

@@ -18,14 +18,24 @@ struct RefineStats {
 // Precondition: closed, 2-manifold, oriented triangle mesh. Throws Error otherwise.
 Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, RefineStats* stats = nullptr);
 
-// Collapses edges no longer than `delta` (shortest first, repeated until none is accepted).
+// Collapses edges no longer than `delta`, shortest first (a priority queue; a refused edge is
+// tried again only after a collapse next to it).
 // A collapse is accepted only if the region it sweeps meets no part of the model, no face flips
 // or degenerates, and no new face meets another face of the cage. So a cage that strictly
 // enclosed the model and was free of self-intersections stays so.
 Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& model,
                           RefineStats* stats = nullptr);
 
-// Moves each vertex inwards along its normal by `step` (or half, or a quarter), four rounds,
+// Collapses edges in order of increasing quadric error (Garland and Heckbert) measured against
+// the planes of the input cage's faces, each onto the endpoint with the smaller error, until the
+// cheapest collapse would move the surface by more than about `max_distance` (model units: the
+// error is a sum of squared distances to the planes around both endpoints, compared with
+// max_distance^2). The same acceptance rule as merge_close_vertices keeps enclosure.
+Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& model,
+                   RefineStats* stats = nullptr);
+
+// Moves each vertex inwards along its normal by `step` (or half, or a quarter; a vertex whose
+// quarter step is refused stays), four rounds, a vertex retried only if it or a neighbour moved,
 // accepting a move only under the same conditions as merge_close_vertices, with the swept region
 // tested 25% deeper than the move so the cage keeps some clearance from the model. Tightens the
 // cage, which the voxel hull leaves up to a voxel away from the surface.

@@ -37,6 +37,34 @@ TEST(MergeCloseVertices, NeverLetsTheCageMeetTheModel) {
   EXPECT_TRUE(c.encloses) << c.failures();
 }
 
+TEST(SimplifyCage, NeverLetsTheCageMeetTheModel) {
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 2);
+  const Mesh cage = sphere({0, 0, 0}, 1.08, 3);
+  ASSERT_TRUE(check_cage(cage, ball).encloses);
+  const ModelClearance clearance(ball);
+  RefineStats stats;
+  const Mesh refined = simplify_cage(cage, 0.5, clearance, &stats);
+  EXPECT_GT(stats.refused, 0);
+  EXPECT_LT(refined.V.rows(), cage.V.rows());
+  const CageChecks c = check_cage(refined, ball);
+  EXPECT_TRUE(c.encloses) << c.failures();
+}
+
+TEST(SimplifyCage, ZeroErrorKeepsTheVoxelHullsVolume) {
+  // The voxel hull of a ball (grid coordinates) around a tiny model at its centre: a zero
+  // error bound allows only collapses that keep every face plane.
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
+  const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
+  const PartialCages p = build_partial_cages(g, decompose(ball, g));
+  const Vec3 centre = p.voxel_hull.V.colwise().mean().transpose();
+  const Mesh tiny = sphere(centre, 0.1, 1);
+  const ModelClearance clearance(tiny);
+  const Mesh refined = simplify_cage(p.voxel_hull, 1e-9, clearance);
+  EXPECT_LT(refined.V.rows(), p.voxel_hull.V.rows() / 2);
+  EXPECT_DOUBLE_EQ(signed_volume(refined), signed_volume(p.voxel_hull));
+  EXPECT_TRUE(check_cage(refined, tiny).encloses);
+}
+
 TEST(MergeCloseVertices, CollapsesFreelyWhenNothingIsNear) {
   const Mesh tiny = sphere({0, 0, 0}, 0.1, 1);
   const Mesh cage = sphere({0, 0, 0}, 2.0, 2);
