@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/mesh_io.hpp"
 #include "test_shapes.hpp"
 
 namespace fs = std::filesystem;
@@ -75,4 +76,34 @@ TEST(Cli, BadInputGivesMessageAndNoOutput) {
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --union magic", &err), 2);
   EXPECT_EQ(run("frobnicate", &err), 2);
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, DeformMovesTheModelWithTheCageAndKeepsItsFaces) {
+  const fs::path cage = scratch() / "cow-cage.off", moved = scratch() / "cow-cage-moved.off",
+                 out = scratch() / "cow-deformed.off", report = scratch() / "deform.json";
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
+  // The deformed cage: the cage translated by (1, 2, 3), written by the library itself.
+  cagekit::Mesh c = cagekit::load_mesh(cage.string());
+  c.V.rowwise() += Eigen::RowVector3d(1, 2, 3);
+  cagekit::save_mesh(c, moved.string());
+  ASSERT_EQ(run("deform " + cow + " " + cage.string() + " " + moved.string() + " -o " + out.string() +
+                " --report " + report.string()), 0);
+  const cagekit::Mesh model = cagekit::load_mesh(cow), deformed = cagekit::load_mesh(out.string());
+  ASSERT_EQ(deformed.V.rows(), model.V.rows());
+  EXPECT_EQ(deformed.F, model.F);
+  EXPECT_LT((deformed.V.rowwise() - Eigen::RowVector3d(1, 2, 3) - model.V).cwiseAbs().maxCoeff(), 1e-4);
+  const std::string json = slurp(report);
+  EXPECT_NE(json.find("\"bind\""), std::string::npos);
+  EXPECT_NE(json.find("\"deform\""), std::string::npos);
+}
+
+TEST(Cli, DeformRefusesACageWithOtherVerticesOrFaces) {
+  const fs::path cage = scratch() / "cow-cage2.off", other = scratch() / "other.off", out = scratch() / "never2.off";
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
+  std::ofstream(other) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  std::string err;
+  EXPECT_EQ(run("deform " + cow + " " + cage.string() + " " + other.string() + " -o " + out.string(), &err), 1);
+  EXPECT_NE(err.find("does not match"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("deform " + cow + " " + cage.string(), &err), 2);
 }
