@@ -161,7 +161,9 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     if (k.key == GLFW_KEY_F12) ui.want_screenshot = true;
     const bool shift = (k.mods & GLFW_MOD_SHIFT) != 0;
     const bool popup = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
+    const bool alt = (k.mods & GLFW_MOD_ALT) != 0;
     if (ctrl && shift && k.key == GLFW_KEY_E) ui.want_export = false, ui.want_export_deformed = true;
+    if (ctrl && alt && k.key == GLFW_KEY_E) ui.want_export = false, ui.want_export_deformed_cage = true;
     if (ctrl && shift && k.key == GLFW_KEY_L) ui.want_load_deformed = true;
     if (ctrl && !shift && k.key == GLFW_KEY_L) ui.want_load_cage = true;
     if (ctrl && !io.WantCaptureKeyboard && !popup) {  // cage edits, in any mode

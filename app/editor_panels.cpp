@@ -31,7 +31,7 @@ const char* kShortcutsText =
     "Deformation (the model is bound to the cage after each generation or File > Load cage):\n"
     "Tab: deform mode on / off\n"
     "Ctrl+L: load a cage and bind it    Ctrl+Shift+L: load a deformed cage and apply it\n"
-    "Ctrl+Shift+E: export the deformed model (or the deformed cage, in the dialog)\n"
+    "Ctrl+Shift+E: export the deformed model    Ctrl+Alt+E: export the deformed cage\n"
     "Ctrl+Z: undo a cage edit    Ctrl+Shift+Z or Ctrl+Y: redo    Ctrl+R: reset to the rest cage\n"
     "In deform mode:\n"
     "  Click: select a cage vertex    Shift+click: add / remove    Drag on empty space: box select\n"
@@ -92,7 +92,7 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     if (ImGui::MenuItem("Load cage...", "Ctrl+L", false, s.model != nullptr)) ui.want_load_cage = true;
     if (ImGui::MenuItem("Load deformed cage...", "Ctrl+Shift+L", false, deform_bound(s))) ui.want_load_deformed = true;
     if (ImGui::MenuItem("Export deformed model...", "Ctrl+Shift+E", false, deform_bound(s))) ui.want_export_deformed = true;
-    if (ImGui::MenuItem("Export deformed cage...", nullptr, false, deform_bound(s))) ui.want_export_deformed_cage = true;
+    if (ImGui::MenuItem("Export deformed cage...", "Ctrl+Alt+E", false, deform_bound(s))) ui.want_export_deformed_cage = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Save screenshot...", "F12")) ui.want_screenshot = true;
     ImGui::Separator();
@@ -361,7 +361,7 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   ImGui::SameLine();
   if (ImGui::Checkbox("ghost (H)", &d.ghost)) {}
   ImGui::SameLine();
-  if (ImGui::Checkbox("influence (I)", &d.influence)) d.colors_dirty = true;
+  if (ImGui::Checkbox("weights (I)", &d.influence)) d.colors_dirty = true;
   const int nsel = selected_count(s);
   if (nsel > 0) {
     // The selected vertex's position (the centroid of several); typing moves the selection.
@@ -420,7 +420,9 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   }
   if (!ImGui::BeginPopupModal("Discard cage edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "discard";
-  ImGui::Text("The cage has %d edits. A new cage throws them away.", int(d.undo.size() + d.redo.size()));
+  const int edits = int(d.undo.size() + d.redo.size());
+  ImGui::Text("The cage has %d edit%s (undo and redo). A new cage throws %s away.", edits, edits == 1 ? "" : "s",
+              edits == 1 ? "it" : "them");
   ImGui::TextDisabled("Export the deformed model or cage first to keep them.");
   if (ImGui::Button("Discard edits")) {
     auto action = std::move(d.pending_discard);

@@ -32,10 +32,11 @@ std::vector<glm::vec4> EditorScene::model_colors(const EditorState& s) const {
   std::vector<glm::vec4> colors;
   const Decomposition* parts = shown_parts(s);
   const DeformState& d = s.deform;
-  const int sel = first_selected(s);
-  if (d.influence && deform_bound(s) && sel >= 0) {
-    // Influence of the (first) selected cage vertex, scaled to its largest weight.
-    const auto w = d.deformer->weights().col(sel);
+  if (d.influence && deform_bound(s) && first_selected(s) >= 0) {
+    // Influence of the selected cage vertices (the sum of their weights), scaled to its largest.
+    Eigen::VectorXf w = Eigen::VectorXf::Zero(d.deformer->model_points());
+    for (size_t i = 0; i < d.selected.size(); ++i)
+      if (d.selected[i]) w += d.deformer->weights().col(Eigen::Index(i));
     const float top = std::max(w.maxCoeff(), 1e-6f);
     colors.resize(size_t(w.size()));
     for (Eigen::Index i = 0; i < w.size(); ++i) colors[size_t(i)] = render::influence_color(w[i] / top);
@@ -187,7 +188,7 @@ void EditorScene::draw(const EditorState& s, float aspect) {
   }
   // Translucent last.
   if (l.voxels && l.voxels_outer) renderer_.draw_voxels(voxels_outer_, frame_, slice, s.voxel_shrink, 0.25f);
-  if (deformed && s.deform.ghost) renderer_.draw_shaded(model_, 0.3f);
+  if (deformed && s.deform.ghost) renderer_.draw_ghost(model_, legend::kGhost);
   if (l.cage && l.cage_faces) renderer_.draw_shaded(cage_faces_, s.cage_alpha);
 }
 

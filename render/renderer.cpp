@@ -50,6 +50,19 @@ void Renderer::draw_shaded(const TriangleBatch& b, float alpha) {
   restore();
 }
 
+void Renderer::draw_ghost(const TriangleBatch& b, const glm::vec4& color) {
+  if (b.empty()) return;
+  blend_state(color.a);
+  use_with_camera(mesh_);
+  mesh_.set("u_alpha", 1.0f);
+  mesh_.set("u_override", color);
+  mesh_.set("u_lit", 1);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(4.0f, 64.0f);
+  b.draw();
+  restore();
+}
+
 void Renderer::draw_wireframe(const TriangleBatch& b, const glm::vec4& color) {
   if (b.empty()) return;
   blend_state(color.a);

@@ -22,6 +22,9 @@ class Renderer {
 
   // Shaded triangles; alpha < 1 draws blended without depth writes (draw those last).
   void draw_shaded(const TriangleBatch& b, float alpha = 1.0f);
+  // Lit triangles in one translucent colour pushed slightly back in depth, so that a coinciding
+  // opaque surface drawn before wins (the rest model behind the deformed one). Draw it last.
+  void draw_ghost(const TriangleBatch& b, const glm::vec4& color);
   // The triangles' edges in one colour, slightly in front of the faces.
   void draw_wireframe(const TriangleBatch& b, const glm::vec4& color);
   void draw_lines(const LineBatch& b, float line_width = 1.0f, float depth_bias = 0.0f);
