@@ -31,8 +31,6 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     if (f <= 0.0 || f == inf) return inf;
     return f < opt.mu0 ? std::log(opt.mu0 / f) : std::log(f / opt.mu1);
   };
-  double best_distance = inf;
-  result.voxel_size = std::sqrt(fine * coarse);
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
     const double s = std::sqrt(fine * coarse);
@@ -42,6 +40,9 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     step.voxel_size = s;
     step.narrow_parts = parts.narrow_parts;
     step.inner_voxels = grid.count(VoxelClass::Inner);
+    int64_t broad = 0;
+    for (int b : parts.vertex_broad_part) broad += b >= 0;
+    step.broad_fraction = model.V.rows() > 0 ? double(broad) / double(model.V.rows()) : 0.0;
     if (step.inner_voxels == 0) step.f = inf;
     else if (parts.narrow_parts == 0) step.f = 0.0;
     else {
@@ -60,24 +61,32 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
       step.f = counted > 0 ? sum / counted : 0.0;
     }
     result.iterations.push_back(step);
-    const double d = distance(step.f);
-    if (d < best_distance || (d == best_distance && d < inf && s > result.voxel_size)) {
-      best_distance = d;
-      result.voxel_size = s;
-    }
-    if (d == 0.0) {
+    if (distance(step.f) == 0.0) {
       result.converged = true;
       result.voxel_size = s;
-      break;
+      return result;
     }
     if (step.f < opt.mu0) fine = s;
     else coarse = s;
   }
-  if (best_distance == inf) {
-    // Never a finite, positive f: the finest size tried (it sees the most of the model).
-    result.voxel_size = fine;
-    for (const auto& step : result.iterations) result.voxel_size = std::min(result.voxel_size, step.voxel_size);
+  // Not converged: the candidates are the steps whose share of vertices in broad parts is
+  // within `relative_broad_share` of the best share seen; among them the f nearest to the range
+  // (ties: the coarser), or, when no candidate has a finite positive f, the finest candidate.
+  double best_share = 0.0;
+  for (const auto& step : result.iterations) best_share = std::max(best_share, step.broad_fraction);
+  double best_distance = inf, finest = inf;
+  result.voxel_size = 0.0;
+  for (const auto& step : result.iterations) {
+    if (step.broad_fraction < opt.relative_broad_share * best_share) continue;
+    finest = std::min(finest, step.voxel_size);
+    const double d = distance(step.f);
+    if (d < best_distance || (d == best_distance && d < inf && step.voxel_size > result.voxel_size)) {
+      best_distance = d;
+      result.voxel_size = step.voxel_size;
+    }
   }
+  if (best_distance == inf) result.voxel_size = finest;
+  if (result.iterations.empty()) result.voxel_size = std::sqrt(fine * coarse);
   return result;
 }
 
