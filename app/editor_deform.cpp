@@ -311,7 +311,8 @@ void set_cage_positions(EditorState& s, const Points& cage, bool full) {
     d.applied = cage.cast<float>();
     d.deformer->deform_into(d.applied, d.model);
   }
-  d.stats.last_update_ms = ms_since(t0);
+  d.stats.frame_update_ms += ms_since(t0);
+  if (!d.stats.last_update_columns && !full) d.stats.columns = false;
   d.model_dirty = true;
   s.cage_dirty = true;
 }
@@ -466,8 +467,8 @@ bool deform_key(EditorState& s, int key, int mods) {
       end_tool(s, false);
       return true;
     case GLFW_KEY_A:
-      if (d.tool == CageTool::None) {
-        const char v = has_selection(d) ? 0 : 1;
+      if (d.tool == CageTool::None) {  // all; when all are selected already, none
+        const char v = std::count(d.selected.begin(), d.selected.end(), char(1)) == long(d.selected.size()) ? 0 : 1;
         std::fill(d.selected.begin(), d.selected.end(), v);
         d.colors_dirty = true;
         s.cage_dirty = true;
@@ -603,13 +604,16 @@ void deform_overlay(const EditorState& s) {
   dl->AddText(corner, IM_COL32(255, 230, 150, 255), hint);
 }
 
-void record_drag_frame(EditorState& s, double frame_ms) {
+void record_drag_frame(EditorState& s, double frame_ms, double upload_ms) {
   DeformStats& st = s.deform.stats;
   const double n = st.drag_frames;
   st.drag_frame_avg = (st.drag_frame_avg * n + frame_ms) / (n + 1);
   st.drag_frame_max = std::max(st.drag_frame_max, frame_ms);
-  st.update_avg = (st.update_avg * n + st.last_update_ms) / (n + 1);
-  st.update_max = std::max(st.update_max, st.last_update_ms);
+  st.update_avg = (st.update_avg * n + st.frame_update_ms) / (n + 1);
+  st.update_max = std::max(st.update_max, st.frame_update_ms);
+  st.upload_avg = (st.upload_avg * n + upload_ms) / (n + 1);
+  st.upload_max = std::max(st.upload_max, upload_ms);
+  st.frame_update_ms = 0;
   ++st.drag_frames;
 }
 

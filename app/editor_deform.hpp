@@ -59,7 +59,7 @@ int well_separated_cage_vertex(const EditorState& s, glm::vec2* where = nullptr)
 void deform_overlay(const EditorState& s);
 
 // Statistics of a drag frame (ms); called by the main loop while a drag or transform runs.
-void record_drag_frame(EditorState& s, double frame_ms);
+void record_drag_frame(EditorState& s, double frame_ms, double upload_ms);
 bool deform_dragging(const EditorState& s);
 
 }  // namespace cagekit::editor

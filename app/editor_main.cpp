@@ -425,11 +425,12 @@ int main(int argc, char** argv) {
       handle_input(s, ui, float(vh) / sy);
       if (s.deform.mode) deform_overlay(s);
       const bool dragging = deform_dragging(s);
-      if (dragging) record_drag_frame(s, frame_ms);
-      else if (was_dragging && opt.verbose) {
+      if (dragging && !was_dragging) s.deform.stats.begin_drag();
+      if (!dragging && was_dragging && opt.verbose) {
         const DeformStats& d = s.deform.stats;
-        std::fprintf(stderr, "cagekit: drag: %d frames, frame avg %.1f ms, max %.1f ms; model update avg %.2f ms, max %.2f ms\n",
-                     d.drag_frames, d.drag_frame_avg, d.drag_frame_max, d.update_avg, d.update_max);
+        std::fprintf(stderr, "cagekit: drag (%s): %d frames, frame avg %.1f ms, max %.1f ms; model update avg %.2f ms, max %.2f ms; upload avg %.2f ms, max %.2f ms\n",
+                     d.columns ? "weight columns" : "full product", d.drag_frames, d.drag_frame_avg, d.drag_frame_max,
+                     d.update_avg, d.update_max, d.upload_avg, d.upload_max);
       }
       was_dragging = dragging;
       ImGui::Render();
@@ -437,6 +438,8 @@ int main(int argc, char** argv) {
       const bool cage_before = s.stats.cage_arrived && s.result;  // a generated cage arrived
       s.stats.cage_arrived = false;
       const double upload_ms = scene->update(s);
+      if (dragging) record_drag_frame(s, frame_ms, upload_ms);
+      else s.deform.stats.frame_update_ms = 0;
       glViewport(0, 0, fb_w, fb_h);
       glClearColor(legend::kBackground.r, legend::kBackground.g, legend::kBackground.b, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -35,7 +35,7 @@ const char* kShortcutsText =
     "Ctrl+Z: undo a cage edit    Ctrl+Shift+Z or Ctrl+Y: redo    Ctrl+R: reset to the rest cage\n"
     "In deform mode:\n"
     "  Click: select a cage vertex    Shift+click: add / remove    Drag on empty space: box select\n"
-    "  Drag a vertex: move the selection in the view plane    A: select all / none\n"
+    "  Drag a vertex: move the selection in the view plane    A: select all (again: none)\n"
     "  G / R / S: grab / rotate / scale the selection    X / Y / Z: lock to that axis (again: free)\n"
     "  Enter or left click: confirm    Esc or right click: cancel\n"
     "  Alt+left drag: orbit    Middle or Alt+Shift+left drag: pan    Wheel: zoom\n"
@@ -408,8 +408,8 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   ImGui::SameLine();
   if (ImGui::Button("Load deformed...")) ui.want_load_deformed = true;
   if (d.stats.drag_frames > 0)
-    ImGui::Text("drag: frame avg %.1f ms, max %.1f; update %.2f ms", d.stats.drag_frame_avg, d.stats.drag_frame_max,
-                d.stats.update_avg);
+    ImGui::Text("last drag: frame %.1f ms (max %.1f), update %.2f + upload %.2f ms", d.stats.drag_frame_avg,
+                d.stats.drag_frame_max, d.stats.update_avg, d.stats.upload_avg);
 }
 
 void discard_dialog(EditorState& s, PanelsUi& ui) {

@@ -84,9 +84,16 @@ struct DeformStats {
   // While a vertex drag or a G/R/S transform runs: frame time and model update time.
   int drag_frames = 0;
   double drag_frame_avg = 0, drag_frame_max = 0;
-  double update_avg = 0, update_max = 0;  // model positions + upload, ms
-  double last_update_ms = 0;
+  double update_avg = 0, update_max = 0;  // model positions (weights x cage), ms per frame
+  double upload_avg = 0, upload_max = 0;  // normals and GPU upload of the deformed model, ms
+  bool columns = true;                    // every update of the drag used single weight columns
+  double frame_update_ms = 0;             // this frame's model updates so far
   bool last_update_columns = false;       // the last update used single columns
+  void begin_drag() {
+    drag_frames = 0;
+    drag_frame_avg = drag_frame_max = update_avg = update_max = upload_avg = upload_max = 0;
+    columns = true;
+  }
 };
 
 // Live deformation: the bound cage, its current positions, the deformed model, the selection,
