@@ -149,6 +149,29 @@ void write_triangle_soup(const Mesh& m, const std::string& path) {
   write_file_atomically(path, out.str());
 }
 
+// The vertex count an ASCII or binary OFF/PLY header declares (-1 when there is none: OBJ, STL,
+// or a header that cannot be read), to tell a truncated file from other damage.
+long declared_vertex_count(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string word;
+  const std::string ext = lower_extension(path);
+  if (ext == ".off") {
+    if (!(in >> word) || word.find("OFF") == std::string::npos) return -1;
+    long nv = -1;
+    return (in >> nv) ? nv : -1;
+  }
+  if (ext == ".ply") {
+    std::string line;
+    while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+      std::istringstream l(line);
+      std::string a, b;
+      long n = -1;
+      if (l >> a >> b >> n && a == "element" && b == "vertex") return n;
+    }
+  }
+  return -1;
+}
+
 }  // namespace
 
 bool is_supported_mesh_extension(const std::string& path) {
@@ -191,6 +214,10 @@ Mesh load_mesh(const std::string& path) {
     std::string line = s.substr(0, s.find('\n'));
     return line.empty() ? std::string("not a valid mesh file (truncated or corrupt?)") : line;
   };
+  const long declared = declared_vertex_count(path);
+  if (declared > 0 && long(om.n_vertices()) < declared)
+    throw Error("cannot read '" + path + "': the file is truncated (its header declares " +
+                std::to_string(declared) + " vertices, it holds " + std::to_string(om.n_vertices()) + ")");
   if (!ok) throw Error("cannot read '" + path + "': " + first_line(messages));
   if (messages.find("invalid vertex index") != std::string::npos)
     throw Error("cannot read '" + path + "': a face refers to a vertex index out of range");

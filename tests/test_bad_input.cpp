@@ -1,0 +1,150 @@
+// A corpus of broken and awkward files, made here: each must end in a clear one-line error
+// (exit 1, no output file) or a verified cage (exit 0); never a crash, a hang or exit 3.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "core/mesh_io.hpp"
+#include "test_shapes.hpp"
+
+namespace fs = std::filesystem;
+using namespace cagekit;
+
+namespace {
+
+fs::path corpus_dir() {
+  fs::path d = fs::temp_directory_path() / ("cagekit-corpus-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string off_text(const Mesh& m) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "OFF\n" << m.V.rows() << " " << m.F.rows() << " 0\n";
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) s << m.V(i, 0) << " " << m.V(i, 1) << " " << m.V(i, 2) << "\n";
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) s << "3 " << m.F(f, 0) << " " << m.F(f, 1) << " " << m.F(f, 2) << "\n";
+  return s.str();
+}
+
+enum class Expect { Error, Cage };
+
+struct Case {
+  std::string name, text;
+  Expect expect;
+};
+
+std::vector<Case> corpus() {
+  const Mesh ball = test::sphere({0, 0, 0}, 1.0, 2);
+  const std::string good = off_text(ball);
+  std::vector<Case> c;
+  c.push_back({"truncated.off", good.substr(0, good.size() / 2), Expect::Error});
+  c.push_back({"truncated_header.off", "OFF\n642 1280", Expect::Error});
+  std::mt19937 rng(5);
+  std::string noise(4096, '\0');
+  for (char& ch : noise) ch = char(rng() & 0xff);
+  c.push_back({"random.off", noise, Expect::Error});
+  c.push_back({"random.stl", noise, Expect::Error});
+  c.push_back({"random.ply", noise, Expect::Error});
+  c.push_back({"random.obj", noise, Expect::Error});
+  c.push_back({"wrong_header.off", "PLY\n" + good.substr(4), Expect::Error});
+  c.push_back({"wrong_header.ply", "ply\nformat ascii 9.0\nend_header\n", Expect::Error});
+  c.push_back({"nan.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\nnan 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n", Expect::Error});
+  c.push_back({"inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 inf\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n", Expect::Error});
+  c.push_back({"huge.off", "OFF\n4 4 0\n0 0 0\n1e300 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n", Expect::Error});
+  c.push_back({"index_out_of_range.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 9\n3 0 3 2\n3 1 2 3\n", Expect::Error});
+  c.push_back({"negative_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 -9\nf 1 4 3\nf 2 3 4\n", Expect::Error});
+  c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
+  c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
+  c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});
+  {  // faces with a repeated vertex, and zero-area faces, among good ones
+    std::string t = good;
+    const size_t p = t.find(' ', 4);
+    const int nf = int(ball.F.rows());
+    t.replace(t.find(std::to_string(nf), p), std::to_string(nf).size(), std::to_string(nf + 2));
+    t += "3 0 0 1\n3 0 1 1\n";
+    c.push_back({"repeated_vertex_faces.off", t, Expect::Cage});
+  }
+  {
+    Mesh z = ball;  // zero-area: three collinear vertices appended
+    z.V.conservativeResize(z.V.rows() + 3, 3);
+    z.V.row(z.V.rows() - 3) << 0, 0, 0.1;
+    z.V.row(z.V.rows() - 2) << 0, 0, 0.2;
+    z.V.row(z.V.rows() - 1) << 0, 0, 0.3;
+    z.F.conservativeResize(z.F.rows() + 1, 3);
+    z.F.row(z.F.rows() - 1) << int(z.V.rows()) - 3, int(z.V.rows()) - 2, int(z.V.rows()) - 1;
+    c.push_back({"zero_area_face.off", off_text(z), Expect::Cage});
+  }
+  {
+    Mesh d = ball;  // every vertex twice (faces use the first copies; the rest are unused)
+    d.V.conservativeResize(2 * ball.V.rows(), 3);
+    d.V.bottomRows(ball.V.rows()) = ball.V;
+    c.push_back({"duplicated_vertices.off", off_text(d), Expect::Cage});
+  }
+  {
+    Mesh open = ball;
+    open.F.conservativeResize(open.F.rows() - 3, 3);
+    c.push_back({"open_mesh.off", off_text(open), Expect::Cage});
+  }
+  {  // two balls sharing an edge-fan: a non-manifold edge
+    Mesh nm = test::concatenate(ball, test::transformed(ball, Mat3::Identity(), {2.0, 0, 0}));
+    nm.F.conservativeResize(nm.F.rows() + 1, 3);
+    nm.F.row(nm.F.rows() - 1) << nm.F(0, 0), nm.F(0, 1), int(ball.V.rows());
+    c.push_back({"nonmanifold_edge.off", off_text(nm), Expect::Cage});
+  }
+  c.push_back({"two_disjoint_models.off",
+               off_text(test::concatenate(ball, test::transformed(ball, Mat3::Identity(), {5.0, 1.0, 0}))), Expect::Cage});
+  c.push_back({"point_cloud.off", [&] {
+                 Mesh pc;
+                 pc.V = test::sphere({0, 0, 0}, 1.0, 4).V;
+                 return off_text(pc);
+               }(), Expect::Cage});
+  return c;
+}
+
+int run_cli(const std::string& args, std::string& err) {
+  const std::string errfile = (corpus_dir() / "stderr.txt").string();
+  const int status = std::system(("timeout 120 " + std::string(CAGEKIT_CLI) + " " + args + " >/dev/null 2>" + errfile).c_str());
+  std::ifstream in(errfile);
+  std::stringstream s;
+  s << in.rdbuf();
+  err = s.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace
+
+class BadInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ClearErrorOrVerifiedCage) {
+  const Case& c = GetParam();
+  const fs::path in = corpus_dir() / c.name, out = corpus_dir() / (c.name + ".cage.obj");
+  std::ofstream(in, std::ios::binary) << c.text;
+  fs::remove(out);
+  std::string err;
+  const int code = run_cli("generate " + in.string() + " -o " + out.string(), err);
+  std::printf("%s -> exit %d %s", c.name.c_str(), code, err.c_str());
+  if (c.expect == Expect::Error) {
+    EXPECT_EQ(code, 1) << err;
+    EXPECT_NE(err.find("error: "), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+    EXPECT_FALSE(fs::exists(out));
+    if (c.name.rfind("truncated", 0) == 0) EXPECT_NE(err.find("truncated"), std::string::npos) << err;
+    if (c.name.rfind("nan", 0) == 0 || c.name.rfind("inf", 0) == 0)
+      EXPECT_NE(err.find("NaN or infinite"), std::string::npos) << err;
+  } else {
+    EXPECT_EQ(code, 0) << err;
+    EXPECT_TRUE(fs::exists(out));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(corpus()),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           for (char& ch : n) if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
