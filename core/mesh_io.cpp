@@ -214,6 +214,33 @@ Mesh load_mesh(const std::string& path) {
     std::string line = s.substr(0, s.find('\n'));
     return line.empty() ? std::string("not a valid mesh file (truncated or corrupt?)") : line;
   };
+  if (!ok && lower_extension(path) == ".off") {
+    // OpenMesh wants the OFF keyword first; files from CGAL tools start with '#' comment lines.
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream clean;
+    bool had_comment = false;
+    for (std::string line; std::getline(in, line);) {
+      const size_t hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash), had_comment = true;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      clean << line << '\n';
+    }
+    if (had_comment) {
+      const std::string tmp = temporary_sibling(
+          (std::filesystem::temp_directory_path() / std::filesystem::path(path).filename()).string());
+      write_file_atomically(tmp, clean.str());
+      om.clear();
+      {
+        std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
+        CapturedOpenMeshErrors captured;
+        OpenMesh::IO::Options opt;
+        ok = OpenMesh::IO::read_mesh(om, tmp, opt);
+        messages = captured.text.str();
+      }
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+    }
+  }
   const long declared = declared_vertex_count(path);
   if (declared > 0 && long(om.n_vertices()) < declared)
     throw Error("cannot read '" + path + "': the file is truncated (its header declares " +
