@@ -11,6 +11,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CAGEKIT_BUILD_EDITOR "Build the OpenGL editor (needs GLFW, Dear ImGui, epoxy)" ON)
 option(CAGEKIT_BUILD_TESTS "Build the GoogleTest tests" ON)
+option(CAGEKIT_FUZZ "Build the libFuzzer target with address and undefined-behaviour sanitizers (clang)" OFF)
+if(CAGEKIT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -26,6 +31,10 @@ if(EXISTS ${CAGEKIT_CGAL_DATA_ARCHIVE} AND NOT EXISTS ${CAGEKIT_DATA_DIR}/cow.of
 endif()
 
 add_subdirectory(core)
+if(CAGEKIT_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(tools)

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer target with clang + ASan/UBSan in build-fuzz/ and fuzzes loading plus
+# generation for SECONDS (default 600). Crashes land in fuzz/crashes/; the corpus in build-fuzz/corpus.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-600}"
+bash scripts/deps.sh
+command -v clang++ >/dev/null || apt-get install -y -qq clang libclang-rt-14-dev >/dev/null
+CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAGEKIT_FUZZ=ON >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target cagekit-fuzz
+mkdir -p build-fuzz/corpus fuzz/crashes
+# Seeds: a few real models, each prefixed with the byte that selects its format.
+for f in cow.off hand.off; do
+  [ -f "build/cgal-data/data/meshes/$f" ] && { printf '\x00'; cat "build/cgal-data/data/meshes/$f"; } > "build-fuzz/corpus/seed-$f"
+done
+printf '\x00OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > build-fuzz/corpus/seed-tet
+build-fuzz/bin/cagekit-fuzz build-fuzz/corpus -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+  -artifact_prefix=fuzz/crashes/ -print_final_stats=1
