@@ -210,13 +210,15 @@ void clear_deform(EditorState& s) {
 void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::string& source) {
   if (!s.model || !cage || cage->F.rows() == 0) return;
   DeformState& d = s.deform;
-  const bool mode = d.mode;
-  const DeformStats stats = d.stats;
-  clear_deform(s);  // the old binding had no edits (callers ask first)
-  d.mode = mode;
-  d.stats = stats;
+  // The current binding stays until the new one is ready: a failed or cancelled bind leaves it.
+  // It has no edits (callers ask first); while the bind runs it is neither shown nor editable.
   d.binding = cage;
   d.binding_source = source;
+  d.bind_failed = false;
+  d.tool = CageTool::None;
+  d.gesture = CageGesture::None;
+  d.model_dirty = d.colors_dirty = true;
+  s.cage_dirty = true;
   std::shared_ptr<const Mesh> model = s.model;
   d.bind_job.request([model, cage](const LatestJob<std::shared_ptr<const CageDeformer>>::Progress& p) {
     BindOptions o;
@@ -252,20 +254,21 @@ void collect_bind(EditorState& s) {
                     : "the cage does not enclose every model vertex: bound anyway (mean value "
                       "coordinates extend outside), the model may follow it less smoothly";
     d.params_committed = s.params;
+    if (s.error.rfind("binding ", 0) == 0) s.error.clear();  // an earlier bind's failure
     d.model_dirty = d.colors_dirty = true;
     s.cage_dirty = true;
-  } else if (!o->cancelled) {
-    s.error = "binding failed: " + o->error;
-    d.bind_failed = true;
-    d.binding.reset();
-    s.cage_dirty = true;
   } else {
-    d.binding.reset();
+    if (!o->cancelled) {
+      s.error = "binding " + d.binding_source + " failed: " + o->error;
+      d.bind_failed = true;
+    }
+    d.binding.reset();  // the previous binding, if any, is back
+    d.model_dirty = d.colors_dirty = true;
     s.cage_dirty = true;
   }
 }
 
-bool deform_bound(const EditorState& s) { return s.deform.deformer && s.deform.rest; }
+bool deform_bound(const EditorState& s) { return s.deform.deformer && s.deform.rest && !s.deform.binding; }
 
 bool deform_edited(const EditorState& s) {
   const DeformState& d = s.deform;

@@ -10,8 +10,9 @@
 
 namespace cagekit::editor {
 
-// Starts binding s.model to `cage` in the background (replacing the current binding, which had
-// no edits: callers ask first). `source` is "generated" or the cage's file name.
+// Starts binding s.model to `cage` in the background. The current binding (which has no edits:
+// callers ask first) comes back if this one fails or is cancelled. `source` is "generated" or
+// the cage's file name.
 void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::string& source);
 void cancel_bind(EditorState& s);
 // UI thread, every frame: swaps in a finished binding.
@@ -19,7 +20,8 @@ void collect_bind(EditorState& s);
 // Forgets the binding and the edits (new model).
 void clear_deform(EditorState& s);
 
-bool deform_bound(const EditorState& s);  // a binding is ready and the model follows the cage
+// A binding is ready (and no other is being computed): the model follows the cage, edits go.
+bool deform_bound(const EditorState& s);
 bool deform_edited(const EditorState& s); // there are edits that a regeneration would lose
 int selected_count(const EditorState& s);
 int first_selected(const EditorState& s); // -1 if none
