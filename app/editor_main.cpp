@@ -268,8 +268,9 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
                 ui.dialog.empty() ? "none" : ui.dialog.c_str(), s.model ? file_name(s.model_path).c_str() : "-",
                 s.stats.generations, s.stats.previews);
   const DeformState& d = s.deform;
-  n += std::snprintf(buf + n, sizeof buf - size_t(n), "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\n",
-                     bind_word(s), d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()));
+  n += std::snprintf(buf + n, sizeof buf - size_t(n), "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n",
+                     bind_word(s), d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
+                     ImGui::GetIO().WantTextInput ? 1 : 0);
   if (deform_bound(s)) {
     // A cage vertex the test can grab: well apart from the others on screen.
     glm::vec2 at;

@@ -451,6 +451,8 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   ImGui::Begin("cagekit", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                        ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                        ImGuiWindowFlags_NoBringToFrontOnFocus);
+  // Tab toggles deform mode: it must not also move the keyboard focus into a panel field.
+  ImGui::PushAllowKeyboardFocus(false);
   ImGui::TextUnformatted(s.model ? file_name(s.model_path).c_str() : "no model (File > Open)");
   // Progress and errors first: they are what the user waits for.
   if (s.generation.busy()) {
@@ -473,6 +475,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
   if (ImGui::CollapsingHeader("Deform", ImGuiTreeNodeFlags_DefaultOpen)) deform_section(s, ui);
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) stats_section(s);
+  ImGui::PopAllowKeyboardFocus();
   ImGui::End();
 }
 

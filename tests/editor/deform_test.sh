@@ -79,6 +79,7 @@ wait_state bind ready 30
 echo "deform mode (Tab), export the model at rest"
 press Tab
 wait_state deform_mode 1 10
+[[ "$(state text_input)" == 0 ]] || fail "Tab moved the keyboard focus into a text field"
 export_deformed "$REST"
 snap 1-rest
 
