@@ -20,7 +20,8 @@ struct GenerateOptions {
                              // neither: automatic voxel size (Algorithm 1)
   AutoSizeOptions auto_size; // mu0, mu1, iteration cap
   double delta = 0.0;        // close-vertex merge distance: 0 means the voxel size, < 0 none
-  double simplify_distance = 2.0;  // quadric-error collapses stop at this many delta (see simplify_cage)
+  double simplify_distance = 2.0;    // quadric-error collapses stop at this many delta (see simplify_cage)
+  double resimplify_distance = 2.0;  // the same after shrinking, on the shrunk cage's planes; 0: none
   UnionMethod union_method = UnionMethod::Corefine;
   bool refine = true;        // false: the cage is the union itself
   bool evaluate = true;      // false: skip E_c and the checks (the editor's live preview)

@@ -90,16 +90,20 @@ bool fan_keeps_orientation(const OMesh& m, const Fan& fan, const Vec3& p0, const
 }
 
 // Edge collapses in order of increasing cost(h) (h: v0 -> v1, v0 merges into v1), up to
-// max_cost, from a lazy priority queue: an entry is stale once either endpoint's version
-// changed. After a collapse the halfedges around v1 and its neighbours (whose fans changed) get
-// new costs; a refused edge is tried again only when its neighbourhood changes.
+// max_cost, from a lazy priority queue. A collapse onto v1 changes the fans of v1 and its
+// neighbours (the ring) and v1's data: the outgoing halfedges of the ring get new entries and
+// their old ones go stale (a version per vertex; an entry holds its from-vertex's version).
+// Halfedges into the ring from outside keep their fans and targets, so their entries stay.
+// A refused edge is tried again only when its neighbourhood changes. cost(h) may depend only on
+// both endpoints' data and v0's fan.
 // before(v0, v1) runs just before the collapse, after(v0, v1) just after it.
 template <class Cost, class Accept, class Before, class After>
 int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before before, After after) {
   struct Item {
     double cost;
     int h;
-    uint32_t v0, v1;
+    int from, to;  // the halfedge's endpoints when pushed (collapses re-point halfedges)
+    uint32_t v0;
     bool operator<(const Item& o) const { return cost > o.cost || (cost == o.cost && h > o.h); }
   };
   std::vector<uint32_t> version(m.n_vertices(), 0);
@@ -108,8 +112,8 @@ int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before b
     if (m.status(m.edge_handle(h)).deleted()) return;
     const double c = cost(h);
     if (!(c <= max_cost)) return;
-    heap.push_back({c, h.idx(), version[size_t(m.from_vertex_handle(h).idx())],
-                    version[size_t(m.to_vertex_handle(h).idx())]});
+    const int from = m.from_vertex_handle(h).idx(), to = m.to_vertex_handle(h).idx();
+    heap.push_back({c, h.idx(), from, to, version[size_t(from)]});
     std::push_heap(heap.begin(), heap.end());
   };
   for (auto h : m.halfedges()) push(h);
@@ -123,7 +127,7 @@ int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before b
     const HH h = m.halfedge_handle(it.h);
     if (m.status(m.edge_handle(h)).deleted()) continue;
     const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
-    if (version[size_t(v0.idx())] != it.v0 || version[size_t(v1.idx())] != it.v1) continue;
+    if (v0.idx() != it.from || v1.idx() != it.to || version[size_t(v0.idx())] != it.v0) continue;
     if (!topology_allows(m, h) || !accept(h)) continue;
     before(v0, v1);
     m.collapse(h);
@@ -134,10 +138,7 @@ int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before b
     halfedges.clear();
     for (VH u : ring) {
       ++version[size_t(u.idx())];
-      for (auto g : m.voh_range(u)) {
-        halfedges.push_back(g.idx());
-        halfedges.push_back(m.opposite_halfedge_handle(g).idx());
-      }
+      for (auto g : m.voh_range(u)) halfedges.push_back(g.idx());
     }
     std::sort(halfedges.begin(), halfedges.end());
     halfedges.erase(std::unique(halfedges.begin(), halfedges.end()), halfedges.end());
@@ -171,10 +172,35 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
     }
     return fan_keeps_orientation(m, fan_of(m, v0, v1), p0, p1, min_area2);
   };
+  // A vertex whose face normals span space (a corner of three or more planes) can never move
+  // along all of its planes; the faces a vertex gains from collapses lie on planes through it,
+  // so it stays a corner. Its outgoing halfedges are never candidates.
+  std::vector<uint8_t> corner(m.n_vertices(), 0);
+  std::vector<Vec3> normals;
+  for (auto v : m.vertices()) {
+    normals.clear();
+    for (auto f : m.vf_range(v)) {
+      Vec3 c[3];
+      int k = 0;
+      for (auto x : m.fv_range(f)) c[k++] = pos(m, x);
+      const Vec3 nrm = (c[1] - c[0]).cross(c[2] - c[0]);
+      if (nrm.norm() > 0.0) normals.push_back(nrm.normalized());
+    }
+    for (size_t i = 0; i < normals.size() && !corner[size_t(v.idx())]; ++i)
+      for (size_t j = i + 1; j < normals.size() && !corner[size_t(v.idx())]; ++j)
+        for (size_t k = j + 1; k < normals.size(); ++k)
+          if (std::abs(normals[i].cross(normals[j]).dot(normals[k])) > 1e-3) {
+            corner[size_t(v.idx())] = 1;
+            break;
+          }
+  }
   // Shortest first; an edge whose collapse would change the surface waits for its neighbourhood to change.
   const int n = queue_collapse(
       m, std::numeric_limits<double>::infinity(),
-      [&](HH h) { return edge_length(m, h); },
+      [&](HH h) {
+        return corner[size_t(m.from_vertex_handle(h).idx())] ? std::numeric_limits<double>::infinity()
+                                                              : edge_length(m, h);
+      },
       [&](HH h) { return on_planes(h); }, [](VH, VH) {}, [](VH, VH) {});
   if (stats) stats->coplanar_merges += n;
   return from_openmesh(m);
