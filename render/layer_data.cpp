@@ -30,8 +30,8 @@ glm::vec4 part_color(int id, const glm::vec4& none) {
 
 glm::vec4 influence_color(float t) {
   t = std::clamp(t, 0.0f, 1.0f);
-  static const glm::vec3 stops[] = {{0.15f, 0.18f, 0.45f}, {0.10f, 0.55f, 0.60f}, {0.55f, 0.80f, 0.30f},
-                                    {0.98f, 0.85f, 0.20f}, {0.90f, 0.20f, 0.12f}};
+  static const glm::vec3 stops[] = {{0.45f, 0.52f, 0.68f}, {0.55f, 0.75f, 0.70f}, {0.80f, 0.85f, 0.35f},
+                                    {0.98f, 0.70f, 0.20f}, {0.90f, 0.20f, 0.12f}};
   const float x = t * 4.0f;
   const int i = std::min(int(x), 3);
   return glm::vec4(glm::mix(stops[i], stops[i + 1], x - float(i)), 1.0f);

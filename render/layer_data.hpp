@@ -13,7 +13,7 @@ namespace cagekit::render {
 // Distinct colour for part/group `id` (>= 0), the same every run; -1 gives `none`.
 glm::vec4 part_color(int id, const glm::vec4& none = glm::vec4(0.7f, 0.7f, 0.7f, 1.0f));
 
-// Colour of an influence (a weight) in [0, 1]: dark blue (none) through teal and yellow to red.
+// Colour of an influence (a weight) in [0, 1]: grey-blue (none) through green and yellow to red.
 // Values outside [0, 1] are clamped (mean value coordinates can be slightly negative).
 glm::vec4 influence_color(float t);
 
