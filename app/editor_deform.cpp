@@ -111,6 +111,8 @@ Points tool_positions(const EditorState& s, glm::vec2 pos) {
 
 void end_tool(EditorState& s, bool confirm) {
   DeformState& d = s.deform;
+  if (d.gesture == CageGesture::Dragging && !confirm) set_cage_positions(s, d.start, true);
+  if (d.gesture != CageGesture::Pressed || !confirm) d.gesture = CageGesture::None;
   if (d.tool == CageTool::None) return;
   if (confirm) {
     if (d.cage != d.start) push_undo(s, d.start);
@@ -128,6 +130,8 @@ void select_only(DeformState& d, int v) {
 }
 
 }  // namespace
+
+void cancel_cage_transform(EditorState& s) { end_tool(s, false); }
 
 bool project_to_window(const ViewportInfo& v, const Vec3& p, glm::vec2& out, float* depth) {
   const glm::vec4 c = v.proj * v.view * glm::vec4(g3(p), 1.0f);

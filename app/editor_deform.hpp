@@ -38,6 +38,9 @@ void undo_edit(EditorState& s);
 void redo_edit(EditorState& s);
 void reset_to_rest(EditorState& s);  // undoable
 
+// Cancels a G/R/S transform or a mouse drag in progress (the cage goes back to where it began).
+void cancel_cage_transform(EditorState& s);
+
 // Files; each returns "" or the error message (also stored in s.error).
 std::string load_cage_file(EditorState& s, const std::string& path);        // bind a cage file
 std::string load_deformed_cage(EditorState& s, const std::string& path);    // apply (undoable)

@@ -173,6 +173,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     }
     if (io.WantCaptureKeyboard || ctrl || popup) continue;
     if (k.key == GLFW_KEY_TAB) {
+      cancel_cage_transform(s);
       s.deform.mode = !s.deform.mode;
       continue;
     }

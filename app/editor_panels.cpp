@@ -108,7 +108,7 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
   }
   if (ImGui::BeginMenu("Edit")) {
     const DeformState& d = s.deform;
-    if (ImGui::MenuItem("Deform mode", "Tab", d.mode)) s.deform.mode = !d.mode;
+    if (ImGui::MenuItem("Deform mode", "Tab", d.mode)) cancel_cage_transform(s), s.deform.mode = !s.deform.mode;
     if (ImGui::MenuItem("Undo cage edit", "Ctrl+Z", false, !d.undo.empty())) undo_edit(s);
     if (ImGui::MenuItem("Redo cage edit", "Ctrl+Shift+Z", false, !d.redo.empty())) redo_edit(s);
     if (ImGui::MenuItem("Reset to rest cage", "Ctrl+R", false, deform_bound(s))) reset_to_rest(s);
@@ -357,7 +357,7 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     if (ImGui::Button("Load cage...")) ui.want_load_cage = true;
     return;
   }
-  ImGui::Checkbox("Deform mode (Tab)", &d.mode);
+  if (ImGui::Checkbox("Deform mode (Tab)", &d.mode)) cancel_cage_transform(s);
   ImGui::SameLine();
   if (ImGui::Checkbox("ghost (H)", &d.ghost)) {}
   ImGui::SameLine();
