@@ -143,6 +143,34 @@ bool clearly_disjoint(const Vec3* tet, const Vec3* tri, double scale) {
   return false;
 }
 
+
+// Closed triangles a and b are certainly disjoint: separated along a normal, an edge-edge
+// axis, or an in-plane axis (for coplanar pairs), by more than a wide floating-point margin.
+bool triangles_clearly_disjoint(const Vec3* a, const Vec3* b, double scale) {
+  auto separated = [&](const Vec3& axis, double magnitude) {
+    const double margin = 1e-9 * magnitude * scale;
+    double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
+    for (int i = 0; i < 3; ++i) {
+      const double x = axis.dot(a[i] - a[0]), y = axis.dot(b[i] - a[0]);
+      alo = std::min(alo, x), ahi = std::max(ahi, x), blo = std::min(blo, y), bhi = std::max(bhi, y);
+    }
+    return alo > bhi + 2.0 * margin || blo > ahi + 2.0 * margin;
+  };
+  Vec3 ea[3], eb[3];
+  for (int i = 0; i < 3; ++i) ea[i] = a[(i + 1) % 3] - a[i], eb[i] = b[(i + 1) % 3] - b[i];
+  const Vec3 na = ea[0].cross(ea[1]), nb = eb[0].cross(eb[1]);
+  const double ma = ea[0].norm() * ea[1].norm(), mb = eb[0].norm() * eb[1].norm();
+  if (separated(na, ma) || separated(nb, mb)) return true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (separated(ea[i].cross(eb[j]), ea[i].norm() * eb[j].norm())) return true;
+  for (int i = 0; i < 3; ++i) {
+    if (separated(na.cross(ea[i]), ma * ea[i].norm())) return true;
+    if (separated(nb.cross(eb[i]), mb * eb[i].norm())) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
@@ -159,24 +187,54 @@ bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
   for (const Point& pt : impl_->points)
     if (CGAL::do_overlap(box, pt.bbox())) near_points.push_back(&pt);
   if (near.empty() && near_points.empty()) return true;
+  // The candidates' corners and boxes, contiguous for the loops below.
+  struct Candidate {
+    Vec3 corner[3], lo, hi;
+    const Triangle* exact;
+  };
+  std::vector<Candidate> cand(near.size());
+  for (size_t i = 0; i < near.size(); ++i) {
+    const auto& c = impl_->corners[size_t(near[i] - impl_->triangles.begin())];
+    cand[i] = {{c[0], c[1], c[2]}, c[0].cwiseMin(c[1]).cwiseMin(c[2]), c[0].cwiseMax(c[1]).cwiseMax(c[2]), &*near[i]};
+  }
   const Point pp = P(p), pq = P(q);
   for (const auto& ab : fan) {
     const Vec3 tet[4] = {p, q, ab[0], ab[1]};
     const Point pa = P(ab[0]), pb = P(ab[1]);
     if (CGAL::orientation(pp, pq, pa, pb) == CGAL::COPLANAR) {
-      if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
+      // Flat: the hull is covered by its non-degenerate triangles on three of the points.
+      const Vec3 pts[4] = {p, q, ab[0], ab[1]};
+      Vec3 cover[4][3];
+      int covers = 0;
+      for (int skip = 0; skip < 4; ++skip) {
+        Vec3* t = cover[covers];
+        for (int i = 0, k = 0; i < 4; ++i)
+          if (i != skip) t[k++] = pts[i];
+        if (!Triangle(P(t[0]), P(t[1]), P(t[2])).is_degenerate()) ++covers;
+      }
+      if (covers == 0 || !near_points.empty()) {
+        if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
+        continue;
+      }
+      for (int c = 0; c < covers; ++c) {
+        const Vec3* t = cover[c];
+        const Vec3 clo = t[0].cwiseMin(t[1]).cwiseMin(t[2]), chi = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
+        const Triangle ct(P(t[0]), P(t[1]), P(t[2]));
+        for (const Candidate& k : cand) {
+          if ((k.lo.array() > chi.array() + pad).any() || (k.hi.array() < clo.array() - pad).any()) continue;
+          if (triangles_clearly_disjoint(t, k.corner, (chi.cwiseMax(k.hi) - clo.cwiseMin(k.lo)).norm())) continue;
+          if (CGAL::do_intersect(ct, *k.exact)) return false;
+        }
+      }
       continue;
     }
     const Vec3 tlo = p.cwiseMin(q).cwiseMin(ab[0]).cwiseMin(ab[1]);
     const Vec3 thi = p.cwiseMax(q).cwiseMax(ab[0]).cwiseMax(ab[1]);
     const Tetrahedron tetra(pp, pq, pa, pb);
-    for (const Primitive::Id& id : near) {
-      const Triangle& t = *id;
-      const Vec3* tri = impl_->corners[size_t(id - impl_->triangles.begin())].data();
-      const Vec3 rlo = tri[0].cwiseMin(tri[1]).cwiseMin(tri[2]), rhi = tri[0].cwiseMax(tri[1]).cwiseMax(tri[2]);
-      if ((rlo.array() > thi.array() + pad).any() || (rhi.array() < tlo.array() - pad).any()) continue;
-      if (clearly_disjoint(tet, tri, (thi.cwiseMax(rhi) - tlo.cwiseMin(rlo)).norm())) continue;
-      if (CGAL::do_intersect(tetra, t)) return false;
+    for (const Candidate& k : cand) {
+      if ((k.lo.array() > thi.array() + pad).any() || (k.hi.array() < tlo.array() - pad).any()) continue;
+      if (clearly_disjoint(tet, k.corner, (thi.cwiseMax(k.hi) - tlo.cwiseMin(k.lo)).norm())) continue;
+      if (CGAL::do_intersect(tetra, *k.exact)) return false;
     }
     for (const Point* pt : near_points)
       if (!tetra.has_on_unbounded_side(*pt)) return false;
