@@ -279,6 +279,12 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
     if (v >= 0)
       n += std::snprintf(buf + n, sizeof buf - size_t(n), "target_vertex %d %d %d %.9g %.9g %.9g\n", v, int(std::lround(at.x)),
                          int(std::lround(at.y)), d.cage(v, 0), d.cage(v, 1), d.cage(v, 2));
+    if (const int f = first_selected(s); f >= 0)
+      n += std::snprintf(buf + n, sizeof buf - size_t(n), "selected_position %.9g %.9g %.9g\n", d.cage(f, 0),
+                         d.cage(f, 1), d.cage(f, 2));
+    n += std::snprintf(buf + n, sizeof buf - size_t(n), "tool %s\n",
+                       d.tool == CageTool::Grab ? "grab" : d.tool == CageTool::Rotate ? "rotate"
+                                                         : d.tool == CageTool::Scale  ? "scale" : "none");
     const glm::mat4 inv = glm::inverse(d.viewport.view);
     n += std::snprintf(buf + n, sizeof buf - size_t(n), "view_right %.6f %.6f %.6f\nview_up %.6f %.6f %.6f\n",
                        inv[0][0], inv[0][1], inv[0][2], inv[1][0], inv[1][1], inv[1][2]);

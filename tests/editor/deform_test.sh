@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Live deformation driven by real X input events under Xvfb and Mesa's software OpenGL: open a
 # model, wait for the cage and the bind, enter deform mode (Tab), export the deformed model at rest
-# (Ctrl+Shift+E), drag a cage vertex with the mouse, export again, undo (Ctrl+Z), export again.
+# (Ctrl+Shift+E), drag a cage vertex with the mouse, export again, undo (Ctrl+Z), export again;
+# then Blender-style keys: G with an X lock cancelled by Escape, G confirmed by Enter, redo.
 # deform_check.py then checks that model vertices near the cage vertex moved along the drag,
 # distant ones barely moved, and the undone model is back at rest (1e-4 of the diagonal).
 # The editor's --ui-state file says when the bind is ready and where a cage vertex to grab is.
@@ -111,6 +112,35 @@ wait_state redo 1 10
 export_deformed "$UNDONE"
 snap 3-undone
 
+echo "grab (G) locked to X (X), cancel (Esc); grab again, confirm (Enter); undo, redo"
+read -r PX PY PZ <<< "$(state selected_position)"
+[[ -n "${PZ:-}" ]] || fail "no selected vertex after undo"
+xdotool mousemove --window "$WIN" "$X" "$Y"
+sleep 0.1
+press g
+wait_state tool grab 10
+press x
+for i in 1 2 3 4; do xdotool mousemove --window "$WIN" $(( X + 15 * i )) $(( Y - 10 * i )); sleep 0.1; done
+sleep 0.2
+read -r GX GY GZ <<< "$(state selected_position)"
+python3 -c "import sys; x, y, z, a, b, c = map(float, sys.argv[1:]); sys.exit(0 if abs(a - x) > 1e-3 and abs(b - y) < 1e-6 and abs(c - z) < 1e-6 else 1)" \
+  "$PX" "$PY" "$PZ" "$GX" "$GY" "$GZ" || fail "G X did not move the vertex along X only: ($PX $PY $PZ) -> ($GX $GY $GZ)"
+press Escape
+wait_state tool none 10
+[[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "Escape did not put the vertex back ($(state selected_position))"
+[[ "$(state undo)" == 0 ]] || fail "a cancelled grab left an undo step"
+press g
+for i in 1 2 3; do xdotool mousemove --window "$WIN" $(( X - 12 * i )) $(( Y + 8 * i )); sleep 0.1; done
+press Return
+wait_state tool none 10
+wait_state undo 1 10
+[[ "$(state selected_position)" != "$PX $PY $PZ" ]] || fail "the confirmed grab did not move the vertex"
+press ctrl+z
+wait_state undo 0 10
+[[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "undo did not restore the vertex"
+press ctrl+shift+z
+wait_state undo 1 10
+
 press ctrl+q
 for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
 kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
@@ -122,5 +152,5 @@ python3 "$HERE/deform_check.py" "$REST" "$MOVED" "$UNDONE" "$CX" "$CY" "$CZ" "$R
   fail "deform_check.py rejected the exported models"
 COLOURS=$(convert "$SHOT" -format %k info:)
 (( COLOURS > 20 )) || fail "the screenshot while deformed has only $COLOURS colours"
-grep -E "bound |drag:" "$LOG" || true
+grep -E "bound |drag " "$LOG" || true
 echo "PASS"
