@@ -30,6 +30,7 @@ struct ModelClearance::Impl {
   std::vector<std::array<Vec3, 3>> corners;  // the same triangles, for the floating-point filter
   std::vector<Point> points;  // point cloud only
   Tree tree;
+  double mean_edge = 0.0;     // mean triangle edge length
 };
 
 ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>()) {
@@ -44,8 +45,12 @@ ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>
       impl_->triangles.push_back(t);
     }
   }
-  if (model.F.rows() == 0)
-    for (Eigen::Index v = 0; v < model.V.rows(); ++v) impl_->points.push_back(P(vertex(model, int(v))));
+  for (int v : loose_vertices(model)) impl_->points.push_back(P(vertex(model, v)));
+  double edges = 0.0;
+  for (const Triangle& t : impl_->triangles)
+    edges += std::sqrt(CGAL::squared_distance(t[0], t[1])) + std::sqrt(CGAL::squared_distance(t[1], t[2])) +
+             std::sqrt(CGAL::squared_distance(t[2], t[0]));
+  if (!impl_->triangles.empty()) impl_->mean_edge = edges / (3.0 * double(impl_->triangles.size()));
   impl_->corners.reserve(impl_->triangles.size());
   for (const Triangle& t : impl_->triangles)
     impl_->corners.push_back({Vec3(t[0].x(), t[0].y(), t[0].z()), Vec3(t[1].x(), t[1].y(), t[1].z()),
@@ -179,6 +184,13 @@ bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
   Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
   for (const auto& ab : fan) lo = lo.cwiseMin(ab[0]).cwiseMin(ab[1]), hi = hi.cwiseMax(ab[0]).cwiseMax(ab[1]);
   const double scale = (hi - lo).norm() + 1e-300;
+  // A fan spanning many model triangles (a dense model): gathering them all costs more than
+  // one tree query per hull, which prunes with the hull itself.
+  if (impl_->mean_edge > 0.0 && scale > 24.0 * impl_->mean_edge) {
+    for (const auto& ab : fan)
+      if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
+    return true;
+  }
   const double pad = 1e-9 * scale;  // closed sets: keep touching candidates
   const CGAL::Bbox_3 box(lo.x() - pad, lo.y() - pad, lo.z() - pad, hi.x() + pad, hi.y() + pad, hi.z() + pad);
   std::vector<Primitive::Id> near;
