@@ -139,9 +139,10 @@ Decomposition decompose(const Mesh& model, const VoxelGrid& grid) {
           pts.push_back(c);
         }
       }
-    } else {
-      for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
-        const Vec3 p = vertex(model, int(v));
+    }
+    {
+      for (int v : loose_vertices(model)) {
+        const Vec3 p = vertex(model, v);
         for_each_overlapped_voxel(frame, p, p, p, [&](int i, int j, int k) {
           const int part = d.narrow_part[size_t(frame.index(i, j, k))];
           if (part >= 0) part_points[size_t(part)].push_back(p);

@@ -17,7 +17,7 @@ struct Decomposition {
   int narrow_parts = 0;
   int absorbed_parts = 0;        // shell remnants joined to a broad part (see decompose)
   // One box per narrow part, holding every vertex of every triangle that overlaps the part's
-  // voxels (for a point cloud: the part's points); tight, no margin added.
+  // voxels, and the loose vertices (see loose_vertices) in them; tight, no margin added.
   std::vector<OrientedBox> narrow_boxes;
   // Per model vertex: its broad part (or -1) and its narrow part (or -1), from its voxel.
   std::vector<int> vertex_broad_part;

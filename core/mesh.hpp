@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cagekit {
 
@@ -31,6 +32,10 @@ struct Cancelled : std::runtime_error {
 };
 
 inline Vec3 vertex(const Mesh& m, int i) { return m.V.row(i).transpose(); }
+
+// Vertices no face uses: every vertex of a point cloud, and stray points of a mesh (a file may
+// list more vertices than its faces use). They are part of the model to enclose.
+std::vector<int> loose_vertices(const Mesh& m);
 
 // Axis-aligned bounding box diagonal length (0 for an empty mesh).
 double bounding_diagonal(const Points& V);

@@ -5,6 +5,8 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -149,8 +151,9 @@ void write_triangle_soup(const Mesh& m, const std::string& path) {
   write_file_atomically(path, out.str());
 }
 
-// The vertex count an ASCII or binary OFF/PLY header declares (-1 when there is none: OBJ, STL,
-// or a header that cannot be read), to tell a truncated file from other damage.
+// The vertex count of the file: what an OFF/PLY header declares, the "v" lines of an OBJ (-1 for
+// STL or a header that cannot be read). Tells a truncated file from other damage, and which
+// vertices OpenMesh added itself.
 long declared_vertex_count(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string word;
@@ -168,6 +171,11 @@ long declared_vertex_count(const std::string& path) {
       long n = -1;
       if (l >> a >> b >> n && a == "element" && b == "vertex") return n;
     }
+  }
+  if (ext == ".obj") {
+    long n = 0;
+    for (std::string line; std::getline(in, line);) n += line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t');
+    return n;
   }
   return -1;
 }
@@ -194,28 +202,9 @@ Mesh load_mesh(const std::string& path) {
   }
   check_ascii_numbers(path);
 
-  OMesh om;
-  std::string messages;
-  bool ok = false;
-  {
-    std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
-    CapturedOpenMeshErrors captured;
-    OpenMesh::IO::Options opt;
-    try {
-      ok = OpenMesh::IO::read_mesh(om, path, opt);
-    } catch (const std::exception& e) {
-      ok = false;
-      captured.text << e.what();
-    }
-    omerr().flush();
-    messages = captured.text.str();
-  }
-  auto first_line = [](const std::string& s) {
-    std::string line = s.substr(0, s.find('\n'));
-    return line.empty() ? std::string("not a valid mesh file (truncated or corrupt?)") : line;
-  };
-  if (!ok && lower_extension(path) == ".off") {
-    // OpenMesh wants the OFF keyword first; files from CGAL tools start with '#' comment lines.
+  // OpenMesh wants the OFF keyword first and no comments; files from CGAL tools have '#' lines.
+  std::string read_path = path, stripped;
+  if (lower_extension(path) == ".off") {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream clean;
     bool had_comment = false;
@@ -226,22 +215,37 @@ Mesh load_mesh(const std::string& path) {
       clean << line << '\n';
     }
     if (had_comment) {
-      const std::string tmp = temporary_sibling(
+      stripped = temporary_sibling(
           (std::filesystem::temp_directory_path() / std::filesystem::path(path).filename()).string());
-      write_file_atomically(tmp, clean.str());
-      om.clear();
-      {
-        std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
-        CapturedOpenMeshErrors captured;
-        OpenMesh::IO::Options opt;
-        ok = OpenMesh::IO::read_mesh(om, tmp, opt);
-        messages = captured.text.str();
-      }
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
+      write_file_atomically(stripped, clean.str());
+      read_path = stripped;
     }
   }
-  const long declared = declared_vertex_count(path);
+  OMesh om;
+  std::string messages;
+  bool ok = false;
+  {
+    std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
+    CapturedOpenMeshErrors captured;
+    OpenMesh::IO::Options opt;
+    try {
+      ok = OpenMesh::IO::read_mesh(om, read_path, opt);
+    } catch (const std::exception& e) {
+      ok = false;
+      captured.text << e.what();
+    }
+    omerr().flush();
+    messages = captured.text.str();
+  }
+  const long declared = declared_vertex_count(read_path);
+  if (!stripped.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(stripped, ec);
+  }
+  auto first_line = [](const std::string& s) {
+    std::string line = s.substr(0, s.find('\n'));
+    return line.empty() ? std::string("not a valid mesh file (truncated or corrupt?)") : line;
+  };
   if (declared > 0 && long(om.n_vertices()) < declared)
     throw Error("cannot read '" + path + "': the file is truncated (its header declares " +
                 std::to_string(declared) + " vertices, it holds " + std::to_string(om.n_vertices()) + ")");
@@ -250,9 +254,32 @@ Mesh load_mesh(const std::string& path) {
     throw Error("cannot read '" + path + "': a face refers to a vertex index out of range");
   if (om.n_vertices() == 0) throw Error("cannot read '" + path + "': the file holds no vertices");
 
+  // Faces OpenMesh cannot connect (non-manifold, or oriented against their neighbours) get
+  // copies of their vertices appended; point them back at the file's own vertices, so that the
+  // mesh is the file's (vertex order and count) and its connectivity survives.
+  std::vector<int> file_index(om.n_vertices());
+  for (size_t i = 0; i < file_index.size(); ++i) file_index[i] = int(i);
+  size_t kept = om.n_vertices();
+  if (declared > 0 && long(om.n_vertices()) > declared) {
+    std::map<std::array<double, 3>, int> first;
+    for (long i = 0; i < declared; ++i) {
+      const auto& p = om.point(OMesh::VertexHandle(int(i)));
+      first.emplace(std::array<double, 3>{p[0], p[1], p[2]}, int(i));
+    }
+    for (size_t i = size_t(declared); i < file_index.size(); ++i) {
+      const auto& p = om.point(OMesh::VertexHandle(int(i)));
+      auto it = first.find({p[0], p[1], p[2]});
+      if (it != first.end()) file_index[i] = it->second;
+    }
+    kept = size_t(declared);
+    for (size_t i = size_t(declared); i < file_index.size(); ++i)
+      if (file_index[i] == int(i)) kept = file_index.size();  // no twin found: keep everything
+  }
+
   Mesh mesh;
-  mesh.V.resize(static_cast<Eigen::Index>(om.n_vertices()), 3);
+  mesh.V.resize(static_cast<Eigen::Index>(kept), 3);
   for (auto vh : om.vertices()) {
+    if (size_t(vh.idx()) >= kept) break;
     const auto& p = om.point(vh);
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(p[k]))
@@ -268,7 +295,7 @@ Mesh load_mesh(const std::string& path) {
   tris.reserve(om.n_faces());
   for (auto fh : om.faces()) {
     std::vector<int> ids;
-    for (auto vh : om.fv_range(fh)) ids.push_back(vh.idx());
+    for (auto vh : om.fv_range(fh)) ids.push_back(file_index[size_t(vh.idx())]);
     for (size_t k = 1; k + 1 < ids.size(); ++k) {
       std::array<int, 3> t{ids[0], ids[k], ids[k + 1]};
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) tris.push_back(t);

@@ -84,15 +84,12 @@ VoxelGrid voxelize(const Mesh& model, const VoxelFrame& frame) {
                                   label[id] = surface;
                                 });
     }
-  } else {
-    // Point cloud: the voxel holding each point, and its neighbours when the point lies on
-    // their shared boundary (within the overlap tolerance).
-    for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
-      const Vec3 p = vertex(model, int(v));
-      for_each_overlapped_voxel(frame, p, p, p, [&](int i, int j, int k) {
-        label[frame.index(i, j, k)] = surface;
-      });
-    }
+  }
+  // Loose points (a point cloud, or stray vertices): the voxel holding each point, and its
+  // neighbours when the point lies on their shared boundary (within the overlap tolerance).
+  for (int v : loose_vertices(model)) {
+    const Vec3 p = vertex(model, v);
+    for_each_overlapped_voxel(frame, p, p, p, [&](int i, int j, int k) { label[frame.index(i, j, k)] = surface; });
   }
 
   // Flood the outside from the padding layer, 6-neighbourhood, through non-surface voxels.

@@ -23,8 +23,8 @@ void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec
 // Voxel of `frame` containing the world point p (clamped into the grid).
 Eigen::Vector3i voxel_of_point(const VoxelFrame& frame, const Vec3& p);
 
-// Surface voxels are all voxels a triangle overlaps (for a point cloud: all voxels holding a
-// point); outer voxels are reached from the padding layer through non-surface voxels by
+// Surface voxels are all voxels a triangle overlaps, and those holding a loose vertex (a point
+// cloud, or vertices no face uses); outer voxels are reached from the padding layer through non-surface voxels by
 // face-adjacent (6-neighbourhood) steps; the rest are inner. Needs no watertight input: holes
 // smaller than a voxel do not leak. Parallel over triangles (OpenMP).
 VoxelGrid voxelize(const Mesh& model, const VoxelFrame& frame);

@@ -115,3 +115,13 @@ TEST(SyntheticCages, CancelLeavesNothingHalfDone) {
   EXPECT_THROW(generate_cage(dumbbell(), opt, [&](double, const char*) { return ++calls < 3; }), Cancelled);
   EXPECT_EQ(calls, 3);
 }
+
+// Regression (libcgal-demo's prim.off): a file whose faces leave some vertices unused; those
+// vertices were not voxelized and ended up outside the cage.
+TEST(SyntheticCages, VerticesNoFaceUsesAreEnclosedToo) {
+  Mesh m = axis_box({-1, -1, -1}, {1, 1, 1});
+  m.V.conservativeResize(m.V.rows() + 3, 3);
+  m.V.bottomRows(3) << 2, 2, 2, 3, 2, 2, 3, 3, 3;  // listed in the file, used by no face
+  const CageResult r = cage_at(m, 0.25);
+  expect_encloses(r);
+}
