@@ -111,8 +111,12 @@ Points tool_positions(const EditorState& s, glm::vec2 pos) {
 
 void end_tool(EditorState& s, bool confirm) {
   DeformState& d = s.deform;
-  if (d.gesture == CageGesture::Dragging && !confirm) set_cage_positions(s, d.start, true);
-  if (d.gesture != CageGesture::Pressed || !confirm) d.gesture = CageGesture::None;
+  if (d.gesture == CageGesture::Dragging) {  // a mouse drag: commit or take back, as for a tool
+    if (!confirm) set_cage_positions(s, d.start, true);
+    else if (d.cage != d.start) push_undo(s, d.start), set_cage_positions(s, d.cage, true);
+    d.gesture = CageGesture::None;
+  }
+  if (!confirm) d.gesture = CageGesture::None;
   if (d.tool == CageTool::None) return;
   if (confirm) {
     if (d.cage != d.start) push_undo(s, d.start);
