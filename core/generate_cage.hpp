@@ -19,7 +19,7 @@ struct GenerateOptions {
   int resolution = 0;        // > 0 (and no voxel_size): voxels along the longest box axis
                              // neither: automatic voxel size (Algorithm 1)
   AutoSizeOptions auto_size; // mu0, mu1, iteration cap
-  double delta = 0.0;        // close-vertex merge distance: 0 means the voxel size, < 0 none
+  double delta = 0.0;        // refinement distance unit: 0 means the voxel size, < 0 no collapses
   double simplify_distance = 2.0;    // quadric-error collapses stop at this many delta (see simplify_cage)
   double resimplify_distance = 2.0;  // the same after shrinking, on the shrunk cage's planes; 0: none
   UnionMethod union_method = UnionMethod::Corefine;

@@ -7,7 +7,7 @@ namespace cagekit {
 
 struct RefineStats {
   int coplanar_merges = 0;  // collapses that kept the surface exactly (within the tolerance)
-  int close_merges = 0;     // collapses of edges shorter than delta
+  int close_merges = 0;     // collapses by merge_close_vertices and simplify_cage
   int refused = 0;          // collapses or moves refused because they would break enclosure
   int shrink_moves = 0;     // vertex moves towards the model
 };
