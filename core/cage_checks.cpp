@@ -5,6 +5,9 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -47,6 +50,38 @@ int64_t count_points_not_inside(const SurfaceMesh& sm, const Points& points) {
 }
 
 }  // namespace
+
+Mesh outward_oriented(const Mesh& model) {
+  const TopologyReport topo = check_topology(model);
+  if (model.F.rows() == 0 || (topo.oriented && signed_volume(model) >= 0.0)) return model;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  try {
+    std::vector<K::Point_3> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    for (Eigen::Index i = 0; i < model.V.rows(); ++i) points.push_back(P(model, int(i)));
+    for (Eigen::Index f = 0; f < model.F.rows(); ++f)
+      polygons.push_back({std::size_t(model.F(f, 0)), std::size_t(model.F(f, 1)), std::size_t(model.F(f, 2))});
+    if (!PMP::orient_polygon_soup(points, polygons)) return model;  // it had to duplicate points
+    SurfaceMesh sm;
+    PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+    if (!CGAL::is_closed(sm)) return model;
+    PMP::orient_to_bound_a_volume(sm);
+    Mesh out;
+    out.V.resize(Eigen::Index(sm.number_of_vertices()), 3);
+    for (auto v : sm.vertices()) {
+      const auto& p = sm.point(v);
+      out.V.row(v.idx()) << p.x(), p.y(), p.z();
+    }
+    out.F.resize(Eigen::Index(sm.number_of_faces()), 3);
+    for (auto f : sm.faces()) {
+      int k = 0;
+      for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) out.F(f.idx(), k++) = int(v.idx());
+    }
+    return out;
+  } catch (const std::exception&) {
+    return model;
+  }
+}
 
 int64_t count_points_not_inside(const Mesh& closed_mesh, const Points& points) {
   return count_points_not_inside(to_surface_mesh(closed_mesh), points);

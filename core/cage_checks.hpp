@@ -26,6 +26,12 @@ struct CageChecks {
 // cage that cannot be examined fails the checks it could not pass.
 CageChecks check_cage(const Mesh& cage, const Mesh& model);
 
+// The model with its faces oriented consistently and outward, component by component (CGAL
+// orient_polygon_soup and orient_to_bound_a_volume), for volumes and moments of files whose faces
+// point every which way. A model that already is consistently oriented, or that CGAL cannot
+// orient (open, non-manifold), is returned as it is.
+Mesh outward_oriented(const Mesh& model);
+
 // Points not strictly inside a closed, oriented triangle mesh (CGAL Side_of_triangle_mesh; a
 // point on the surface counts as outside). Parallel (OpenMP).
 int64_t count_points_not_inside(const Mesh& closed_mesh, const Points& points);

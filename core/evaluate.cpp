@@ -13,9 +13,10 @@ Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
   e.model_vertices = int(model.V.rows());
   e.cage_vertices = int(cage.V.rows());
   e.cage_faces = int(cage.F.rows());
-  e.model_volume = std::abs(signed_volume(model));
+  const Mesh solid = outward_oriented(model);  // faces of some files point every which way
+  e.model_volume = std::abs(signed_volume(solid));
   e.cage_volume = std::abs(signed_volume(cage));
-  e.similarity = shape_similarity(cage, model);
+  e.similarity = shape_similarity(cage, solid);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   e.volume_ratio = e.model_volume > 0.0 ? e.cage_volume / e.model_volume : nan;
   e.quality = e.model_volume > 0.0
