@@ -15,3 +15,8 @@ foreach(name test_voxelize test_oriented_box test_mesh_io test_synthetic_cages t
 endforeach()
 add_dependencies(test_cli cagekit-cli)
 add_dependencies(test_bad_input cagekit-cli)
+
+# The robustness sweep (issue 5): every closed mesh of libcgal-demo in four poses, label "sweep".
+add_test(NAME sweep COMMAND cagekit-sweep --out ${CMAKE_BINARY_DIR}/sweep.md
+                                          --keep-failures ${CMAKE_BINARY_DIR}/sweep-failures)
+set_tests_properties(sweep PROPERTIES LABELS sweep TIMEOUT 2400)

@@ -1,10 +1,13 @@
 // cagekit-sweep: generate --auto on every closed mesh of a folder (default: libcgal-demo's
 // data/meshes) in four poses (as given, a random rotation, a non-uniform scale, a translation far
 // away) and print a table with every check, failures first, then pose stability.
-// Usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR]
+// Usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR] [--jobs N]
 // (--keep-failures writes the posed input of every failed row, to reproduce it.)
 // Exit status: 0 when every row passes every check, 1 otherwise.
 #include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -53,40 +56,46 @@ Mesh posed(const Mesh& m, const std::string& pose, unsigned seed) {
 
 int main(int argc, char** argv) {
   std::string data = CAGEKIT_DATA_DIR, out_path, keep_dir;
+  int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::string> only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
     else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out_path = argv[++i];
     else if (!std::strcmp(argv[i], "--keep-failures") && i + 1 < argc) keep_dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--jobs") && i + 1 < argc) jobs = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       std::stringstream ss(argv[++i]);
       for (std::string n; std::getline(ss, n, ',');) only.push_back(n);
     } else {
-      std::fprintf(stderr, "usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR]\n");
+      std::fprintf(stderr, "usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR] [--jobs N]\n");
       return 2;
     }
   }
+  if (!keep_dir.empty()) fs::create_directories(keep_dir);
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(data))
     if (e.is_regular_file() && is_supported_mesh_extension(e.path().string())) files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  std::mutex results;  // guards rows, skipped, stability and stderr
   std::vector<Row> rows;
   std::vector<std::string> skipped;
   std::vector<std::pair<std::string, double>> stability;
-  for (const fs::path& p : files) {
+  auto sweep_one = [&](const fs::path& p) {
     const std::string name = p.filename().string();
-    if (!only.empty() && std::find(only.begin(), only.end(), p.stem().string()) == only.end()) continue;
+    if (!only.empty() && std::find(only.begin(), only.end(), p.stem().string()) == only.end()) return;
     Mesh m;
     try {
       m = load_mesh(p.string());
     } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(results);
       skipped.push_back(name + " (cannot load: " + e.what() + ")");
-      continue;
+      return;
     }
     const TopologyReport topo = check_topology(m);
     if (m.F.rows() == 0 || topo.border_edges > 0) {  // closed: no border (non-manifold edges are fine)
+      std::lock_guard<std::mutex> lock(results);
       skipped.push_back(name + " (open: " + std::to_string(topo.border_edges) + " border edges)");
-      continue;
+      return;
     }
     int lo = 1 << 30, hi = 0;
     for (const char* pose : {"as given", "rotated", "scaled", "far"}) {
@@ -114,12 +123,24 @@ int main(int argc, char** argv) {
         save_mesh(input, (fs::path(keep_dir) / file).string());
       }
       r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::lock_guard<std::mutex> lock(results);
       std::fprintf(stderr, "%-28s %-9s %6d -> %5d  %s\n", name.c_str(), pose, r.model_vertices, r.cage_vertices,
                    r.result.c_str());
       rows.push_back(r);
     }
+    std::lock_guard<std::mutex> lock(results);
     if (hi > 0) stability.emplace_back(name, double(hi) / std::max(1, lo));
-  }
+  };
+  // Models in parallel (each generation is mostly single-threaded); rows sorted afterwards.
+  std::atomic<size_t> next{0};
+  std::vector<std::thread> workers;
+  for (int t = 0; t < jobs; ++t)
+    workers.emplace_back([&] {
+      for (size_t i; (i = next++) < files.size();) sweep_one(files[i]);
+    });
+  for (auto& w : workers) w.join();
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.model < b.model; });
+  std::sort(skipped.begin(), skipped.end());
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return !a.ok && b.ok; });
   std::ostringstream t;
   int passed = 0;
