@@ -11,6 +11,10 @@
 namespace cagekit::editor {
 
 bool open_model(EditorState& s, const std::string& path) {
+  if (deform_edited(s)) {  // another model throws the cage edits away: ask first
+    confirm_discard_edits(s, [&s, path]() { open_model(s, path); });
+    return true;
+  }
   std::shared_ptr<Mesh> mesh;
   OrientedBox box;
   try {

@@ -423,7 +423,8 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   const int edits = int(d.undo.size() + d.redo.size());
   ImGui::Text("The cage has %d edit%s (undo and redo). A new cage throws %s away.", edits, edits == 1 ? "" : "s",
               edits == 1 ? "it" : "them");
-  ImGui::TextDisabled("Export the deformed model or cage first to keep them.");
+  ImGui::TextDisabled("(A new model or a new cage replaces the edited one.) Export the deformed model");
+  ImGui::TextDisabled("or cage first to keep the edits.");
   if (ImGui::Button("Discard edits")) {
     auto action = std::move(d.pending_discard);
     d.pending_discard = nullptr;
