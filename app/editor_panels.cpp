@@ -19,7 +19,7 @@ const char* kShortcutsText =
     "Ctrl+E: export the cage\n"
     "F12: save a screenshot of the viewport\n"
     "Ctrl+Q: quit\n"
-    "Esc: cancel the running generation\n"
+    "Esc: cancel the running generation or bind\n"
     "F: frame the model\n"
     "1 / 3 / 7: front / side / top view (Ctrl: back / other side / bottom)\n"
     "Left drag: orbit    Middle or Shift+left drag: pan    Wheel: zoom\n"
@@ -481,15 +481,12 @@ void side_panel(EditorState& s, PanelsUi& ui) {
 }
 
 void open_dialog(EditorState& s, PanelsUi& ui) {
-  if (ui.want_open || ui.want_load_cage || ui.want_load_deformed) {
-    ui.open_purpose = ui.want_open ? 0 : ui.want_load_cage ? 1 : 2;
-    if (ui.open_purpose == 2 && !deform_bound(s)) ui.open_purpose = -1, s.error = "no bound cage yet to apply a deformed cage to";
-    if (ui.open_purpose == 1 && !s.model) ui.open_purpose = -1, s.error = "open a model before loading a cage";
-    ui.want_open = ui.want_load_cage = ui.want_load_deformed = false;
-  }
-  if (ui.open_purpose >= 0) {
-    const int purpose = ui.open_purpose;
-    ui.open_purpose = -1;  // handled: open the browser once
+  // Requests: 0 open a model, 1 load (and bind) a cage, 2 load a deformed cage.
+  int purpose = ui.want_open ? 0 : ui.want_load_cage ? 1 : ui.want_load_deformed ? 2 : -1;
+  ui.want_open = ui.want_load_cage = ui.want_load_deformed = false;
+  if (purpose == 2 && !deform_bound(s)) purpose = -1, s.error = "no bound cage yet to apply a deformed cage to";
+  if (purpose == 1 && !s.model) purpose = -1, s.error = "open a model before loading a cage";
+  if (purpose >= 0) {
     if (ui.browse_dir.empty()) ui.browse_dir = s.model_path.empty() ? absolute_path(".") : parent_dir(s.model_path);
     std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
     ui.browse_purpose = purpose;

@@ -12,8 +12,7 @@ struct PanelsUi {
   bool want_open = false, want_export = false, want_screenshot = false, want_shortcuts = false;
   bool want_export_deformed = false, want_export_deformed_cage = false;  // export dialog, other targets
   bool want_load_cage = false, want_load_deformed = false;               // file browser, other purposes
-  int open_purpose = -1;  // request: 0 open a model, 1 load (and bind) a cage, 2 load a deformed cage
-  int browse_purpose = 0; // what the open browser is for
+  int browse_purpose = 0; // what the file browser is for: 0 open a model, 1 load a cage, 2 load a deformed cage
   int export_target = 0;  // 0 the generated cage, 1 the deformed model, 2 the deformed cage
   // File browser
   char open_path[1024] = "";
