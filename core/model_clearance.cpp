@@ -186,7 +186,7 @@ bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
   const double scale = (hi - lo).norm() + 1e-300;
   // A fan spanning many model triangles (a dense model): gathering them all costs more than
   // one tree query per hull, which prunes with the hull itself.
-  if (impl_->mean_edge > 0.0 && scale > 24.0 * impl_->mean_edge) {
+  if (impl_->mean_edge > 0.0 && scale > 64.0 * impl_->mean_edge) {
     for (const auto& ab : fan)
       if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
     return true;

@@ -25,7 +25,7 @@ class ModelClearance {
   // fan of faces (p, a_i, b_i) sweeps when p moves to q. Faster than one query per hull: the
   // model triangles near the fan are gathered once, and a triangle is tested exactly only when
   // a floating-point separating plane (with a wide error margin) does not already rule it out.
-  // A fan more than 24 mean model edges across uses one tree query per hull instead.
+  // A fan more than 64 mean model edges across uses one tree query per hull instead.
   bool fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan) const;
 
  private:
