@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -261,35 +262,46 @@ const char* bind_word(const EditorState& s) {
 }
 
 // The test hook's view of the UI (see --ui-state).
+// printf-style append (each piece is short; a long file name is cut, never overflows).
+void appendf(std::string& out, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+void appendf(std::string& out, const char* fmt, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, fmt);
+  const int n = std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  if (n > 0) out.append(buf, size_t(std::min(n, int(sizeof buf) - 1)));
+}
+
 std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
-  char buf[1024];
-  int n = std::snprintf(buf, sizeof buf,
-                "voxel_slider %d %d %d\nstatus %s\ndialog %s\nmodel %s\ngenerations %d\npreviews %d\n",
-                int(ui.slider_x0), int(ui.slider_x1), int(ui.slider_y), status_word(s),
-                ui.dialog.empty() ? "none" : ui.dialog.c_str(), s.model ? file_name(s.model_path).c_str() : "-",
-                s.stats.generations, s.stats.previews);
+  std::string out;
+  appendf(out, "voxel_slider %d %d %d\nstatus %s\ndialog %s\nmodel %s\ngenerations %d\npreviews %d\n",
+          int(ui.slider_x0), int(ui.slider_x1), int(ui.slider_y), status_word(s),
+          ui.dialog.empty() ? "none" : ui.dialog.c_str(), s.model ? file_name(s.model_path).c_str() : "-",
+          s.stats.generations, s.stats.previews);
   const DeformState& d = s.deform;
-  n += std::snprintf(buf + n, sizeof buf - size_t(n), "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n",
-                     bind_word(s), d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
-                     ImGui::GetIO().WantTextInput ? 1 : 0);
+  appendf(out, "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n", bind_word(s),
+          d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
+          ImGui::GetIO().WantTextInput ? 1 : 0);
   if (deform_bound(s)) {
     // A cage vertex the test can grab: well apart from the others on screen.
     glm::vec2 at;
     const int v = well_separated_cage_vertex(s, &at);
     if (v >= 0)
-      n += std::snprintf(buf + n, sizeof buf - size_t(n), "target_vertex %d %d %d %.9g %.9g %.9g\n", v, int(std::lround(at.x)),
-                         int(std::lround(at.y)), d.cage(v, 0), d.cage(v, 1), d.cage(v, 2));
+      appendf(out, "target_vertex %d %d %d %.9g %.9g %.9g\n", v, int(std::lround(at.x)), int(std::lround(at.y)),
+              d.cage(v, 0), d.cage(v, 1), d.cage(v, 2));
     if (const int f = first_selected(s); f >= 0)
-      n += std::snprintf(buf + n, sizeof buf - size_t(n), "selected_position %.9g %.9g %.9g\n", d.cage(f, 0),
-                         d.cage(f, 1), d.cage(f, 2));
-    n += std::snprintf(buf + n, sizeof buf - size_t(n), "tool %s\n",
-                       d.tool == CageTool::Grab ? "grab" : d.tool == CageTool::Rotate ? "rotate"
-                                                         : d.tool == CageTool::Scale  ? "scale" : "none");
+      appendf(out, "selected_position %.9g %.9g %.9g\n", d.cage(f, 0), d.cage(f, 1), d.cage(f, 2));
+    appendf(out, "tool %s\n",
+            d.tool == CageTool::Grab     ? "grab"
+            : d.tool == CageTool::Rotate ? "rotate"
+            : d.tool == CageTool::Scale  ? "scale"
+                                         : "none");
     const glm::mat4 inv = glm::inverse(d.viewport.view);
-    n += std::snprintf(buf + n, sizeof buf - size_t(n), "view_right %.6f %.6f %.6f\nview_up %.6f %.6f %.6f\n",
-                       inv[0][0], inv[0][1], inv[0][2], inv[1][0], inv[1][1], inv[1][2]);
+    appendf(out, "view_right %.6f %.6f %.6f\nview_up %.6f %.6f %.6f\n", inv[0][0], inv[0][1], inv[0][2], inv[1][0],
+            inv[1][1], inv[1][2]);
   }
-  return buf;
+  return out;
 }
 
 std::string window_title(const EditorState& s) {
