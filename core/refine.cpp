@@ -362,6 +362,11 @@ class SafeCageEditor {
     if (vanishing.is_valid()) w = m_.to_vertex_handle(vanishing);
     const Fan fan = fan_of(m_, v, w);
     if (!fan_keeps_orientation(m_, fan, p0, target, min_area2_)) return false;
+    // The model first: most refusals come from it (moves towards the model).
+    const Vec3 far = p0 + probe * (target - p0);
+    fan_points_.clear();
+    for (const auto& [a, b] : fan.moved) fan_points_.push_back({pos(m_, a), pos(m_, b)});
+    if (!model_.fan_is_clear(p0, far, fan_points_)) return ++refused, false;
     const int vid = w.is_valid() ? w.idx() : v.idx();
     faces_of_v_.clear();
     for (auto f : m_.vf_range(v)) faces_of_v_.push_back(f.idx());
@@ -378,10 +383,6 @@ class SafeCageEditor {
       });
       if (!clear) return ++refused, false;
     }
-    const Vec3 far = p0 + probe * (target - p0);
-    fan_points_.clear();
-    for (const auto& [a, b] : fan.moved) fan_points_.push_back({pos(m_, a), pos(m_, b)});
-    if (!model_.fan_is_clear(p0, far, fan_points_)) return ++refused, false;
     return true;
   }
 
