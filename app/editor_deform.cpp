@@ -310,7 +310,9 @@ void set_cage_positions(EditorState& s, const Points& cage, bool full) {
   std::vector<int> moved;
   for (int i = 0; i < cage.rows(); ++i)
     if ((cage.row(i).cast<float>() - d.applied.row(i)).cwiseAbs().maxCoeff() > 0.0f) moved.push_back(i);
-  const size_t column_limit = std::max<size_t>(4, size_t(cage.rows()) / 8);
+  // One column alone costs under twice a column of the full product (0.7 ms against 53 ms / 129
+  // on a 416k-vertex armadillo): columns win up to about half the cage; a third keeps a margin.
+  const size_t column_limit = std::max<size_t>(4, size_t(cage.rows()) / 3);
   d.stats.last_update_columns = !full && moved.size() <= column_limit;
   if (d.stats.last_update_columns) {
     for (int i : moved) {
