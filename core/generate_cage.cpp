@@ -34,7 +34,7 @@ OrientedBox validated_model_box(const Mesh& model) {
     for (int k = 0; k < 3; ++k)
       if (model.F(f, k) < 0 || model.F(f, k) >= model.V.rows())
         throw Error("face " + std::to_string(f) + " refers to a vertex that does not exist");
-  const OrientedBox box = pca_oriented_box(model.V);
+  const OrientedBox box = model_oriented_box(model);
   const double largest = box.half_extents.maxCoeff();
   if (!(largest > 0.0)) throw Error("the model is a single point: nothing to enclose");
   if (box.half_extents.minCoeff() <= 1e-9 * largest)

@@ -21,24 +21,37 @@ bool OrientedBox::contains(const Vec3& p, double margin) const {
 namespace {
 
 template <class PointAt>
-OrientedBox pca_box(size_t n, PointAt point_at) {
-  OrientedBox box;
-  if (n == 0) return box;
-  Vec3 mean = Vec3::Zero();
+void mean_and_covariance(size_t n, PointAt point_at, Vec3& mean, Mat3& cov) {
+  mean = Vec3::Zero();
   for (size_t i = 0; i < n; ++i) mean += point_at(i);
   mean /= static_cast<double>(n);
-  Mat3 cov = Mat3::Zero();
+  cov = Mat3::Zero();
   for (size_t i = 0; i < n; ++i) {
     const Vec3 d = point_at(i) - mean;
     cov += d * d.transpose();
   }
-  Eigen::SelfAdjointEigenSolver<Mat3> solver(cov);
-  Mat3 axes;
-  // Eigen sorts eigenvalues increasingly: take them in decreasing order.
-  for (int k = 0; k < 3; ++k) axes.col(k) = solver.eigenvectors().col(2 - k);
-  if (!axes.allFinite()) axes = Mat3::Identity();
-  // Fix each axis sign: the third central moment along the axis (skew) is made positive, and
-  // where it vanishes, the largest component of the axis.
+}
+
+// The tight box of the points in the frame `axes` (orthonormal columns), its axes reordered by
+// decreasing extent and their signs fixed: the third central moment along each axis (skew) made
+// positive, and where it vanishes, the largest component of the axis.
+template <class PointAt>
+OrientedBox box_in_frame(size_t n, PointAt point_at, Mat3 axes, const Vec3& mean, double scale) {
+  auto extents = [&](const Mat3& a, Vec3& lo, Vec3& hi) {
+    lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 local = a.transpose() * (point_at(i) - mean);
+      lo = lo.cwiseMin(local);
+      hi = hi.cwiseMax(local);
+    }
+  };
+  Vec3 lo, hi;
+  extents(axes, lo, hi);
+  int order[3] = {0, 1, 2};
+  std::stable_sort(order, order + 3, [&](int x, int y) { return hi[x] - lo[x] > hi[y] - lo[y]; });
+  const Mat3 unsorted = axes;
+  for (int k = 0; k < 3; ++k) axes.col(k) = unsorted.col(order[k]);
   for (int k = 0; k < 2; ++k) {
     double skew = 0.0;
     for (size_t i = 0; i < n; ++i) {
@@ -47,24 +60,31 @@ OrientedBox pca_box(size_t n, PointAt point_at) {
     }
     Eigen::Index largest;
     axes.col(k).cwiseAbs().maxCoeff(&largest);
-    const double scale = std::max(1e-300, cov.trace());
+    scale = std::max(1e-300, scale);
     const bool flip = std::abs(skew) > 1e-9 * scale * std::sqrt(scale) * static_cast<double>(n)
                           ? skew < 0
                           : axes(largest, k) < 0;
     if (flip) axes.col(k) = -axes.col(k);
   }
   axes.col(2) = axes.col(0).cross(axes.col(1)).normalized();
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = -lo;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3 local = axes.transpose() * (point_at(i) - mean);
-    lo = lo.cwiseMin(local);
-    hi = hi.cwiseMax(local);
-  }
+  extents(axes, lo, hi);
+  OrientedBox box;
   box.axes = axes;
   box.center = mean + axes * (0.5 * (lo + hi));
   box.half_extents = 0.5 * (hi - lo);
   return box;
+}
+
+template <class PointAt>
+OrientedBox pca_box(size_t n, PointAt point_at) {
+  if (n == 0) return OrientedBox();
+  Vec3 mean;
+  Mat3 cov;
+  mean_and_covariance(n, point_at, mean, cov);
+  Eigen::SelfAdjointEigenSolver<Mat3> solver(cov);
+  Mat3 axes = solver.eigenvectors();
+  if (!axes.allFinite()) axes = Mat3::Identity();
+  return box_in_frame(n, point_at, axes, mean, cov.trace());
 }
 
 }  // namespace
@@ -76,6 +96,55 @@ OrientedBox pca_oriented_box(const std::vector<Vec3>& points) {
 OrientedBox pca_oriented_box(const Points& points) {
   return pca_box(static_cast<size_t>(points.rows()),
                  [&](size_t i) -> Vec3 { return points.row(static_cast<Eigen::Index>(i)).transpose(); });
+}
+
+OrientedBox model_oriented_box(const Mesh& model) {
+  const size_t n = size_t(model.V.rows());
+  auto point_at = [&](size_t i) -> Vec3 { return model.V.row(Eigen::Index(i)).transpose(); };
+  const OrientedBox pca = pca_box(n, point_at);
+  if (n == 0 || model.F.rows() == 0) return pca;
+  Vec3 mean;
+  Mat3 cov;
+  mean_and_covariance(n, point_at, mean, cov);
+  const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(cov).eigenvalues();  // increasing
+  const bool ambiguous = ev[1] > 0.8 * ev[2] || ev[0] > 0.8 * ev[1];
+  if (!ambiguous) return pca;
+  // Candidate frames from the normals of the largest faces (first in file order among equals).
+  std::vector<std::pair<double, Vec3>> faces;
+  for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
+    const Vec3 a = point_at(size_t(model.F(f, 0))), b = point_at(size_t(model.F(f, 1))),
+               c = point_at(size_t(model.F(f, 2)));
+    const Vec3 nrm = (b - a).cross(c - a);
+    if (nrm.norm() > 0) faces.emplace_back(nrm.norm(), nrm.normalized());
+  }
+  std::stable_sort(faces.begin(), faces.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::vector<Vec3> normals;
+  for (const auto& [area, nrm] : faces) {
+    bool distinct = true;
+    for (const Vec3& m : normals) distinct &= std::abs(m.dot(nrm)) < 0.999;
+    if (distinct) normals.push_back(nrm);
+    if (normals.size() == 8) break;
+  }
+  double best_volume = pca.half_extents.prod();
+  Mat3 best;
+  bool found = false;
+  for (size_t i = 0; i < normals.size(); ++i)
+    for (size_t j = i + 1; j < normals.size(); ++j) {
+      if (std::abs(normals[i].dot(normals[j])) > 0.95) continue;
+      Mat3 frame;
+      frame.col(0) = normals[i];
+      frame.col(1) = (normals[j] - normals[j].dot(normals[i]) * normals[i]).normalized();
+      frame.col(2) = frame.col(0).cross(frame.col(1));
+      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+      for (size_t v = 0; v < n; ++v) {
+        const Vec3 local = frame.transpose() * (point_at(v) - mean);
+        lo = lo.cwiseMin(local);
+        hi = hi.cwiseMax(local);
+      }
+      const double volume = (0.5 * (hi - lo)).prod();
+      if (volume < 0.98 * best_volume) best_volume = volume, best = frame, found = true;
+    }
+  return found ? box_in_frame(n, point_at, best, mean, cov.trace()) : pca;
 }
 
 Mesh box_mesh(const OrientedBox& box, double margin) {

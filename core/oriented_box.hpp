@@ -24,6 +24,12 @@ struct OrientedBox {
 OrientedBox pca_oriented_box(const std::vector<Vec3>& points);
 OrientedBox pca_oriented_box(const Points& points);
 
+// The model's box, which the voxel grid follows: the PCA box, except where the PCA axes are
+// ambiguous (two covariance eigenvalues within 20%: a cube, an octahedron, a sphere), where the
+// frame spanned by the normals of two of the largest faces is taken if its box is at least 2%
+// smaller. Rotating the model rotates the box either way.
+OrientedBox model_oriented_box(const Mesh& model);
+
 // The box as a closed triangle mesh (8 vertices, 12 outward triangles), grown by `margin`.
 Mesh box_mesh(const OrientedBox& box, double margin);
 

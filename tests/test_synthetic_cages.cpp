@@ -125,3 +125,15 @@ TEST(SyntheticCages, VerticesNoFaceUsesAreEnclosedToo) {
   const CageResult r = cage_at(m, 0.25);
   expect_encloses(r);
 }
+
+// Regression (sweep: cube.off rotated gave 42 cage vertices, as given 8): a cube's PCA axes are
+// arbitrary, so the grid must follow the cube's faces instead.
+TEST(SyntheticCages, RotatedCubeStillGetsAnEightVertexCage) {
+  const Mesh cube = axis_box({-1, -1, -1}, {1, 1, 1});
+  for (const Mat3& R : {rotation(0.3, 0.5, 0.7), rotation(-1.1, 0.2, 2.4)}) {
+    const CageResult r = generate_cage(transformed(cube, R, {7, -3, 2}), GenerateOptions{});
+    expect_encloses(r);
+    EXPECT_EQ(r.cage.V.rows(), 8);
+    EXPECT_GT((R.transpose() * r.model_box.axes.col(0)).cwiseAbs().maxCoeff(), 0.999);  // a cube axis
+  }
+}
