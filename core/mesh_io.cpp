@@ -41,19 +41,24 @@ std::mutex& openmesh_stream_mutex() {
   return m;
 }
 
-struct CapturedOpenMeshErrors {
-  std::ostringstream text;
-  CapturedOpenMeshErrors() {
+// Connected once for the whole program (OpenMesh's connect() allocates and disconnect() never
+// frees, so connecting per call leaks; found by the fuzzer). Holds the messages of one call at
+// a time: use it only under openmesh_stream_mutex().
+std::ostringstream& openmesh_messages() {
+  static std::ostringstream* text = [] {
+    auto* t = new std::ostringstream;
     omerr().disconnect(std::cerr);
-    omerr().connect(text);
+    omerr().connect(*t);
     omlog().disable();  // "[OBJWriter] : write file" and the like
-  }
-  ~CapturedOpenMeshErrors() {
-    omerr().flush();
-    omerr().disconnect(text);
-    omerr().connect(std::cerr);
-    omlog().enable();
-  }
+    return t;
+  }();
+  return *text;
+}
+
+struct CapturedOpenMeshErrors {
+  std::ostringstream& text = openmesh_messages();
+  CapturedOpenMeshErrors() { text.str(""); }
+  ~CapturedOpenMeshErrors() { omerr().flush(); }
 };
 
 std::string temporary_sibling(const std::string& path) {
