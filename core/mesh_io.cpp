@@ -81,6 +81,12 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
 // OpenMesh reads ASCII coordinates as float and stops at a token it cannot parse, which then
 // surfaces as an unrelated error (or as infinity for 1e300). Scan text files first so that such
 // files get an error that names the real problem.
+// Token separators of the ASCII formats (NUL included: a stray one must not stop the scan; found
+// by the fuzzer, which hung here when strchr matched the terminator).
+inline bool is_separator(char c) {
+  return c == '\n' || c == ' ' || c == '\t' || c == '\r' || c == '/' || c == '\0';
+}
+
 void check_ascii_numbers(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -88,13 +94,13 @@ void check_ascii_numbers(const std::string& path) {
   long line = 1;
   for (size_t i = 0; i < text.size();) {
     const char c = text[i];
-    if (c == '\n' || c == ' ' || c == '\t' || c == '\r' || c == '/') {
+    if (is_separator(c)) {
       line += (c == '\n');
       ++i;
       continue;
     }
     size_t end = i;
-    while (end < text.size() && !std::strchr(" \t\r\n/", text[end])) ++end;
+    while (end < text.size() && !is_separator(text[end])) ++end;
     // Only tokens that can be NaN, infinity or a huge number need a closer look.
     const char* tok = text.c_str() + i;
     const bool maybe_special = std::memchr(tok, 'n', end - i) || std::memchr(tok, 'N', end - i) ||

@@ -14,5 +14,6 @@ for f in cow.off hand.off; do
   [ -f "build/cgal-data/data/meshes/$f" ] && { printf '\x00'; cat "build/cgal-data/data/meshes/$f"; } > "build-fuzz/corpus/seed-$f"
 done
 printf '\x00OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > build-fuzz/corpus/seed-tet
-build-fuzz/bin/cagekit-fuzz build-fuzz/corpus -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+# OpenMesh keeps (and never frees) one small allocation per stream connection; not ours to fix.
+LSAN_OPTIONS=suppressions=fuzz/lsan.supp build-fuzz/bin/cagekit-fuzz build-fuzz/corpus -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
   -artifact_prefix=fuzz/crashes/ -print_final_stats=1

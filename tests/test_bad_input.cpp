@@ -98,6 +98,11 @@ std::vector<Case> corpus() {
   }
   c.push_back({"two_disjoint_models.off",
                off_text(test::concatenate(ball, test::transformed(ball, Mat3::Identity(), {5.0, 1.0, 0}))), Expect::Cage});
+  {  // Regression (fuzzer): a NUL byte past the first 512 made the number scan loop forever.
+    std::string t = good;
+    t.insert(t.size() / 2 + 700 < t.size() ? 700 : t.size() / 2, 1, '\0');
+    c.push_back({"nul_in_ascii.off", t, Expect::Error});  // corrupt: an error, and promptly
+  }
   c.push_back({"point_cloud.off", [&] {
                  Mesh pc;
                  pc.V = test::sphere({0, 0, 0}, 1.0, 4).V;
