@@ -13,7 +13,7 @@ option(CAGEKIT_BUILD_EDITOR "Build the OpenGL editor (needs GLFW, Dear ImGui, ep
 option(CAGEKIT_BUILD_TESTS "Build the GoogleTest tests" ON)
 option(CAGEKIT_FUZZ "Build the libFuzzer target with address and undefined-behaviour sanitizers (clang)" OFF)
 if(CAGEKIT_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

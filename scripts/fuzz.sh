@@ -10,10 +10,10 @@ CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAGEKIT
 cmake --build build-fuzz -j"$(nproc)" --target cagekit-fuzz
 mkdir -p build-fuzz/corpus fuzz/crashes
 # Seeds: a few real models, each prefixed with the byte that selects its format.
-for f in cow.off hand.off; do
+for f in cube.off octahedron.off hedra.off u.off; do
   [ -f "build/cgal-data/data/meshes/$f" ] && { printf '\x00'; cat "build/cgal-data/data/meshes/$f"; } > "build-fuzz/corpus/seed-$f"
 done
 printf '\x00OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > build-fuzz/corpus/seed-tet
 # OpenMesh keeps (and never frees) one small allocation per stream connection; not ours to fix.
-LSAN_OPTIONS=suppressions=fuzz/lsan.supp build-fuzz/bin/cagekit-fuzz build-fuzz/corpus -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+LSAN_OPTIONS=suppressions=fuzz/lsan.supp build-fuzz/bin/cagekit-fuzz build-fuzz/corpus -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=20000 \
   -artifact_prefix=fuzz/crashes/ -print_final_stats=1
