@@ -165,30 +165,40 @@ void write_triangle_soup(const Mesh& m, const std::string& path) {
 // The vertex count of the file: what an OFF/PLY header declares, the "v" lines of an OBJ (-1 for
 // STL or a header that cannot be read). Tells a truncated file from other damage, and which
 // vertices OpenMesh added itself.
-long declared_vertex_count(const std::string& path) {
+// The vertex and face counts an OFF or PLY header declares (-1 where it has none).
+void header_counts(const std::string& path, long& vertices, long& faces) {
+  vertices = faces = -1;
   std::ifstream in(path, std::ios::binary);
-  std::string word;
   const std::string ext = lower_extension(path);
   if (ext == ".off") {
-    if (!(in >> word) || word.find("OFF") == std::string::npos) return -1;
-    long nv = -1;
-    return (in >> nv) ? nv : -1;
-  }
-  if (ext == ".ply") {
+    std::string word;
+    if (!(in >> word) || word.find("OFF") == std::string::npos) return;
+    long nv = -1, nf = -1;
+    if (in >> nv >> nf) vertices = nv, faces = nf;
+  } else if (ext == ".ply") {
     std::string line;
     while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
       std::istringstream l(line);
       std::string a, b;
       long n = -1;
-      if (l >> a >> b >> n && a == "element" && b == "vertex") return n;
+      if (l >> a >> b >> n && a == "element") {
+        if (b == "vertex") vertices = n;
+        if (b == "face") faces = n;
+      }
     }
   }
-  if (ext == ".obj") {
+}
+
+long declared_vertex_count(const std::string& path) {
+  if (lower_extension(path) == ".obj") {
+    std::ifstream in(path, std::ios::binary);
     long n = 0;
     for (std::string line; std::getline(in, line);) n += line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t');
     return n;
   }
-  return -1;
+  long vertices, faces;
+  header_counts(path, vertices, faces);
+  return vertices;
 }
 
 }  // namespace
@@ -230,6 +240,21 @@ Mesh load_mesh(const std::string& path) {
           (std::filesystem::temp_directory_path() / std::filesystem::path(path).filename()).string());
       write_file_atomically(stripped, clean.str());
       read_path = stripped;
+    }
+  }
+  {
+    // A header that declares more than the file can hold would have OpenMesh reserve memory for
+    // it first (found by the fuzzer: 8 million faces declared in a 200-byte file).
+    long vertices, faces;
+    header_counts(read_path, vertices, faces);
+    std::error_code ec;
+    const double bytes = double(std::filesystem::file_size(read_path, ec));
+    const double needed = 6.0 * double(std::max(0L, vertices)) + 8.0 * double(std::max(0L, faces));
+    if (!ec && needed > bytes + 64.0) {
+      if (!stripped.empty()) std::filesystem::remove(stripped, ec);
+      throw Error("cannot read '" + path + "': the file is truncated or its header is wrong (it declares " +
+                  std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                  " faces, more than its " + std::to_string(long(bytes)) + " bytes can hold)");
     }
   }
   OMesh om;

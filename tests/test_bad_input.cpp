@@ -44,6 +44,10 @@ std::vector<Case> corpus() {
   std::vector<Case> c;
   c.push_back({"truncated.off", good.substr(0, good.size() / 2), Expect::Error});
   c.push_back({"truncated_header.off", "OFF\n642 1280", Expect::Error});
+  // Regression (fuzzer): a header declaring 8 million faces in a tiny file made OpenMesh reserve
+  // them first (a 30 s stall under the sanitizers).
+  c.push_back({"truncated_huge_face_count.off",
+               "OFF\n6 8192000 0\n0 0 1\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n0 0 -1\n3 0 4 1\n3 1 5 2\n", Expect::Error});
   std::mt19937 rng(5);
   std::string noise(4096, '\0');
   for (char& ch : noise) ch = char(rng() & 0xff);
