@@ -201,6 +201,45 @@ long declared_vertex_count(const std::string& path) {
   return vertices;
 }
 
+// ASCII OFF: every face line must start with a vertex count the line can back (OpenMesh reserves
+// that many handles before reading them; found by the fuzzer: a count of 4 billion). Binary OFF
+// and files whose header cannot be read are left to OpenMesh.
+void check_off_faces(const std::string& path, const std::string& shown) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::vector<std::string> header;
+  while (header.size() < 4 && std::getline(in, line)) {  // "OFF" and the counts, one or two lines
+    std::istringstream l(line);
+    for (std::string t; l >> t;) header.push_back(t);
+    if (header.size() == 1 && header[0].find("OFF") != std::string::npos) continue;
+    break;
+  }
+  if (header.size() < 3 || header[0].find("OFF") == std::string::npos || header[0].find('4') != std::string::npos ||
+      header[0] == "nOFF" || (header.size() > 1 && header[1] == "BINARY"))
+    return;
+  long nv = 0, nf = 0;
+  try {
+    nv = std::stol(header[1]);
+    nf = std::stol(header[2]);
+  } catch (const std::exception&) {
+    return;
+  }
+  for (long i = 0; i < nv && std::getline(in, line);)
+    if (line.find_first_not_of(" \t\r") != std::string::npos) ++i;
+  for (long f = 0; f < nf && std::getline(in, line);) {
+    std::istringstream l(line);
+    std::vector<std::string> tokens;
+    for (std::string t; l >> t;) tokens.push_back(t);
+    if (tokens.empty()) continue;
+    char* end = nullptr;
+    const long k = std::strtol(tokens[0].c_str(), &end, 10);
+    if (end == tokens[0].c_str() || k < 0 || k > long(tokens.size()) - 1 || k > nv)
+      throw Error("cannot read '" + shown + "': face " + std::to_string(f) + " declares " + tokens[0] +
+                  " vertices, which its line does not list (the file is corrupt)");
+    ++f;
+  }
+}
+
 }  // namespace
 
 bool is_supported_mesh_extension(const std::string& path) {
@@ -255,6 +294,15 @@ Mesh load_mesh(const std::string& path) {
       throw Error("cannot read '" + path + "': the file is truncated or its header is wrong (it declares " +
                   std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                   " faces, more than its " + std::to_string(long(bytes)) + " bytes can hold)");
+    }
+  }
+  if (lower_extension(path) == ".off") {
+    try {
+      check_off_faces(read_path, path);
+    } catch (const Error&) {
+      std::error_code ec;
+      if (!stripped.empty()) std::filesystem::remove(stripped, ec);
+      throw;
     }
   }
   OMesh om;

@@ -62,6 +62,9 @@ std::vector<Case> corpus() {
   c.push_back({"huge.off", "OFF\n4 4 0\n0 0 0\n1e300 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n", Expect::Error});
   c.push_back({"index_out_of_range.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 9\n3 0 3 2\n3 1 2 3\n", Expect::Error});
   c.push_back({"negative_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 -9\nf 1 4 3\nf 2 3 4\n", Expect::Error});
+  // Regression (fuzzer): a face line declaring 4 billion vertices made OpenMesh allocate 16 GB.
+  c.push_back({"face_count_too_large.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n4294967295 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+               Expect::Error});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});
