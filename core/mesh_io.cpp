@@ -165,16 +165,18 @@ void write_triangle_soup(const Mesh& m, const std::string& path) {
 // The vertex count of the file: what an OFF/PLY header declares, the "v" lines of an OBJ (-1 for
 // STL or a header that cannot be read). Tells a truncated file from other damage, and which
 // vertices OpenMesh added itself.
-// The vertex and face counts an OFF or PLY header declares (-1 where it has none).
-void header_counts(const std::string& path, long& vertices, long& faces) {
+// The vertex and face counts an OFF or PLY header declares; false where there is no header to
+// read (the counts are then -1). Counts may be negative: the caller refuses those.
+bool header_counts(const std::string& path, long& vertices, long& faces) {
   vertices = faces = -1;
+  bool found = false;
   std::ifstream in(path, std::ios::binary);
   const std::string ext = lower_extension(path);
   if (ext == ".off") {
     std::string word;
-    if (!(in >> word) || word.find("OFF") == std::string::npos) return;
+    if (!(in >> word) || word.find("OFF") == std::string::npos) return false;
     long nv = -1, nf = -1;
-    if (in >> nv >> nf) vertices = nv, faces = nf;
+    if (in >> nv >> nf) vertices = nv, faces = nf, found = true;
   } else if (ext == ".ply") {
     std::string line;
     while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
@@ -182,11 +184,12 @@ void header_counts(const std::string& path, long& vertices, long& faces) {
       std::string a, b;
       long n = -1;
       if (l >> a >> b >> n && a == "element") {
-        if (b == "vertex") vertices = n;
-        if (b == "face") faces = n;
+        if (b == "vertex") vertices = n, found = true;
+        if (b == "face") faces = n, found = true;
       }
     }
   }
+  return found;
 }
 
 long declared_vertex_count(const std::string& path) {
@@ -264,6 +267,13 @@ Mesh load_mesh(const std::string& path) {
 
   // OpenMesh wants the OFF keyword first and no comments; files from CGAL tools have '#' lines.
   std::string read_path = path, stripped;
+  struct RemoveOnExit {  // the comment-free copy goes however loading ends
+    const std::string& file;
+    ~RemoveOnExit() {
+      std::error_code ec;
+      if (!file.empty()) std::filesystem::remove(file, ec);
+    }
+  } remove_stripped{stripped};
   if (lower_extension(path) == ".off") {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream clean;
@@ -285,26 +295,18 @@ Mesh load_mesh(const std::string& path) {
     // A header that declares more than the file can hold would have OpenMesh reserve memory for
     // it first (found by the fuzzer: 8 million faces declared in a 200-byte file).
     long vertices, faces;
-    header_counts(read_path, vertices, faces);
+    if (header_counts(read_path, vertices, faces) && (vertices < 0 || faces < 0))
+      throw Error("cannot read '" + path + "': its header declares a negative count (" + std::to_string(vertices) +
+                  " vertices, " + std::to_string(faces) + " faces); the file is corrupt");
     std::error_code ec;
     const double bytes = double(std::filesystem::file_size(read_path, ec));
     const double needed = 6.0 * double(std::max(0L, vertices)) + 8.0 * double(std::max(0L, faces));
-    if (!ec && needed > bytes + 64.0) {
-      if (!stripped.empty()) std::filesystem::remove(stripped, ec);
+    if (!ec && needed > bytes + 64.0)
       throw Error("cannot read '" + path + "': the file is truncated or its header is wrong (it declares " +
                   std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                   " faces, more than its " + std::to_string(long(bytes)) + " bytes can hold)");
-    }
   }
-  if (lower_extension(path) == ".off") {
-    try {
-      check_off_faces(read_path, path);
-    } catch (const Error&) {
-      std::error_code ec;
-      if (!stripped.empty()) std::filesystem::remove(stripped, ec);
-      throw;
-    }
-  }
+  if (lower_extension(path) == ".off") check_off_faces(read_path, path);
   OMesh om;
   std::string messages;
   bool ok = false;
@@ -322,10 +324,6 @@ Mesh load_mesh(const std::string& path) {
     messages = captured.text.str();
   }
   const long declared = declared_vertex_count(read_path);
-  if (!stripped.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(stripped, ec);
-  }
   auto first_line = [](const std::string& s) {
     std::string line = s.substr(0, s.find('\n'));
     return line.empty() ? std::string("not a valid mesh file (truncated or corrupt?)") : line;
