@@ -204,9 +204,10 @@ long declared_vertex_count(const std::string& path) {
   return vertices;
 }
 
-// ASCII OFF: every face line must start with a vertex count the line can back (OpenMesh reserves
-// that many handles before reading them; found by the fuzzer: a count of 4 billion). Binary OFF
-// and files whose header cannot be read are left to OpenMesh.
+// ASCII OFF: every face line must start with a vertex count the line can back, followed by that
+// many vertex indices (OpenMesh reserves the count before reading, and reads on from a failed
+// stream; found by the fuzzer: a count of 4 billion, and a non-numeric index that made it
+// allocate without end). Binary OFF and files whose header cannot be read are left to OpenMesh.
 void check_off_faces(const std::string& path, const std::string& shown) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -236,9 +237,16 @@ void check_off_faces(const std::string& path, const std::string& shown) {
     if (tokens.empty()) continue;
     char* end = nullptr;
     const long k = std::strtol(tokens[0].c_str(), &end, 10);
-    if (end == tokens[0].c_str() || k < 0 || k > long(tokens.size()) - 1 || k > nv)
+    if (end == tokens[0].c_str() || *end != '\0' || k < 0 || k > long(tokens.size()) - 1 || k > nv)
       throw Error("cannot read '" + shown + "': face " + std::to_string(f) + " declares " + tokens[0] +
                   " vertices, which its line does not list (the file is corrupt)");
+    for (long i = 1; i <= k; ++i) {  // and each must be a vertex index
+      const long id = std::strtol(tokens[size_t(i)].c_str(), &end, 10);
+      if (end == tokens[size_t(i)].c_str() || *end != '\0' || id < 0 || id >= nv)
+        throw Error("cannot read '" + shown + "': face " + std::to_string(f) + " refers to vertex '" +
+                    tokens[size_t(i)] + "', which is not an index below " + std::to_string(nv) +
+                    " (the file is corrupt)");
+    }
     ++f;
   }
 }
