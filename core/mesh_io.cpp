@@ -204,50 +204,61 @@ long declared_vertex_count(const std::string& path) {
   return vertices;
 }
 
-// ASCII OFF: every face line must start with a vertex count the line can back, followed by that
-// many vertex indices (OpenMesh reserves the count before reading, and reads on from a failed
-// stream; found by the fuzzer: a count of 4 billion, and a non-numeric index that made it
-// allocate without end). Binary OFF and files whose header cannot be read are left to OpenMesh.
-void check_off_faces(const std::string& path, const std::string& shown) {
+// Plain ASCII OFF, checked token by token as OpenMesh reads it: the three counts, 3 numbers per
+// vertex, then per face line a vertex count and that many vertex indices (extra values on a face
+// line, such as colours, are allowed). OpenMesh reserves counts before reading and reads on from
+// a failed stream, so a corrupt file can make it allocate gigabytes (found by the fuzzer: a face
+// count of 4 billion, a non-numeric index, counts split over lines). Other OFF variants (COFF,
+// NOFF, binary) are left to OpenMesh.
+void check_off_structure(const std::string& path, const std::string& shown) {
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::vector<std::string> header;
-  while (header.size() < 4 && std::getline(in, line)) {  // "OFF" and the counts, one or two lines
-    std::istringstream l(line);
-    for (std::string t; l >> t;) header.push_back(t);
-    if (header.size() == 1 && header[0].find("OFF") != std::string::npos) continue;
-    break;
-  }
-  if (header.size() < 3 || header[0].find("OFF") == std::string::npos || header[0].find('4') != std::string::npos ||
-      header[0] == "nOFF" || (header.size() > 1 && header[1] == "BINARY"))
-    return;
-  long nv = 0, nf = 0;
-  try {
-    nv = std::stol(header[1]);
-    nf = std::stol(header[2]);
-  } catch (const std::exception&) {
-    return;
-  }
-  for (long i = 0; i < nv && std::getline(in, line);)
-    if (line.find_first_not_of(" \t\r") != std::string::npos) ++i;
-  for (long f = 0; f < nf && std::getline(in, line);) {
+  std::vector<std::vector<std::string>> lines;  // tokens per non-empty line
+  for (std::string line; std::getline(in, line);) {
     std::istringstream l(line);
     std::vector<std::string> tokens;
     for (std::string t; l >> t;) tokens.push_back(t);
-    if (tokens.empty()) continue;
+    if (!tokens.empty()) lines.push_back(std::move(tokens));
+  }
+  if (lines.empty() || lines[0][0] != "OFF") return;
+  auto corrupt = [&](const std::string& what) {
+    return Error("cannot read '" + shown + "': " + what + " (the file is corrupt)");
+  };
+  auto integer = [](const std::string& t, long& v) {
     char* end = nullptr;
-    const long k = std::strtol(tokens[0].c_str(), &end, 10);
-    if (end == tokens[0].c_str() || *end != '\0' || k < 0 || k > long(tokens.size()) - 1 || k > nv)
-      throw Error("cannot read '" + shown + "': face " + std::to_string(f) + " declares " + tokens[0] +
-                  " vertices, which its line does not list (the file is corrupt)");
-    for (long i = 1; i <= k; ++i) {  // and each must be a vertex index
-      const long id = std::strtol(tokens[size_t(i)].c_str(), &end, 10);
-      if (end == tokens[size_t(i)].c_str() || *end != '\0' || id < 0 || id >= nv)
-        throw Error("cannot read '" + shown + "': face " + std::to_string(f) + " refers to vertex '" +
-                    tokens[size_t(i)] + "', which is not an index below " + std::to_string(nv) +
-                    " (the file is corrupt)");
+    v = std::strtol(t.c_str(), &end, 10);
+    return end != t.c_str() && *end == '\0';
+  };
+  size_t li = 0, ti = 1;  // next token: lines[li][ti]
+  auto next = [&](std::string& t) {
+    while (li < lines.size() && ti >= lines[li].size()) ++li, ti = 0;
+    if (li >= lines.size()) return false;
+    t = lines[li][ti++];
+    return true;
+  };
+  std::string t;
+  long counts[3] = {0, 0, 0};
+  for (long& c : counts)
+    if (!next(t) || !integer(t, c) || c < 0) throw corrupt("the header's vertex, face and edge counts are not three counts");
+  const long nv = counts[0], nf = counts[1];
+  for (long i = 0; i < 3 * nv; ++i) {
+    if (!next(t)) return;  // truncated: reported after loading
+    char* end = nullptr;
+    std::strtod(t.c_str(), &end);
+    if (end == t.c_str() || *end != '\0')
+      throw corrupt("vertex " + std::to_string(i / 3) + " has '" + t + "' for a coordinate");
+  }
+  ++li, ti = 0;  // faces start on the line after the last coordinate
+  for (long f = 0; f < nf && li < lines.size(); ++f, ++li) {
+    const std::vector<std::string>& face = lines[li];
+    long k = 0;
+    if (!integer(face[0], k) || k < 1 || k > nv || k > long(face.size()) - 1)
+      throw corrupt("face " + std::to_string(f) + " declares " + face[0] + " vertices, which its line does not list");
+    for (long i = 1; i <= k; ++i) {
+      long id = 0;
+      if (!integer(face[size_t(i)], id) || id < 0 || id >= nv)
+        throw corrupt("face " + std::to_string(f) + " refers to vertex '" + face[size_t(i)] +
+                      "', which is not an index below " + std::to_string(nv));
     }
-    ++f;
   }
 }
 
@@ -314,7 +325,7 @@ Mesh load_mesh(const std::string& path) {
                   std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                   " faces, more than its " + std::to_string(long(bytes)) + " bytes can hold)");
   }
-  if (lower_extension(path) == ".off") check_off_faces(read_path, path);
+  if (lower_extension(path) == ".off") check_off_structure(read_path, path);
   OMesh om;
   std::string messages;
   bool ok = false;

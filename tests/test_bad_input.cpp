@@ -70,6 +70,9 @@ std::vector<Case> corpus() {
   // Regression (fuzzer): a non-numeric vertex index in a face line made OpenMesh allocate without end.
   c.push_back({"face_index_not_a_number.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 \xd1\xd1 x 3\n3 0 3 2\n3 1 2 3\n",
                Expect::Error});
+  // Regression (fuzzer): counts split over lines with too few coordinates after them.
+  c.push_back({"counts_over_lines.off", "OFF\n4 \n 3 1\n3 0 2 1\n3 0 0\n0 0 0\n1 0\n-0.2 0.1 0.08\n-02\n3 1 2 3\n",
+               Expect::Error});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});
