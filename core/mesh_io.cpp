@@ -176,7 +176,10 @@ bool header_counts(const std::string& path, long& vertices, long& faces) {
     std::string word;
     if (!(in >> word) || word.find("OFF") == std::string::npos) return false;
     long nv = -1, nf = -1;
-    if (in >> nv >> nf) vertices = nv, faces = nf, found = true;
+    if (in >> nv) {  // a vertex count alone is enough to judge the file's size by
+      vertices = nv, found = true;
+      faces = (in >> nf) ? nf : 0;
+    }
   } else if (ext == ".ply") {
     std::string line;
     while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {

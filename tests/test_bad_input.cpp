@@ -73,6 +73,8 @@ std::vector<Case> corpus() {
   // Regression (fuzzer): counts split over lines with too few coordinates after them.
   c.push_back({"counts_over_lines.off", "OFF\n4 \n 3 1\n3 0 2 1\n3 0 0\n0 0 0\n1 0\n-0.2 0.1 0.08\n-02\n3 1 2 3\n",
                Expect::Error});
+  // Regression (fuzzer): an "OFF9" header with 2e12 vertices and no readable face count.
+  c.push_back({"huge_vertex_count.off", std::string("OFF9 \n2160001920000\n-\x01\0\0\n1 5 \n", 28), Expect::Error});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});
