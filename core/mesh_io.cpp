@@ -222,7 +222,9 @@ void check_off_structure(const std::string& path, const std::string& shown) {
     for (std::string t; l >> t;) tokens.push_back(t);
     if (!tokens.empty()) lines.push_back(std::move(tokens));
   }
-  if (lines.empty() || lines[0][0] != "OFF") return;
+  // Plain OFF: the keyword first (OpenMesh, like us, ignores what follows it on its line, e.g. a
+  // stray control character); variants put letters before it (COFF, NOFF, STOFF, 4OFF, nOFF).
+  if (lines.empty() || lines[0][0].rfind("OFF", 0) != 0) return;
   auto corrupt = [&](const std::string& what) {
     return Error("cannot read '" + shown + "': " + what + " (the file is corrupt)");
   };

@@ -75,6 +75,11 @@ std::vector<Case> corpus() {
                Expect::Error});
   // Regression (fuzzer): an "OFF9" header with 2e12 vertices and no readable face count.
   c.push_back({"huge_vertex_count.off", std::string("OFF9 \n2160001920000\n-\x01\0\0\n1 5 \n", 28), Expect::Error});
+  // Regression (fuzzer): "OFF\x1a" passed for a variant and was left unchecked; a second header
+  // inside the vertices then made OpenMesh reserve gigabytes.
+  c.push_back({"keyword_with_control_char.off",
+               std::string("OFF\x1a 8 12 0\n-1 -1 -1\n-1 1 -1\n1 1 -1000 1.686\0OFF\n6 8 0\n0 1.686 0\n3 1 5 6\n", 71),
+               Expect::Error});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});
