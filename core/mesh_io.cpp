@@ -175,10 +175,19 @@ bool header_counts(const std::string& path, long& vertices, long& faces) {
   if (ext == ".off") {
     std::string word;
     if (!(in >> word) || word.find("OFF") == std::string::npos) return false;
+    // Counts as strtol reads them: a count too large for a long saturates (and then cannot fit
+    // in the file) instead of failing the stream (found by the fuzzer: 40 digits of faces).
+    auto count = [&](long& c) {
+      std::string t;
+      if (!(in >> t)) return false;
+      char* end = nullptr;
+      c = std::strtol(t.c_str(), &end, 10);
+      return end != t.c_str();
+    };
     long nv = -1, nf = -1;
-    if (in >> nv) {  // a vertex count alone is enough to judge the file's size by
+    if (count(nv)) {  // a vertex count alone is enough to judge the file's size by
       vertices = nv, found = true;
-      faces = (in >> nf) ? nf : 0;
+      faces = count(nf) ? nf : 0;
     }
   } else if (ext == ".ply") {
     std::string line;

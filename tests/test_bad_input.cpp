@@ -80,6 +80,9 @@ std::vector<Case> corpus() {
   c.push_back({"keyword_with_control_char.off",
                std::string("OFF\x1a 8 12 0\n-1 -1 -1\n-1 1 -1\n1 1 -1000 1.686\0OFF\n6 8 0\n0 1.686 0\n3 1 5 6\n", 71),
                Expect::Error});
+  // Regression (fuzzer): a face count of 40 digits overflowed the stream and passed the size check.
+  c.push_back({"face_count_40_digits.off",
+               "OFF\n8 6666666666666666666666666666666666666661 2 0\n-1 -1 -1\n3 7 4 3\n", Expect::Error});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});
