@@ -64,7 +64,9 @@ Mesh outward_oriented(const Mesh& model) {
     if (!PMP::orient_polygon_soup(points, polygons)) return model;  // it had to duplicate points
     SurfaceMesh sm;
     PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
-    if (!CGAL::is_closed(sm)) return model;
+    // orient_to_bound_a_volume needs a valid, closed mesh free of self-intersections (found by
+    // the fuzzer: a self-intersecting soup crashed it).
+    if (!CGAL::is_valid_polygon_mesh(sm) || !CGAL::is_closed(sm) || PMP::does_self_intersect(sm)) return model;
     PMP::orient_to_bound_a_volume(sm);
     Mesh out;
     out.V.resize(Eigen::Index(sm.number_of_vertices()), 3);

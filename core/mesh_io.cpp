@@ -234,13 +234,18 @@ void check_off_structure(const std::string& path, const std::string& shown) {
   // Plain OFF: the keyword first (OpenMesh, like us, ignores what follows it on its line, e.g. a
   // stray control character); variants put letters before it (COFF, NOFF, STOFF, 4OFF, nOFF).
   if (lines.empty() || lines[0][0].rfind("OFF", 0) != 0) return;
+  auto shown_token = [](std::string t) {  // as it can be printed in a one-line message
+    for (char& c : t)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+    return t.size() > 24 ? t.substr(0, 24) + "..." : t;
+  };
   auto corrupt = [&](const std::string& what) {
     return Error("cannot read '" + shown + "': " + what + " (the file is corrupt)");
   };
   auto integer = [](const std::string& t, long& v) {
     char* end = nullptr;
     v = std::strtol(t.c_str(), &end, 10);
-    return end != t.c_str() && *end == '\0';
+    return end != t.c_str() && end == t.c_str() + t.size();  // all of it (a NUL inside is not)
   };
   size_t li = 0, ti = 1;  // next token: lines[li][ti]
   auto next = [&](std::string& t) {
@@ -258,19 +263,20 @@ void check_off_structure(const std::string& path, const std::string& shown) {
     if (!next(t)) return;  // truncated: reported after loading
     char* end = nullptr;
     std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0')
-      throw corrupt("vertex " + std::to_string(i / 3) + " has '" + t + "' for a coordinate");
+    if (end == t.c_str() || end != t.c_str() + t.size())
+      throw corrupt("vertex " + std::to_string(i / 3) + " has '" + shown_token(t) + "' for a coordinate");
   }
   ++li, ti = 0;  // faces start on the line after the last coordinate
   for (long f = 0; f < nf && li < lines.size(); ++f, ++li) {
     const std::vector<std::string>& face = lines[li];
     long k = 0;
     if (!integer(face[0], k) || k < 1 || k > nv || k > long(face.size()) - 1)
-      throw corrupt("face " + std::to_string(f) + " declares " + face[0] + " vertices, which its line does not list");
+      throw corrupt("face " + std::to_string(f) + " declares " + shown_token(face[0]) +
+                    " vertices, which its line does not list");
     for (long i = 1; i <= k; ++i) {
       long id = 0;
       if (!integer(face[size_t(i)], id) || id < 0 || id >= nv)
-        throw corrupt("face " + std::to_string(f) + " refers to vertex '" + face[size_t(i)] +
+        throw corrupt("face " + std::to_string(f) + " refers to vertex '" + shown_token(face[size_t(i)]) +
                       "', which is not an index below " + std::to_string(nv));
     }
   }

@@ -83,6 +83,10 @@ std::vector<Case> corpus() {
   // Regression (fuzzer): a face count of 40 digits overflowed the stream and passed the size check.
   c.push_back({"face_count_40_digits.off",
                "OFF\n8 6666666666666666666666666666666666666661 2 0\n-1 -1 -1\n3 7 4 3\n", Expect::Error});
+  // Regression (fuzzer): a coordinate with a NUL inside ("1.686\0OFF") passed as a number.
+  c.push_back({"nul_inside_number.off",
+               std::string("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1.686\0OFF\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n", 71),
+               Expect::Error});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});

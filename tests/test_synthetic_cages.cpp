@@ -137,3 +137,13 @@ TEST(SyntheticCages, RotatedCubeStillGetsAnEightVertexCage) {
     EXPECT_GT((R.transpose() * r.model_box.axes.col(0)).cwiseAbs().maxCoeff(), 0.999);  // a cube axis
   }
 }
+
+// Regression (fuzzer): a closed, self-intersecting model with a face turned the wrong way made
+// CGAL's orient_to_bound_a_volume crash while computing E_c.
+TEST(SyntheticCages, SelfIntersectingModelWithAFlippedFaceIsEvaluated) {
+  Mesh m = concatenate(axis_box({0, 0, 0}, {2, 2, 2}), axis_box({1, 1, 1}, {3, 3, 3}));
+  std::swap(m.F(0, 1), m.F(0, 2));
+  const CageResult r = cage_at(m, 0.25);
+  expect_encloses(r);
+  EXPECT_TRUE(std::isfinite(r.evaluation.quality));
+}
