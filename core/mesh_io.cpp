@@ -304,7 +304,8 @@ Mesh load_mesh(const std::string& path) {
   }
   check_ascii_numbers(path);
 
-  // OpenMesh wants the OFF keyword first and no comments; files from CGAL tools have '#' lines.
+  // OpenMesh wants the OFF keyword first and alone on its line, and no comments (files from CGAL
+  // tools have '#' lines): such files are read from a cleaned temporary copy.
   std::string read_path = path, stripped;
   struct RemoveOnExit {  // the comment-free copy goes however loading ends
     const std::string& file;
@@ -316,14 +317,28 @@ Mesh load_mesh(const std::string& path) {
   if (lower_extension(path) == ".off") {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream clean;
-    bool had_comment = false;
+    bool rewrite = false, first = true;
     for (std::string line; std::getline(in, line);) {
       const size_t hash = line.find('#');
-      if (hash != std::string::npos) line.erase(hash), had_comment = true;
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (hash != std::string::npos) line.erase(hash), rewrite = true;
+      if (line.find_first_not_of(" \t\r\v\f") == std::string::npos) continue;
+      if (first) {
+        // OpenMesh reads the counts from the line after the keyword; "OFF 8 12 0" on one line
+        // (legal OFF) would have it read a coordinate as a count (found by the fuzzer).
+        first = false;
+        std::istringstream l(line);
+        std::string keyword, rest;
+        l >> keyword;
+        std::getline(l, rest);
+        if (rest.find_first_not_of(" \t\r\v\f") != std::string::npos) {
+          clean << keyword << '\n' << rest << '\n';
+          rewrite = true;
+          continue;
+        }
+      }
       clean << line << '\n';
     }
-    if (had_comment) {
+    if (rewrite) {
       stripped = temporary_sibling(
           (std::filesystem::temp_directory_path() / std::filesystem::path(path).filename()).string());
       write_file_atomically(stripped, clean.str());

@@ -87,6 +87,12 @@ std::vector<Case> corpus() {
   c.push_back({"nul_inside_number.off",
                std::string("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1.686\0OFF\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n", 71),
                Expect::Error});
+  // Regression (fuzzer): counts on the keyword line ("OFF\v8 12 0") made OpenMesh read "-1" as
+  // the vertex count; such files are legal and now load.
+  c.push_back({"counts_on_keyword_line.off",
+               "OFF 8 12 0\n-1 -1 -1\n-1 1 -1\n1 1 -1\n1 -1 -1\n-1 -1 1\n-1 1 1\n1 1 1\n1 -1 1\n"
+               "3 0 1 2\n3 0 2 3\n3 4 6 5\n3 4 7 6\n3 0 4 5\n3 0 5 1\n3 1 5 6\n3 1 6 2\n3 2 6 7\n3 2 7 3\n3 3 7 4\n3 3 4 0\n",
+               Expect::Cage});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});
