@@ -1,12 +1,10 @@
 #include "model_clearance.hpp"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cmath>
-#include <iterator>
+#include <cstdint>
 #include <vector>
 
 namespace cagekit {
@@ -17,140 +15,134 @@ using Point = K::Point_3;
 using Triangle = K::Triangle_3;
 using Segment = K::Segment_3;
 using Tetrahedron = K::Tetrahedron_3;
-using TriangleIt = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIt>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 Point P(const Vec3& v) { return Point(v.x(), v.y(), v.z()); }
 
-}  // namespace
-
-struct ModelClearance::Impl {
-  std::vector<Triangle> triangles;
-  std::vector<std::array<Vec3, 3>> corners;  // the same triangles, for the floating-point filter
-  std::vector<Point> points;  // point cloud only
-  Tree tree;
-  double mean_edge = 0.0;     // mean triangle edge length
+// A model triangle as the floating-point filter sees it: corners, box, box diagonal, plane
+// normal (the unnormalised cross product of two edges) and that product's error scale.
+struct FilterTriangle {
+  Vec3 corner[3], lo, hi, normal;
+  double size;          // |hi - lo|
+  double normal_scale;  // |e0| |e1|
 };
 
-ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>()) {
-  for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
-    Triangle t(P(vertex(model, model.F(f, 0))), P(vertex(model, model.F(f, 1))),
-               P(vertex(model, model.F(f, 2))));
-    if (t.is_degenerate()) {
-      // Kept as its corner points: a degenerate triangle lies in the model's other faces or
-      // is a sliver whose points must still be avoided.
-      for (int k = 0; k < 3; ++k) impl_->points.push_back(t.vertex(k));
-    } else {
-      impl_->triangles.push_back(t);
-    }
-  }
-  for (int v : loose_vertices(model)) impl_->points.push_back(P(vertex(model, v)));
-  double edges = 0.0;
-  for (const Triangle& t : impl_->triangles)
-    edges += std::sqrt(CGAL::squared_distance(t[0], t[1])) + std::sqrt(CGAL::squared_distance(t[1], t[2])) +
-             std::sqrt(CGAL::squared_distance(t[2], t[0]));
-  if (!impl_->triangles.empty()) impl_->mean_edge = edges / (3.0 * double(impl_->triangles.size()));
-  impl_->corners.reserve(impl_->triangles.size());
-  for (const Triangle& t : impl_->triangles)
-    impl_->corners.push_back({Vec3(t[0].x(), t[0].y(), t[0].z()), Vec3(t[1].x(), t[1].y(), t[1].z()),
-                              Vec3(t[2].x(), t[2].y(), t[2].z())});
-  impl_->tree.insert(impl_->triangles.begin(), impl_->triangles.end());
-  impl_->tree.build();
+bool boxes_overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+  return !((alo.array() > bhi.array()).any() || (ahi.array() < blo.array()).any());
 }
 
-ModelClearance::~ModelClearance() = default;
-
-bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
-  const Point pa = P(a), pb = P(b), pc = P(c), pd = P(d);
-  const bool has_tree = !impl_->triangles.empty();
-  if (CGAL::orientation(pa, pb, pc, pd) != CGAL::COPLANAR) {
-    const Tetrahedron tet(pa, pb, pc, pd);
-    if (has_tree && impl_->tree.do_intersect(tet)) return false;
-    for (const Point& p : impl_->points)
-      if (!tet.has_on_unbounded_side(p)) return false;
+// Marks of the triangles one query has already seen, per thread (queries are const and may
+// run concurrently).
+class Seen {
+ public:
+  void begin(size_t n) {
+    if (mark_.size() < n) mark_.resize(n, 0);
+    if (++epoch_ == 0) std::fill(mark_.begin(), mark_.end(), 0), epoch_ = 1;
+  }
+  bool first(uint32_t i) {
+    if (mark_[i] == epoch_) return false;
+    mark_[i] = epoch_;
     return true;
   }
-  // Flat: the hull is covered by the four triangles on three of the points (some of which may
-  // be segments or points themselves).
-  const Point q[4] = {pa, pb, pc, pd};
-  for (int skip = 0; skip < 4; ++skip) {
-    Point t[3];
-    for (int i = 0, n = 0; i < 4; ++i)
-      if (i != skip) t[n++] = q[i];
-    const Triangle tri(t[0], t[1], t[2]);
-    if (!tri.is_degenerate()) {
-      if (has_tree && impl_->tree.do_intersect(tri)) return false;
-      for (const Point& p : impl_->points)
-        if (tri.has_on(p)) return false;
-    } else {
-      for (int e = 0; e < 3; ++e) {
-        const Segment s(t[e], t[(e + 1) % 3]);
-        if (s.is_degenerate()) continue;
-        if (has_tree && impl_->tree.do_intersect(s)) return false;
-        for (const Point& p : impl_->points)
-          if (s.has_on(p)) return false;
-      }
+
+ private:
+  std::vector<uint32_t> mark_;
+  uint32_t epoch_ = 0;
+};
+
+// Separating planes of a closed tetrahedron, computed once and tested against many triangles
+// and grid cells. Margins are far above floating-point error: `scale` must bound the distance
+// between any tetrahedron point and any point tested against it. A "clearly" test returning
+// false means "maybe not" (the exact test decides).
+class TetSeparator {
+ public:
+  explicit TetSeparator(const Vec3* tet) {
+    static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    for (int i = 0; i < 4; ++i) tet_[i] = tet[i];
+    lo_ = tet[0].cwiseMin(tet[1]).cwiseMin(tet[2]).cwiseMin(tet[3]);
+    hi_ = tet[0].cwiseMax(tet[1]).cwiseMax(tet[2]).cwiseMax(tet[3]);
+    size_ = (hi_ - lo_).norm();
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 &a = tet[face[i][0]], &b = tet[face[i][1]], &c = tet[face[i][2]];
+      const Vec3 e0 = b - a, e1 = c - a;
+      const Vec3 n = e0.cross(e1);
+      const double unit = 1e-9 * e0.norm() * e1.norm();
+      const double inside = n.dot(tet[i] - a);
+      if (std::abs(inside) <= unit * size_) continue;
+      planes_[planes_count_++] = {inside > 0.0 ? Vec3(-n) : n, a, unit};
     }
   }
-  return true;
-}
 
-namespace {
+  const Vec3& lo() const { return lo_; }
+  const Vec3& hi() const { return hi_; }
+  double size() const { return size_; }
 
-// The closed tetrahedron `tet` and the closed triangle `tri` are certainly disjoint: a face
-// plane of the tetrahedron or the triangle's plane separates them by more than a margin far
-// above floating-point error. False means "maybe not" (the exact test decides).
-bool clearly_disjoint(const Vec3* tet, const Vec3* tri, double scale) {
-  static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  for (int i = 0; i < 4; ++i) {
-    const Vec3 &a = tet[face[i][0]], &b = tet[face[i][1]], &c = tet[face[i][2]];
-    const Vec3 e0 = b - a, e1 = c - a;
-    const Vec3 n = e0.cross(e1);
-    const double margin = 1e-9 * e0.norm() * e1.norm() * scale;
-    const double inside = n.dot(tet[i] - a);
-    if (std::abs(inside) <= margin) continue;
-    const double sign = inside > 0.0 ? -1.0 : 1.0;  // sign * n points outwards
-    if (sign * n.dot(tri[0] - a) > margin && sign * n.dot(tri[1] - a) > margin &&
-        sign * n.dot(tri[2] - a) > margin)
-      return true;
-  }
-  const Vec3 e0 = tri[1] - tri[0], e1 = tri[2] - tri[0];
-  const Vec3 n = e0.cross(e1);
-  const double margin = 1e-9 * e0.norm() * e1.norm() * scale;
-  int above = 0, below = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double d = n.dot(tet[k] - tri[0]);
-    above += d > margin;
-    below += d < -margin;
-  }
-  if (above == 4 || below == 4) return true;
-  // Axes across a tetrahedron edge and a triangle edge.
-  static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  for (const auto& te : edge) {
-    const Vec3 d = tet[te[1]] - tet[te[0]];
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 e = tri[(k + 1) % 3] - tri[k];
-      const Vec3 axis = d.cross(e);
-      const double margin = 1e-9 * d.norm() * e.norm() * scale;
-      double tlo = 1e300, thi = -1e300, rlo = 1e300, rhi = -1e300;
-      for (int i = 0; i < 4; ++i) {
-        const double x = axis.dot(tet[i] - tri[0]);
-        tlo = std::min(tlo, x), thi = std::max(thi, x);
-      }
-      for (int i = 0; i < 3; ++i) {
-        const double x = axis.dot(tri[i] - tri[0]);
-        rlo = std::min(rlo, x), rhi = std::max(rhi, x);
-      }
-      if (tlo > rhi + 2.0 * margin || rlo > thi + 2.0 * margin) return true;
+  // The box [lo, hi] (which overlaps the tetrahedron's box) lies clearly outside a face plane.
+  bool box_clearly_outside(const Vec3& lo, const Vec3& hi) const {
+    const Vec3 c = 0.5 * (lo + hi), e = 0.5 * (hi - lo);
+    const double scale = size_ + 2.0 * e.norm();
+    for (int i = 0; i < planes_count_; ++i) {
+      const Plane& pl = planes_[i];
+      const double d = pl.normal.dot(c - pl.point) - pl.normal.cwiseAbs().dot(e);
+      if (d > pl.unit * scale) return true;
     }
+    return false;
   }
-  return false;
-}
 
+  // A face plane of the tetrahedron, the triangle's plane, or an axis across a tetrahedron
+  // edge and a triangle edge separates the two (the triangle's box overlaps the tetrahedron's).
+  bool clearly_disjoint(const FilterTriangle& t) const {
+    const double scale = size_ + t.size;
+    for (int i = 0; i < planes_count_; ++i) {
+      const Plane& pl = planes_[i];
+      const double margin = pl.unit * scale;
+      if (pl.normal.dot(t.corner[0] - pl.point) > margin && pl.normal.dot(t.corner[1] - pl.point) > margin &&
+          pl.normal.dot(t.corner[2] - pl.point) > margin)
+        return true;
+    }
+    const double margin = 1e-9 * t.normal_scale * scale;
+    int above = 0, below = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double d = t.normal.dot(tet_[k] - t.corner[0]);
+      above += d > margin;
+      below += d < -margin;
+    }
+    if (above == 4 || below == 4) return true;
+    static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (const auto& te : edge) {
+      const Vec3 d = tet_[te[1]] - tet_[te[0]];
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 e = t.corner[(k + 1) % 3] - t.corner[k];
+        const Vec3 axis = d.cross(e);
+        const double m = 1e-9 * d.norm() * e.norm() * scale;
+        double tlo = 1e300, thi = -1e300, rlo = 1e300, rhi = -1e300;
+        for (int i = 0; i < 4; ++i) {
+          const double x = axis.dot(tet_[i] - t.corner[0]);
+          tlo = std::min(tlo, x), thi = std::max(thi, x);
+        }
+        for (int i = 0; i < 3; ++i) {
+          const double x = axis.dot(t.corner[i] - t.corner[0]);
+          rlo = std::min(rlo, x), rhi = std::max(rhi, x);
+        }
+        if (tlo > rhi + 2.0 * m || rlo > thi + 2.0 * m) return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Plane {
+    Vec3 normal, point;  // outward normal, a point of the plane
+    double unit;         // error margin per unit of `scale`
+  };
+  Vec3 tet_[4], lo_, hi_;
+  double size_;
+  Plane planes_[4];
+  int planes_count_ = 0;
+};
 
 // Closed triangles a and b are certainly disjoint: separated along a normal, an edge-edge
-// axis, or an in-plane axis (for coplanar pairs), by more than a wide floating-point margin.
+// axis, or an in-plane axis (for coplanar pairs), by more than a wide floating-point margin
+// (scale: an upper bound on the distance between their points).
 bool triangles_clearly_disjoint(const Vec3* a, const Vec3* b, double scale) {
   auto separated = [&](const Vec3& axis, double magnitude) {
     const double margin = 1e-9 * magnitude * scale;
@@ -178,79 +170,196 @@ bool triangles_clearly_disjoint(const Vec3* a, const Vec3* b, double scale) {
 
 }  // namespace
 
-bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
-                                  const std::vector<std::array<Vec3, 2>>& fan) const {
-  if (fan.empty()) return true;
-  Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
-  for (const auto& ab : fan) lo = lo.cwiseMin(ab[0]).cwiseMin(ab[1]), hi = hi.cwiseMax(ab[0]).cwiseMax(ab[1]);
-  const double scale = (hi - lo).norm() + 1e-300;
-  // A fan spanning many model triangles (a dense model): gathering them all costs more than
-  // one tree query per hull, which prunes with the hull itself.
-  if (impl_->mean_edge > 0.0 && scale > 64.0 * impl_->mean_edge) {
-    for (const auto& ab : fan)
-      if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
+// The model's triangles in a uniform grid over their bounding box: each triangle is listed in
+// every cell its box overlaps (cells in CSR form: cell c holds items[start[c] .. start[c+1])).
+struct ModelClearance::Impl {
+  std::vector<Triangle> triangles;     // exact
+  std::vector<FilterTriangle> filter;  // the same triangles, for the floating-point filter
+  std::vector<Point> points;           // loose points (point clouds, degenerate triangles)
+  std::vector<Vec3> point_coords;      // the same points
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // box of the triangles
+  double h = 1.0, inv_h = 1.0;                // cell edge
+  double cell_pad = 0.0;  // rounding bound of a point's cell: cell boxes are grown by this
+  int dims[3] = {0, 0, 0};
+  std::vector<uint32_t> start, items;
+
+  int cell(double x, int k) const {
+    return int(std::clamp(std::floor((x - lo[k]) * inv_h), 0.0, double(dims[k] - 1)));
+  }
+
+  void build_grid(double mean_edge) {
+    const size_t n = filter.size();
+    if (n == 0) return;
+    lo = filter[0].lo, hi = filter[0].hi;
+    for (const FilterTriangle& t : filter) lo = lo.cwiseMin(t.lo), hi = hi.cwiseMax(t.hi);
+    const Vec3 ext = hi - lo;
+    // Cells about two mean edges wide, at most 4 per triangle and 2^22 in all.
+    const double cap = std::min(4.0 * double(n), double(1 << 22));
+    h = std::max({2.0 * mean_edge, ext.maxCoeff() / 1024.0, 1e-300});
+    auto count = [&](double e) { return std::ceil(e / h); };
+    while (std::max(1.0, count(ext.x())) * std::max(1.0, count(ext.y())) * std::max(1.0, count(ext.z())) > cap)
+      h *= 1.25;
+    inv_h = 1.0 / h;
+    for (int k = 0; k < 3; ++k) dims[k] = std::max(1, int(std::ceil(ext[k] * inv_h)));
+    cell_pad = 1e-9 * (lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff() + h);
+    const size_t cells = size_t(dims[0]) * dims[1] * dims[2];
+    start.assign(cells + 1, 0);
+    auto for_cells = [&](const FilterTriangle& t, auto f) {
+      const int x0 = cell(t.lo.x(), 0), x1 = cell(t.hi.x(), 0), y0 = cell(t.lo.y(), 1),
+                y1 = cell(t.hi.y(), 1), z0 = cell(t.lo.z(), 2), z1 = cell(t.hi.z(), 2);
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) f(index(x, y, z));
+    };
+    for (const FilterTriangle& t : filter) for_cells(t, [&](size_t c) { ++start[c + 1]; });
+    for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+    items.resize(start[cells]);
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < n; ++i) for_cells(filter[i], [&](size_t c) { items[fill[c]++] = uint32_t(i); });
+  }
+
+  size_t index(int x, int y, int z) const { return (size_t(z) * dims[1] + y) * dims[0] + x; }
+
+  // Calls visit(i) once for every triangle i whose box overlaps [qlo, qhi] and that is listed
+  // in a cell for which skip_cell(cell_lo, cell_hi) is false; stops when visit returns false.
+  // skip_cell may skip a cell only if no point of it meets the query region: every point of
+  // a triangle lies in a cell that lists it, so a triangle meeting the region is visited.
+  template <class SkipCell, class Visit>
+  bool for_each_near(const Vec3& qlo, const Vec3& qhi, SkipCell skip_cell, Visit visit) const {
+    if (filter.empty() || !boxes_overlap(qlo, qhi, lo, hi)) return true;
+    thread_local Seen seen;
+    seen.begin(filter.size());
+    int c0[3], c1[3];
+    for (int k = 0; k < 3; ++k) c0[k] = cell(qlo[k], k), c1[k] = cell(qhi[k], k);
+    auto edge = [&](int i, int k, bool upper) {
+      if (!upper) return i == 0 ? lo[k] - cell_pad : lo[k] + i * h - cell_pad;
+      return i == dims[k] - 1 ? std::max(hi[k], lo[k] + (i + 1) * h) + cell_pad : lo[k] + (i + 1) * h + cell_pad;
+    };
+    for (int z = c0[2]; z <= c1[2]; ++z)
+      for (int y = c0[1]; y <= c1[1]; ++y)
+        for (int x = c0[0]; x <= c1[0]; ++x) {
+          const size_t c = index(x, y, z);
+          if (start[c] == start[c + 1]) continue;
+          const Vec3 clo(edge(x, 0, false), edge(y, 1, false), edge(z, 2, false));
+          const Vec3 chi(edge(x, 0, true), edge(y, 1, true), edge(z, 2, true));
+          if (skip_cell(clo, chi)) continue;
+          for (uint32_t j = start[c]; j < start[c + 1]; ++j) {
+            const uint32_t i = items[j];
+            const FilterTriangle& t = filter[i];
+            if (!boxes_overlap(t.lo, t.hi, qlo, qhi) || !seen.first(i)) continue;
+            if (!visit(i)) return false;
+          }
+        }
     return true;
   }
-  const double pad = 1e-9 * scale;  // closed sets: keep touching candidates
-  const CGAL::Bbox_3 box(lo.x() - pad, lo.y() - pad, lo.z() - pad, hi.x() + pad, hi.y() + pad, hi.z() + pad);
-  std::vector<Primitive::Id> near;
-  if (!impl_->triangles.empty()) impl_->tree.all_intersected_primitives(box, std::back_inserter(near));
-  std::vector<const Point*> near_points;
-  for (const Point& pt : impl_->points)
-    if (CGAL::do_overlap(box, pt.bbox())) near_points.push_back(&pt);
-  if (near.empty() && near_points.empty()) return true;
-  // The candidates' corners and boxes, contiguous for the loops below.
-  struct Candidate {
-    Vec3 corner[3], lo, hi;
-    const Triangle* exact;
-  };
-  std::vector<Candidate> cand(near.size());
-  for (size_t i = 0; i < near.size(); ++i) {
-    const auto& c = impl_->corners[size_t(near[i] - impl_->triangles.begin())];
-    cand[i] = {{c[0], c[1], c[2]}, c[0].cwiseMin(c[1]).cwiseMin(c[2]), c[0].cwiseMax(c[1]).cwiseMax(c[2]), &*near[i]};
+
+  // The closed, non-flat tetrahedron meets no triangle and holds no point.
+  bool tetrahedron_is_clear(const Vec3* tet) const {
+    const TetSeparator sep(tet);
+    const double pad = 1e-9 * sep.size();  // closed sets: keep touching candidates
+    const Vec3 qlo = sep.lo().array() - pad, qhi = sep.hi().array() + pad;
+    const Tetrahedron exact(P(tet[0]), P(tet[1]), P(tet[2]), P(tet[3]));
+    const bool clear = for_each_near(
+        qlo, qhi, [&](const Vec3& clo, const Vec3& chi) { return sep.box_clearly_outside(clo, chi); },
+        [&](uint32_t i) { return sep.clearly_disjoint(filter[i]) || !CGAL::do_intersect(exact, triangles[i]); });
+    if (!clear) return false;
+    for (size_t i = 0; i < points.size(); ++i)
+      if (boxes_overlap(point_coords[i], point_coords[i], qlo, qhi) && !exact.has_on_unbounded_side(points[i]))
+        return false;
+    return true;
   }
-  const Point pp = P(p), pq = P(q);
-  for (const auto& ab : fan) {
-    const Vec3 tet[4] = {p, q, ab[0], ab[1]};
-    const Point pa = P(ab[0]), pb = P(ab[1]);
-    if (CGAL::orientation(pp, pq, pa, pb) == CGAL::COPLANAR) {
-      // Flat: the hull is covered by its non-degenerate triangles on three of the points.
-      const Vec3 pts[4] = {p, q, ab[0], ab[1]};
-      Vec3 cover[4][3];
-      int covers = 0;
-      for (int skip = 0; skip < 4; ++skip) {
-        Vec3* t = cover[covers];
-        for (int i = 0, k = 0; i < 4; ++i)
-          if (i != skip) t[k++] = pts[i];
-        if (!Triangle(P(t[0]), P(t[1]), P(t[2])).is_degenerate()) ++covers;
-      }
-      if (covers == 0 || !near_points.empty()) {
-        if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
-        continue;
-      }
-      for (int c = 0; c < covers; ++c) {
-        const Vec3* t = cover[c];
-        const Vec3 clo = t[0].cwiseMin(t[1]).cwiseMin(t[2]), chi = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
-        const Triangle ct(P(t[0]), P(t[1]), P(t[2]));
-        for (const Candidate& k : cand) {
-          if ((k.lo.array() > chi.array() + pad).any() || (k.hi.array() < clo.array() - pad).any()) continue;
-          if (triangles_clearly_disjoint(t, k.corner, (chi.cwiseMax(k.hi) - clo.cwiseMin(k.lo)).norm())) continue;
-          if (CGAL::do_intersect(ct, *k.exact)) return false;
-        }
-      }
-      continue;
-    }
-    const Vec3 tlo = p.cwiseMin(q).cwiseMin(ab[0]).cwiseMin(ab[1]);
-    const Vec3 thi = p.cwiseMax(q).cwiseMax(ab[0]).cwiseMax(ab[1]);
-    const Tetrahedron tetra(pp, pq, pa, pb);
-    for (const Candidate& k : cand) {
-      if ((k.lo.array() > thi.array() + pad).any() || (k.hi.array() < tlo.array() - pad).any()) continue;
-      if (clearly_disjoint(tet, k.corner, (thi.cwiseMax(k.hi) - tlo.cwiseMin(k.lo)).norm())) continue;
-      if (CGAL::do_intersect(tetra, *k.exact)) return false;
-    }
-    for (const Point* pt : near_points)
-      if (!tetra.has_on_unbounded_side(*pt)) return false;
+
+  // The closed, non-degenerate triangle t meets no model triangle and holds no point.
+  bool triangle_is_clear(const Vec3* t) const {
+    const Vec3 tlo = t[0].cwiseMin(t[1]).cwiseMin(t[2]), thi = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
+    const double size = (thi - tlo).norm(), pad = 1e-9 * size;
+    const Triangle exact(P(t[0]), P(t[1]), P(t[2]));
+    const bool clear = for_each_near(
+        tlo.array() - pad, thi.array() + pad, [](const Vec3&, const Vec3&) { return false; },
+        [&](uint32_t i) {
+          return triangles_clearly_disjoint(t, filter[i].corner, size + filter[i].size) ||
+                 !CGAL::do_intersect(exact, triangles[i]);
+        });
+    if (!clear) return false;
+    for (const Point& p : points)
+      if (exact.has_on(p)) return false;
+    return true;
   }
+
+  // The closed, non-degenerate segment ab meets no model triangle and holds no point.
+  bool segment_is_clear(const Vec3& a, const Vec3& b) const {
+    const Vec3 slo = a.cwiseMin(b), shi = a.cwiseMax(b);
+    const double pad = 1e-9 * (shi - slo).norm();
+    const Segment exact(P(a), P(b));
+    const bool clear = for_each_near(
+        slo.array() - pad, shi.array() + pad, [](const Vec3&, const Vec3&) { return false; },
+        [&](uint32_t i) { return !CGAL::do_intersect(exact, triangles[i]); });
+    if (!clear) return false;
+    for (const Point& p : points)
+      if (exact.has_on(p)) return false;
+    return true;
+  }
+};
+
+ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
+    Triangle t(P(vertex(model, model.F(f, 0))), P(vertex(model, model.F(f, 1))),
+               P(vertex(model, model.F(f, 2))));
+    if (t.is_degenerate()) {
+      // Kept as its corner points: a degenerate triangle lies in the model's other faces or
+      // is a sliver whose points must still be avoided.
+      for (int k = 0; k < 3; ++k) m.points.push_back(t.vertex(k));
+    } else {
+      m.triangles.push_back(t);
+    }
+  }
+  for (int v : loose_vertices(model)) m.points.push_back(P(vertex(model, v)));
+  for (const Point& p : m.points) m.point_coords.emplace_back(p.x(), p.y(), p.z());
+  double edges = 0.0;
+  m.filter.reserve(m.triangles.size());
+  for (const Triangle& t : m.triangles) {
+    FilterTriangle f;
+    for (int k = 0; k < 3; ++k) f.corner[k] = Vec3(t[k].x(), t[k].y(), t[k].z());
+    const Vec3 e0 = f.corner[1] - f.corner[0], e1 = f.corner[2] - f.corner[0];
+    f.lo = f.corner[0].cwiseMin(f.corner[1]).cwiseMin(f.corner[2]);
+    f.hi = f.corner[0].cwiseMax(f.corner[1]).cwiseMax(f.corner[2]);
+    f.size = (f.hi - f.lo).norm();
+    f.normal = e0.cross(e1);
+    f.normal_scale = e0.norm() * e1.norm();
+    edges += e0.norm() + e1.norm() + (f.corner[2] - f.corner[1]).norm();
+    m.filter.push_back(f);
+  }
+  m.build_grid(m.triangles.empty() ? 0.0 : edges / (3.0 * double(m.triangles.size())));
+}
+
+ModelClearance::~ModelClearance() = default;
+
+bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
+  const Vec3 q[4] = {a, b, c, d};
+  if (CGAL::orientation(P(a), P(b), P(c), P(d)) != CGAL::COPLANAR) return impl_->tetrahedron_is_clear(q);
+  // Flat: the hull is covered by the non-degenerate triangles on three of the points, or, when
+  // all four are collinear, by the segments between them.
+  bool covered = false;
+  for (int skip = 0; skip < 4; ++skip) {
+    Vec3 t[3];
+    for (int i = 0, n = 0; i < 4; ++i)
+      if (i != skip) t[n++] = q[i];
+    if (Triangle(P(t[0]), P(t[1]), P(t[2])).is_degenerate()) continue;
+    covered = true;
+    if (!impl_->triangle_is_clear(t)) return false;
+  }
+  if (covered) return true;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (q[i] != q[j] && !impl_->segment_is_clear(q[i], q[j])) return false;
+  return true;
+}
+
+bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
+                                  const std::vector<std::array<Vec3, 2>>& fan) const {
+  for (const auto& ab : fan)
+    if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
   return true;
 }
 

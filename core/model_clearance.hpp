@@ -8,8 +8,10 @@
 
 namespace cagekit {
 
-// An AABB tree over the model's triangles (and, for a point cloud, its points). Queries use
-// exact predicates (CGAL Epick), closed sets: touching counts as meeting.
+// A uniform grid over the model's triangles (and, for a point cloud, its points). Queries use
+// exact predicates (CGAL Epick), closed sets: touching counts as meeting; a floating-point
+// separating-axis filter with a wide relative error margin only skips exact tests whose answer
+// is certain. Queries are const and may run concurrently.
 class ModelClearance {
  public:
   explicit ModelClearance(const Mesh& model);
@@ -22,10 +24,7 @@ class ModelClearance {
   bool hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const;
 
   // True when every hull (p, q, a_i, b_i) is clear, as hull_is_clear for each i: the region a
-  // fan of faces (p, a_i, b_i) sweeps when p moves to q. Faster than one query per hull: the
-  // model triangles near the fan are gathered once, and a triangle is tested exactly only when
-  // a floating-point separating plane (with a wide error margin) does not already rule it out.
-  // A fan more than 64 mean model edges across uses one tree query per hull instead.
+  // fan of faces (p, a_i, b_i) sweeps when p moves to q.
   bool fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan) const;
 
  private:
