@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 namespace cagekit {
@@ -27,8 +28,30 @@ struct FilterTriangle {
 };
 
 bool boxes_overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
-  return !((alo.array() > bhi.array()).any() || (ahi.array() < blo.array()).any());
+  return !(alo.x() > bhi.x() || alo.y() > bhi.y() || alo.z() > bhi.z() || ahi.x() < blo.x() || ahi.y() < blo.y() ||
+           ahi.z() < blo.z());
 }
+
+// x rounded to a float towards -infinity (down) or +infinity.
+float float_down(double x) {
+  const float f = float(x);
+  return double(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
+}
+float float_up(double x) {
+  const float f = float(x);
+  return double(f) < x ? std::nextafter(f, HUGE_VALF) : f;
+}
+
+// A triangle's entry in a grid cell: its box rounded outwards to floats, so that the first
+// test of a query needs no access to the triangle itself.
+struct CellItem {
+  float lo[3], hi[3];
+  uint32_t triangle;
+  bool overlaps(const float* qlo, const float* qhi) const {
+    return !(lo[0] > qhi[0] || lo[1] > qhi[1] || lo[2] > qhi[2] || hi[0] < qlo[0] || hi[1] < qlo[1] ||
+             hi[2] < qlo[2]);
+  }
+};
 
 // Marks of the triangles one query has already seen, per thread (queries are const and may
 // run concurrently).
@@ -61,6 +84,7 @@ class TetSeparator {
     lo_ = tet[0].cwiseMin(tet[1]).cwiseMin(tet[2]).cwiseMin(tet[3]);
     hi_ = tet[0].cwiseMax(tet[1]).cwiseMax(tet[2]).cwiseMax(tet[3]);
     size_ = (hi_ - lo_).norm();
+    slack_ = 1e-6 * std::max(lo_.cwiseAbs().maxCoeff(), hi_.cwiseAbs().maxCoeff());
     for (int i = 0; i < 4; ++i) {
       const Vec3 &a = tet[face[i][0]], &b = tet[face[i][1]], &c = tet[face[i][2]];
       const Vec3 e0 = b - a, e1 = c - a;
@@ -68,7 +92,7 @@ class TetSeparator {
       const double unit = 1e-9 * e0.norm() * e1.norm();
       const double inside = n.dot(tet[i] - a);
       if (std::abs(inside) <= unit * size_) continue;
-      planes_[planes_count_++] = {inside > 0.0 ? Vec3(-n) : n, a, unit};
+      planes_[planes_count_++] = {inside > 0.0 ? Vec3(-n) : n, n.cwiseAbs(), a, unit};
     }
   }
 
@@ -76,13 +100,14 @@ class TetSeparator {
   const Vec3& hi() const { return hi_; }
   double size() const { return size_; }
 
-  // The box [lo, hi] (which overlaps the tetrahedron's box) lies clearly outside a face plane.
+  // The box [lo, hi] (which overlaps the tetrahedron's box, up to rounding to floats) lies
+  // clearly outside a face plane.
   bool box_clearly_outside(const Vec3& lo, const Vec3& hi) const {
     const Vec3 c = 0.5 * (lo + hi), e = 0.5 * (hi - lo);
-    const double scale = size_ + 2.0 * e.norm();
+    const double scale = size_ + slack_ + 2.0 * (e.x() + e.y() + e.z());
     for (int i = 0; i < planes_count_; ++i) {
       const Plane& pl = planes_[i];
-      const double d = pl.normal.dot(c - pl.point) - pl.normal.cwiseAbs().dot(e);
+      const double d = pl.normal.dot(c - pl.point) - pl.abs_normal.dot(e);
       if (d > pl.unit * scale) return true;
     }
     return false;
@@ -131,32 +156,43 @@ class TetSeparator {
 
  private:
   struct Plane {
-    Vec3 normal, point;  // outward normal, a point of the plane
+    Vec3 normal, abs_normal, point;  // outward normal, its absolute values, a point of the plane
     double unit;         // error margin per unit of `scale`
   };
   Vec3 tet_[4], lo_, hi_;
   double size_;
+  double slack_;  // bound on the rounding of boxes to floats near the tetrahedron
   Plane planes_[4];
   int planes_count_ = 0;
 };
+
+// The point sets a (na points) and b (nb points) project onto `axis` in intervals apart by
+// more than a margin far above rounding error (magnitude: the product of the lengths the axis
+// was computed from; scale: a bound on the distance between any two of the points).
+bool separated_along(const Vec3& axis, double magnitude, const Vec3* a, int na, const Vec3* b, int nb,
+                     double scale) {
+  const double margin = 1e-9 * magnitude * scale;
+  double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
+  for (int i = 0; i < na; ++i) {
+    const double x = axis.dot(a[i] - a[0]);
+    alo = std::min(alo, x), ahi = std::max(ahi, x);
+  }
+  for (int i = 0; i < nb; ++i) {
+    const double y = axis.dot(b[i] - a[0]);
+    blo = std::min(blo, y), bhi = std::max(bhi, y);
+  }
+  return alo > bhi + 2.0 * margin || blo > ahi + 2.0 * margin;
+}
 
 // Closed triangles a and b are certainly disjoint: separated along a normal, an edge-edge
 // axis, or an in-plane axis (for coplanar pairs), by more than a wide floating-point margin
 // (scale: an upper bound on the distance between their points).
 bool triangles_clearly_disjoint(const Vec3* a, const Vec3* b, double scale) {
-  auto separated = [&](const Vec3& axis, double magnitude) {
-    const double margin = 1e-9 * magnitude * scale;
-    double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
-    for (int i = 0; i < 3; ++i) {
-      const double x = axis.dot(a[i] - a[0]), y = axis.dot(b[i] - a[0]);
-      alo = std::min(alo, x), ahi = std::max(ahi, x), blo = std::min(blo, y), bhi = std::max(bhi, y);
-    }
-    return alo > bhi + 2.0 * margin || blo > ahi + 2.0 * margin;
-  };
   Vec3 ea[3], eb[3];
   for (int i = 0; i < 3; ++i) ea[i] = a[(i + 1) % 3] - a[i], eb[i] = b[(i + 1) % 3] - b[i];
   const Vec3 na = ea[0].cross(ea[1]), nb = eb[0].cross(eb[1]);
   const double ma = ea[0].norm() * ea[1].norm(), mb = eb[0].norm() * eb[1].norm();
+  auto separated = [&](const Vec3& axis, double magnitude) { return separated_along(axis, magnitude, a, 3, b, 3, scale); };
   if (separated(na, ma) || separated(nb, mb)) return true;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -168,10 +204,68 @@ bool triangles_clearly_disjoint(const Vec3* a, const Vec3* b, double scale) {
   return false;
 }
 
+// The closed segment s (two points) and the closed triangle t are certainly disjoint, as above.
+bool segment_triangle_clearly_disjoint(const Vec3* s, const Vec3* t, double scale) {
+  const Vec3 d = s[1] - s[0];
+  Vec3 e[3];
+  for (int i = 0; i < 3; ++i) e[i] = t[(i + 1) % 3] - t[i];
+  const Vec3 n = e[0].cross(e[1]);
+  const double mn = e[0].norm() * e[1].norm(), md = d.norm();
+  auto separated = [&](const Vec3& axis, double magnitude) { return separated_along(axis, magnitude, s, 2, t, 3, scale); };
+  if (separated(n, mn) || separated(n.cross(d), mn * md)) return true;
+  for (int i = 0; i < 3; ++i)
+    if (separated(d.cross(e[i]), md * e[i].norm()) || separated(n.cross(e[i]), mn * e[i].norm())) return true;
+  return false;
+}
+
+// Diagonal of the box of n points: a bound on the distance between any two of them.
+double spread(std::initializer_list<Vec3> points) {
+  Vec3 lo = *points.begin(), hi = lo;
+  for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return (hi - lo).norm();
+}
+
+// Spreads the low 21 bits of x to every third bit (for a Morton code).
+uint64_t spread_bits(uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffull;
+  x = (x | x << 16) & 0x1f0000ff0000ffull;
+  x = (x | x << 8) & 0x100f00f00f00f00full;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+// Reorders triangles along a Morton curve through their centroids, so that triangles close in
+// space are close in memory (queries touch a few cache lines instead of many).
+void sort_along_curve(std::vector<Triangle>& triangles) {
+  if (triangles.size() < 2) return;
+  std::vector<Vec3> centroid(triangles.size());
+  Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo;
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    const Triangle& t = triangles[i];
+    centroid[i] = Vec3(t[0].x() + t[1].x() + t[2].x(), t[0].y() + t[1].y() + t[2].y(), t[0].z() + t[1].z() + t[2].z()) / 3.0;
+    lo = lo.cwiseMin(centroid[i]), hi = hi.cwiseMax(centroid[i]);
+  }
+  const double scale = double(0x1fffff) / std::max((hi - lo).maxCoeff(), 1e-300);
+  std::vector<std::pair<uint64_t, uint32_t>> key(triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) code |= spread_bits(uint64_t((centroid[i][k] - lo[k]) * scale)) << k;
+    key[i] = {code, uint32_t(i)};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<Triangle> sorted;
+  sorted.reserve(triangles.size());
+  for (const auto& k : key) sorted.push_back(triangles[k.second]);
+  triangles.swap(sorted);
+}
+
 }  // namespace
 
 // The model's triangles in a uniform grid over their bounding box: each triangle is listed in
-// every cell its box overlaps (cells in CSR form: cell c holds items[start[c] .. start[c+1])).
+// every cell its box overlaps (cells in CSR form: cell c holds items[start[c] .. start[c+1])),
+// and its box is a superset of the triangle's (rounded outwards to floats).
 struct ModelClearance::Impl {
   std::vector<Triangle> triangles;     // exact
   std::vector<FilterTriangle> filter;  // the same triangles, for the floating-point filter
@@ -181,7 +275,8 @@ struct ModelClearance::Impl {
   double h = 1.0, inv_h = 1.0;                // cell edge
   double cell_pad = 0.0;  // rounding bound of a point's cell: cell boxes are grown by this
   int dims[3] = {0, 0, 0};
-  std::vector<uint32_t> start, items;
+  std::vector<uint32_t> start;
+  std::vector<CellItem> items;
 
   int cell(double x, int k) const {
     return int(std::clamp(std::floor((x - lo[k]) * inv_h), 0.0, double(dims[k] - 1)));
@@ -215,20 +310,29 @@ struct ModelClearance::Impl {
     for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
     items.resize(start[cells]);
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < n; ++i) for_cells(filter[i], [&](size_t c) { items[fill[c]++] = uint32_t(i); });
+    for (size_t i = 0; i < n; ++i) {
+      const FilterTriangle& t = filter[i];
+      const CellItem item{{float_down(t.lo.x()), float_down(t.lo.y()), float_down(t.lo.z())},
+                          {float_up(t.hi.x()), float_up(t.hi.y()), float_up(t.hi.z())},
+                          uint32_t(i)};
+      for_cells(t, [&](size_t c) { items[fill[c]++] = item; });
+    }
   }
 
   size_t index(int x, int y, int z) const { return (size_t(z) * dims[1] + y) * dims[0] + x; }
 
-  // Calls visit(i) once for every triangle i whose box overlaps [qlo, qhi] and that is listed
-  // in a cell for which skip_cell(cell_lo, cell_hi) is false; stops when visit returns false.
-  // skip_cell may skip a cell only if no point of it meets the query region: every point of
-  // a triangle lies in a cell that lists it, so a triangle meeting the region is visited.
-  template <class SkipCell, class Visit>
-  bool for_each_near(const Vec3& qlo, const Vec3& qhi, SkipCell skip_cell, Visit visit) const {
+  // Calls visit(i) once for every triangle i whose box overlaps [qlo, qhi], except where
+  // skip(box_lo, box_hi) is true for its (float) box or for the boxes of all cells listing it;
+  // stops when visit returns false. skip may be true only for a box of which no point meets
+  // the query region: every point of a triangle lies in its box and in a cell listing it, so
+  // a triangle meeting the region is visited.
+  template <class Skip, class Visit>
+  bool for_each_near(const Vec3& qlo, const Vec3& qhi, Skip skip, Visit visit) const {
     if (filter.empty() || !boxes_overlap(qlo, qhi, lo, hi)) return true;
     thread_local Seen seen;
     seen.begin(filter.size());
+    const float flo[3] = {float_down(qlo.x()), float_down(qlo.y()), float_down(qlo.z())};
+    const float fhi[3] = {float_up(qhi.x()), float_up(qhi.y()), float_up(qhi.z())};
     int c0[3], c1[3];
     for (int k = 0; k < 3; ++k) c0[k] = cell(qlo[k], k), c1[k] = cell(qhi[k], k);
     auto edge = [&](int i, int k, bool upper) {
@@ -242,12 +346,15 @@ struct ModelClearance::Impl {
           if (start[c] == start[c + 1]) continue;
           const Vec3 clo(edge(x, 0, false), edge(y, 1, false), edge(z, 2, false));
           const Vec3 chi(edge(x, 0, true), edge(y, 1, true), edge(z, 2, true));
-          if (skip_cell(clo, chi)) continue;
+          if (skip(clo, chi)) continue;
           for (uint32_t j = start[c]; j < start[c + 1]; ++j) {
-            const uint32_t i = items[j];
-            const FilterTriangle& t = filter[i];
-            if (!boxes_overlap(t.lo, t.hi, qlo, qhi) || !seen.first(i)) continue;
-            if (!visit(i)) return false;
+            const CellItem& item = items[j];
+            if (!item.overlaps(flo, fhi) ||
+                skip(Vec3(item.lo[0], item.lo[1], item.lo[2]), Vec3(item.hi[0], item.hi[1], item.hi[2])) ||
+                !seen.first(item.triangle))
+              continue;
+            const FilterTriangle& t = filter[item.triangle];
+            if (boxes_overlap(t.lo, t.hi, qlo, qhi) && !visit(item.triangle)) return false;
           }
         }
     return true;
@@ -316,6 +423,7 @@ ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>
   }
   for (int v : loose_vertices(model)) m.points.push_back(P(vertex(model, v)));
   for (const Point& p : m.points) m.point_coords.emplace_back(p.x(), p.y(), p.z());
+  sort_along_curve(m.triangles);
   double edges = 0.0;
   m.filter.reserve(m.triangles.size());
   for (const Triangle& t : m.triangles) {
@@ -369,6 +477,8 @@ int orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 
 bool segment_meets_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
                             const Vec3& e) {
+  const Vec3 seg[2] = {a, b}, tri[3] = {c, d, e};
+  if (segment_triangle_clearly_disjoint(seg, tri, spread({a, b, c, d, e}))) return false;
   const Triangle t(P(c), P(d), P(e));
   if (t.is_degenerate()) return false;
   if (a == b) return t.has_on(P(a));
@@ -377,6 +487,8 @@ bool segment_meets_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const V
 
 bool triangles_intersect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
                          const Vec3& e, const Vec3& f) {
+  const Vec3 u[3] = {a, b, c}, w[3] = {d, e, f};
+  if (triangles_clearly_disjoint(u, w, spread({a, b, c, d, e, f}))) return false;
   const Triangle t0(P(a), P(b), P(c)), t1(P(d), P(e), P(f));
   if (!t0.is_degenerate() && !t1.is_degenerate()) return CGAL::do_intersect(t0, t1);
   if (t0.is_degenerate() && t1.is_degenerate()) return false;  // refinement never creates these

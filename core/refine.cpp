@@ -233,8 +233,8 @@ bool improper_contact(const Vec3* t, const int* ti, const Vec3* u, const int* ui
   if (n == 2) {  // share an edge: a fold if both opposite corners lie in one half-plane
     const int ta = 3 - shared_t[0] - shared_t[1], ua = 3 - shared_u[0] - shared_u[1];
     const Vec3 &a = t[shared_t[0]], &b = t[shared_t[1]];
-    if (orientation(a, b, t[ta], u[ua]) != 0) return false;
-    return (b - a).cross(t[ta] - a).dot((b - a).cross(u[ua] - a)) > 0.0;
+    if (!((b - a).cross(t[ta] - a).dot((b - a).cross(u[ua] - a)) > 0.0)) return false;
+    return orientation(a, b, t[ta], u[ua]) == 0;
   }
   return false;  // the same face
 }
@@ -303,7 +303,9 @@ class FaceGrid {
       if (stamp_[size_t(f)] == query_) return true;
       stamp_[size_t(f)] = query_;
       const Box& fb = boxes_[size_t(f)];
-      if ((fb.lo.array() > b.hi.array()).any() || (fb.hi.array() < b.lo.array()).any()) return true;
+      if (fb.lo.x() > b.hi.x() || fb.lo.y() > b.hi.y() || fb.lo.z() > b.hi.z() || fb.hi.x() < b.lo.x() ||
+          fb.hi.y() < b.lo.y() || fb.hi.z() < b.lo.z())
+        return true;
       return visit(f);
     };
     for (int f : big_)
