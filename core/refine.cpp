@@ -89,46 +89,99 @@ bool fan_keeps_orientation(const OMesh& m, const Fan& fan, const Vec3& p0, const
   return true;
 }
 
-// Edge collapses in order of increasing cost(h) (h: v0 -> v1, v0 merges into v1), up to
-// max_cost, from a lazy priority queue. A collapse onto v1 changes the fans of v1 and its
-// neighbours (the ring) and v1's data: the outgoing halfedges of the ring get new entries and
-// their old ones go stale (a version per vertex; an entry holds its from-vertex's version).
-// Halfedges into the ring from outside keep their fans and targets, so their entries stay.
-// A refused edge is tried again only when its neighbourhood changes. cost(h) may depend only on
-// both endpoints' data and v0's fan.
-// before(v0, v1) runs just before the collapse, after(v0, v1) just after it.
-template <class Cost, class Accept, class Before, class After>
-int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before before, After after) {
+// A binary min-heap of collapse candidates with at most one entry per halfedge: pushing a
+// halfedge that has an entry replaces it. Ties in cost go to the smaller halfedge index.
+class CandidateHeap {
+ public:
   struct Item {
     double cost;
     int h;
     int from, to;  // the halfedge's endpoints when pushed (collapses re-point halfedges)
-    uint32_t v0;
-    bool operator<(const Item& o) const { return cost > o.cost || (cost == o.cost && h > o.h); }
+    uint32_t v0;   // the from-vertex's version when pushed
   };
+
+  explicit CandidateHeap(size_t halfedges) : slot_(halfedges, -1) {}
+  bool empty() const { return items_.empty(); }
+
+  void push(const Item& it) {
+    int& s = slot_[size_t(it.h)];
+    if (s < 0) {
+      s = int(items_.size());
+      items_.push_back(it);
+      up(size_t(s));
+    } else {
+      const bool lower = before(it, items_[size_t(s)]);
+      items_[size_t(s)] = it;
+      lower ? up(size_t(s)) : down(size_t(s));
+    }
+  }
+
+  Item pop() {
+    const Item top = items_[0];
+    slot_[size_t(top.h)] = -1;
+    items_[0] = items_.back();
+    items_.pop_back();
+    if (!items_.empty()) slot_[size_t(items_[0].h)] = 0, down(0);
+    return top;
+  }
+
+ private:
+  static bool before(const Item& a, const Item& b) { return a.cost < b.cost || (a.cost == b.cost && a.h < b.h); }
+  void place(size_t i, const Item& it) {
+    items_[i] = it;
+    slot_[size_t(it.h)] = int(i);
+  }
+  void up(size_t i) {
+    const Item it = items_[i];
+    while (i > 0 && before(it, items_[(i - 1) / 2])) place(i, items_[(i - 1) / 2]), i = (i - 1) / 2;
+    place(i, it);
+  }
+  void down(size_t i) {
+    const Item it = items_[i];
+    for (;;) {
+      size_t c = 2 * i + 1;
+      if (c >= items_.size()) break;
+      if (c + 1 < items_.size() && before(items_[c + 1], items_[c])) ++c;
+      if (!before(items_[c], it)) break;
+      place(i, items_[c]), i = c;
+    }
+    place(i, it);
+  }
+
+  std::vector<Item> items_;
+  std::vector<int> slot_;  // per halfedge: its entry's index in items_, or -1
+};
+
+// Edge collapses in order of increasing cost(h) (h: v0 -> v1, v0 merges into v1), up to
+// max_cost, from a priority queue. A collapse onto v1 changes the fans of v1 and its
+// neighbours (the ring) and v1's data: the outgoing halfedges of the ring get new entries and
+// their old ones go stale (a version per vertex; an entry holds its from-vertex's version).
+// Halfedges into the ring from outside keep their fans and targets, so their entries stay.
+// A refused edge is tried again only when its neighbourhood changes. cost(h) may depend only on
+// both endpoints' data and v0's fan. accept(h) decides a candidate, topology_allows included.
+// before(v0, v1) runs just before the collapse, after(v0, v1) just after it.
+template <class Cost, class Accept, class Before, class After>
+int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before before, After after) {
   std::vector<uint32_t> version(m.n_vertices(), 0);
-  std::vector<Item> heap;
+  CandidateHeap heap(m.n_halfedges());
   auto push = [&](HH h) {
     if (m.status(m.edge_handle(h)).deleted()) return;
     const double c = cost(h);
     if (!(c <= max_cost)) return;
     const int from = m.from_vertex_handle(h).idx(), to = m.to_vertex_handle(h).idx();
-    heap.push_back({c, h.idx(), from, to, version[size_t(from)]});
-    std::push_heap(heap.begin(), heap.end());
+    heap.push({c, h.idx(), from, to, version[size_t(from)]});
   };
   for (auto h : m.halfedges()) push(h);
   int collapses = 0;
   std::vector<VH> ring;
   std::vector<int> halfedges;
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end());
-    const Item it = heap.back();
-    heap.pop_back();
+    const CandidateHeap::Item it = heap.pop();
     const HH h = m.halfedge_handle(it.h);
     if (m.status(m.edge_handle(h)).deleted()) continue;
     const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
     if (v0.idx() != it.from || v1.idx() != it.to || version[size_t(v0.idx())] != it.v0) continue;
-    if (!topology_allows(m, h) || !accept(h)) continue;
+    if (!accept(h)) continue;
     before(v0, v1);
     m.collapse(h);
     after(v0, v1);
@@ -201,7 +254,7 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
         return corner[size_t(m.from_vertex_handle(h).idx())] ? std::numeric_limits<double>::infinity()
                                                               : edge_length(m, h);
       },
-      [&](HH h) { return on_planes(h); }, [](VH, VH) {}, [](VH, VH) {});
+      [&](HH h) { return on_planes(h) && topology_allows(m, h); }, [](VH, VH) {}, [](VH, VH) {});
   if (stats) stats->coplanar_merges += n;
   return from_openmesh(m);
 }
@@ -434,7 +487,9 @@ Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& 
   SafeCageEditor editor(m, model, std::pow(1e-6 * delta * delta, 2));
   const int n = queue_collapse(
       m, delta, [&](HH h) { return edge_length(m, h); },
-      [&](HH h) { return editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h); },
+      [&](HH h) {
+        return topology_allows(m, h) && editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h);
+      },
       [&](VH v0, VH) { editor.before_change(v0); }, [&](VH, VH v1) { editor.after_change(v1); });
   if (stats) {
     stats->close_merges += n;
@@ -493,7 +548,9 @@ Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& 
         const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
         return quadric_error(q[size_t(v0.idx())] + q[size_t(v1.idx())], pos(m, v1));
       },
-      [&](HH h) { return editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h); },
+      [&](HH h) {
+        return topology_allows(m, h) && editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h);
+      },
       [&](VH v0, VH) { editor.before_change(v0); },
       [&](VH v0, VH v1) {
         editor.after_change(v1);
