@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -418,21 +417,27 @@ class SafeCageEditor {
     if (vanishing.is_valid()) w = m_.to_vertex_handle(vanishing);
     const Fan fan = fan_of(m_, v, w);
     if (!fan_keeps_orientation(m_, fan, p0, target, min_area2_)) return false;
+    // The model first: most refusals come from it (moves towards the model).
     const Vec3 far = p0 + probe * (target - p0);
     fan_points_.clear();
     for (const auto& [a, b] : fan.moved) fan_points_.push_back({pos(m_, a), pos(m_, b)});
-    // The cage test and the model test of each swept tetrahedron (as fan_is_clear) are tasks
-    // shared by two threads (all only read); the first refusal stops the others.
-    std::atomic<bool> refusal{false};
-    const int tasks = 1 + int(fan_points_.size());
-#pragma omp parallel for num_threads(2) schedule(dynamic, 1)
-    for (int k = 0; k < tasks; ++k) {
-      if (refusal.load(std::memory_order_relaxed)) continue;
-      const bool clear = k == 0 ? cage_is_clear(v, target, w, fan, refusal)
-                                : model_.hull_is_clear(p0, far, fan_points_[size_t(k - 1)][0], fan_points_[size_t(k - 1)][1]);
-      if (!clear) refusal.store(true, std::memory_order_relaxed);
+    if (!model_.fan_is_clear(p0, far, fan_points_)) return ++refused, false;
+    const int vid = w.is_valid() ? w.idx() : v.idx();
+    faces_of_v_.clear();
+    for (auto f : m_.vf_range(v)) faces_of_v_.push_back(f.idx());
+    for (const auto& [a, b] : fan.moved) {
+      const Vec3 t[3] = {target, pos(m_, a), pos(m_, b)};
+      const int ti[3] = {vid, a.idx(), b.idx()};
+      const FaceGrid::Box tb{t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
+      // Faces around v move with it: test them at their new place.
+      for (int fi : faces_of_v_)
+        if (!face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti)) return ++refused, false;
+      const bool clear = grid_.for_each_near(tb, [&](int fi) {
+        if (std::find(faces_of_v_.begin(), faces_of_v_.end(), fi) != faces_of_v_.end()) return true;
+        return face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti);
+      });
+      if (!clear) return ++refused, false;
     }
-    if (refusal.load()) return ++refused, false;
     return true;
   }
 
@@ -458,29 +463,6 @@ class SafeCageEditor {
     }
     if (touches_v && (ui[0] == ui[1] || ui[1] == ui[2] || ui[0] == ui[2])) return true;  // vanishes
     return !improper_contact(t, ti, u, ui);
-  }
-
-  // No face of the fan at its new place meets another face of the cage improperly (true too
-  // when `stop` is raised before the answer is known).
-  bool cage_is_clear(VH v, const Vec3& target, VH w, const Fan& fan, const std::atomic<bool>& stop) {
-    const int vid = w.is_valid() ? w.idx() : v.idx();
-    faces_of_v_.clear();
-    for (auto f : m_.vf_range(v)) faces_of_v_.push_back(f.idx());
-    for (const auto& [a, b] : fan.moved) {
-      if (stop.load(std::memory_order_relaxed)) return true;
-      const Vec3 t[3] = {target, pos(m_, a), pos(m_, b)};
-      const int ti[3] = {vid, a.idx(), b.idx()};
-      const FaceGrid::Box tb{t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
-      // Faces around v move with it: test them at their new place.
-      for (int fi : faces_of_v_)
-        if (!face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti)) return false;
-      const bool clear = grid_.for_each_near(tb, [&](int fi) {
-        if (std::find(faces_of_v_.begin(), faces_of_v_.end(), fi) != faces_of_v_.end()) return true;
-        return face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti);
-      });
-      if (!clear) return false;
-    }
-    return true;
   }
 
   FaceGrid::Box box_of(OMesh::FaceHandle f) const {
