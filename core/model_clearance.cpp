@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 #include <vector>
 
 namespace cagekit {
@@ -219,9 +218,9 @@ bool segment_triangle_clearly_disjoint(const Vec3* s, const Vec3* t, double scal
 }
 
 // Diagonal of the box of n points: a bound on the distance between any two of them.
-double spread(std::initializer_list<Vec3> points) {
-  Vec3 lo = *points.begin(), hi = lo;
-  for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+double spread(const Vec3* points, int n) {
+  Vec3 lo = points[0], hi = lo;
+  for (int i = 1; i < n; ++i) lo = lo.cwiseMin(points[i]), hi = hi.cwiseMax(points[i]);
   return (hi - lo).norm();
 }
 
@@ -477,8 +476,8 @@ int orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 
 bool segment_meets_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
                             const Vec3& e) {
-  const Vec3 seg[2] = {a, b}, tri[3] = {c, d, e};
-  if (segment_triangle_clearly_disjoint(seg, tri, spread({a, b, c, d, e}))) return false;
+  const Vec3 pts[5] = {a, b, c, d, e};
+  if (segment_triangle_clearly_disjoint(pts, pts + 2, spread(pts, 5))) return false;
   const Triangle t(P(c), P(d), P(e));
   if (t.is_degenerate()) return false;
   if (a == b) return t.has_on(P(a));
@@ -487,8 +486,8 @@ bool segment_meets_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const V
 
 bool triangles_intersect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
                          const Vec3& e, const Vec3& f) {
-  const Vec3 u[3] = {a, b, c}, w[3] = {d, e, f};
-  if (triangles_clearly_disjoint(u, w, spread({a, b, c, d, e, f}))) return false;
+  const Vec3 pts[6] = {a, b, c, d, e, f};
+  if (triangles_clearly_disjoint(pts, pts + 3, spread(pts, 6))) return false;
   const Triangle t0(P(a), P(b), P(c)), t1(P(d), P(e), P(f));
   if (!t0.is_degenerate() && !t1.is_degenerate()) return CGAL::do_intersect(t0, t1);
   if (t0.is_degenerate() && t1.is_degenerate()) return false;  // refinement never creates these
