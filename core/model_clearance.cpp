@@ -287,9 +287,9 @@ struct ModelClearance::Impl {
     lo = filter[0].lo, hi = filter[0].hi;
     for (const FilterTriangle& t : filter) lo = lo.cwiseMin(t.lo), hi = hi.cwiseMax(t.hi);
     const Vec3 ext = hi - lo;
-    // Cells about two mean edges wide, at most 4 per triangle and 2^22 in all.
+    // Cells about four mean edges wide, at most 4 per triangle and 2^22 in all.
     const double cap = std::min(4.0 * double(n), double(1 << 22));
-    h = std::max({2.0 * mean_edge, ext.maxCoeff() / 1024.0, 1e-300});
+    h = std::max({4.0 * mean_edge, ext.maxCoeff() / 1024.0, 1e-300});
     auto count = [&](double e) { return std::ceil(e / h); };
     while (std::max(1.0, count(ext.x())) * std::max(1.0, count(ext.y())) * std::max(1.0, count(ext.z())) > cap)
       h *= 1.25;
