@@ -33,8 +33,8 @@ void row(const Model& m, bool nef) {
     const double auto_ms = now_ms() - t0;
     if (g_iterations)
       for (const auto& it : a.auto_size.iterations)
-        std::printf("|   s %.4g f %.3f narrow %d inner %lld broad %.2f\n", it.voxel_size, it.f, it.narrow_parts,
-                    (long long)it.inner_voxels, it.broad_fraction);
+        std::printf("|   s %.4g f %.3f narrow %d inner %lld broad %.2f volume %.4g\n", it.voxel_size, it.f,
+                    it.narrow_parts, (long long)it.inner_voxels, it.broad_fraction, it.partial_volume);
 
     GenerateOptions fixed;
     fixed.voxel_size = a.voxel_size;

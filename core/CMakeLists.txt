@@ -8,6 +8,7 @@ add_library(core STATIC
   voxel_grid.cpp
   voxelize.cpp
   decompose.cpp
+  narrow_part_boxes.cpp
   partial_cages.cpp
   cage_union.cpp        # CGAL (Epeck, corefinement, Nef)
   cage_checks.cpp       # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)

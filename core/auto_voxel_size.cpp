@@ -14,16 +14,17 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     throw Error("mu0 and mu1 must satisfy 0 < mu0 <= mu1 (got " + std::to_string(opt.mu0) + ", " +
                 std::to_string(opt.mu1) + ")");
   const double longest = 2.0 * box.half_extents.maxCoeff();
-  double fine = longest / 32.0, coarse = longest / 3.0;
-  // Keep the finest grid within the cap.
-  while (true) {
+  const double box_volume = 8.0 * box.half_extents.prod();
+  double fine = std::min(longest / 8.0, std::cbrt(box_volume / opt.finest_voxels)), coarse = longest / 3.0;
+  auto within_cap = [&](double s) {
     try {
-      (void)make_voxel_frame(box, fine);
-      break;
+      (void)make_voxel_frame(box, s);
+      return true;
     } catch (const Error&) {
-      fine *= 1.25;
+      return false;
     }
-  }
+  };
+  while (!within_cap(fine)) fine *= 1.25;  // keep the finest grid within the cap
   AutoSizeResult result;
   const double inf = std::numeric_limits<double>::infinity();
   auto distance = [&](double f) {  // log distance of f to [mu0, mu1]
@@ -31,9 +32,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     if (f <= 0.0 || f == inf) return inf;
     return f < opt.mu0 ? std::log(opt.mu0 / f) : std::log(f / opt.mu1);
   };
-  for (int it = 0; it < opt.max_iterations; ++it) {
-    if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
-    const double s = std::sqrt(fine * coarse);
+  auto evaluate = [&](double s) {
     const VoxelGrid grid = voxelize(model, make_voxel_frame(box, s));
     const Decomposition parts = decompose(model, grid);
     AutoSizeIteration step;
@@ -43,15 +42,23 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     int64_t broad = 0;
     for (int b : parts.vertex_broad_part) broad += b >= 0;
     step.broad_fraction = model.V.rows() > 0 ? double(broad) / double(model.V.rows()) : 0.0;
+    int64_t broad_voxels = 0;
+    for (int b : parts.broad_part) broad_voxels += b >= 0;
+    step.partial_volume = double(broad_voxels) * s * s * s;
+    for (const OrientedBox& b : parts.narrow_boxes) {
+      const double v = 8.0 * b.half_extents.prod();
+      step.partial_volume += v;
+      step.largest_box_share = std::max(step.largest_box_share, v / box_volume);
+    }
     if (step.inner_voxels == 0) step.f = inf;
     else if (parts.narrow_parts == 0) step.f = 0.0;
     else {
-      // The paper's boxes of P_j^n: the model vertices lying in each narrow part's voxels
-      // (the enclosing boxes of decompose() also hold every touching triangle, so they are
-      // about two voxels thicker and would keep f above any mu1).
-      std::vector<std::vector<Vec3>> points(size_t(parts.narrow_parts));
+      // The paper's boxes of P_j^n (narrow components before splitting): the model vertices
+      // lying in each one's voxels (the enclosing boxes of decompose() also hold every touching
+      // triangle, so they are about two voxels thicker and would keep f above any mu1).
+      std::vector<std::vector<Vec3>> points(static_cast<size_t>(parts.narrow_components));
       for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
-        const int p = parts.vertex_narrow_part[size_t(v)];
+        const int p = parts.vertex_narrow_component[size_t(v)];
         if (p >= 0) points[size_t(p)].push_back(vertex(model, int(v)));
       }
       double sum = 0.0;
@@ -60,6 +67,27 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
         if (!pts.empty()) sum += pca_oriented_box(pts).shortest_edge() / s, ++counted;
       step.f = counted > 0 ? sum / counted : 0.0;
     }
+    return step;
+  };
+  // A thin model (a plate, a squashed figure: its box less than 4 s_f thick) may have no inner
+  // voxel at s_f: s_f then shrinks by 1.5 until it has one (down to L / 256 or the voxel cap),
+  // so that the search can find broad parts at all.
+  const double thinnest = 2.0 * box.half_extents.minCoeff();
+  int it = 0;
+  double finest = fine;
+  while (thinnest < 4.0 * fine && fine > longest / 256.0 && it < opt.max_iterations) {
+    if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
+    const AutoSizeIteration probe = evaluate(fine);
+    result.iterations.push_back(probe);
+    ++it;
+    if (probe.inner_voxels > 0 || !within_cap(fine / 1.5)) break;
+    coarse = fine;
+    finest = fine /= 1.5;
+  }
+  for (; it < opt.max_iterations; ++it) {
+    if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
+    const double s = std::sqrt(fine * coarse);
+    const AutoSizeIteration step = evaluate(s);
     result.iterations.push_back(step);
     if (distance(step.f) == 0.0) {
       result.converged = true;
@@ -68,24 +96,36 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     }
     if (step.f < opt.mu0) fine = s;
     else coarse = s;
-  }
-  // Not converged: the candidates are the steps whose share of vertices in broad parts is
-  // within `relative_broad_share` of the best share seen; among them the f nearest to the range
-  // (ties: the coarser), or, when no candidate has a finite positive f, the finest candidate.
-  double best_share = 0.0;
-  for (const auto& step : result.iterations) best_share = std::max(best_share, step.broad_fraction);
-  double best_distance = inf, finest = inf;
-  result.voxel_size = 0.0;
-  for (const auto& step : result.iterations) {
-    if (step.broad_fraction < opt.relative_broad_share * best_share) continue;
-    finest = std::min(finest, step.voxel_size);
-    const double d = distance(step.f);
-    if (d < best_distance || (d == best_distance && d < inf && step.voxel_size > result.voxel_size)) {
-      best_distance = d;
-      result.voxel_size = step.voxel_size;
+    if (coarse < 1.01 * fine) {
+      // The interval has closed. If a narrow box still holds much of the model, s_f was too
+      // coarse for its narrow parts: s_f shrinks and the search goes on; else it stops.
+      if (step.largest_box_share <= opt.max_box_share || fine <= longest / 128.0 || !within_cap(fine / 1.5))
+        break;
+      coarse = fine;
+      finest = fine /= 1.5;
     }
   }
-  if (best_distance == inf) result.voxel_size = finest;
+  // Not converged: among the steps without a narrow box over `max_box_share` of the model's box
+  // (if there are such steps), the one whose partial cages hold the least volume (the tightest
+  // cage to come); among those within `volume_tolerance` of it, the coarsest (fewer vertices).
+  // The finest size is a candidate too when the search moved away from it (f < mu0 at some
+  // step: all broad, a ball), as it usually holds the least.
+  if (fine > finest * 1.01) {
+    if (keep_going && !keep_going(1.0)) throw Cancelled();
+    result.iterations.push_back(evaluate(finest));
+  }
+  bool any_tight = false;
+  for (const auto& step : result.iterations) any_tight |= step.largest_box_share <= opt.max_box_share;
+  auto candidate = [&](const AutoSizeIteration& step) {
+    return !any_tight || step.largest_box_share <= opt.max_box_share;
+  };
+  double least = inf;
+  for (const auto& step : result.iterations)
+    if (candidate(step)) least = std::min(least, step.partial_volume);
+  result.voxel_size = 0.0;
+  for (const auto& step : result.iterations)
+    if (candidate(step) && step.partial_volume <= (1.0 + opt.volume_tolerance) * least)
+      result.voxel_size = std::max(result.voxel_size, step.voxel_size);
   if (result.iterations.empty()) result.voxel_size = std::sqrt(fine * coarse);
   return result;
 }

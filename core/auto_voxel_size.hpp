@@ -12,8 +12,11 @@ namespace cagekit {
 struct AutoSizeOptions {
   double mu0 = 0.8;        // lower end of the accepted range of f
   double mu1 = 1.2;        // upper end
-  int max_iterations = 14; // cap; the best candidate seen is kept when f never enters the range
-  double relative_broad_share = 0.9;  // candidates: broad share >= this times the best share seen
+  int max_iterations = 14; // cap (plus one step at s_f, see below); the best candidate seen is kept
+                           // when f never enters the range
+  double max_box_share = 0.5;     // unconverged: no narrow box over this share of the model box
+  double volume_tolerance = 0.1;  // unconverged: coarsest step within this of the least volume
+  double finest_voxels = 8000.0;  // s_f: the size at which the model box holds this many voxels
 };
 
 struct AutoSizeIteration {
@@ -22,6 +25,8 @@ struct AutoSizeIteration {
   int narrow_parts = 0;
   int64_t inner_voxels = 0;
   double broad_fraction = 0.0;  // share of the model's vertices in broad parts
+  double partial_volume = 0.0;  // broad voxels plus narrow boxes (overlaps counted twice)
+  double largest_box_share = 0.0;  // the largest narrow box's volume / the model box's
 };
 
 struct AutoSizeResult {
@@ -32,16 +37,25 @@ struct AutoSizeResult {
 
 // f uses, like the paper, the PCA box of the model vertices inside each narrow part (P_j^n).
 // Choices where the paper is silent:
-//  - start: s_f = L / 32 and s_c = L / 3 (L: longest model box edge), s_f raised if the grid
-//    would exceed the voxel cap; each step takes the geometric mean (sizes span decades);
+//  - start: s_f = cbrt(box volume / finest_voxels) (at most L / 8, L: longest model box edge)
+//    and s_c = L / 3; s_f raised if the grid would exceed the voxel cap. A size from the box
+//    volume rather than from L changes little when the model is stretched along one axis.
+//    Each step takes the geometric mean (sizes span decades); the search stops early once
+//    s_c < 1.01 s_f;
+//  - a thin model (box under 4 s_f thick) without inner voxels at s_f: s_f shrinks by 1.5 until
+//    it has some (down to L / 256), each probe an iteration;
 //  - no inner voxel at s (all narrow): f = +infinity, i.e. s is too coarse and moves s_c down;
 //  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
-//  - best candidate: the first step in range; else, among the steps whose share of model
-//    vertices in broad parts is at least `relative_broad_share` times the best share seen, the
-//    one whose f is nearest to the range in log scale, and among equals the coarser one (fewer
-//    cage vertices); when none of them has a finite positive f (all broad, f = 0), the finest of
-//    them. A grid so coarse that boxes hold most of the model gives a loose cage however f
-//    looks (the camel at 10x7x3: E_c 0.002; the hand at 5x4x4: 0.15 against 0.47 all broad).
+//  - the search closes at s_f (every f above mu1) while a narrow box still holds over
+//    `max_box_share` of the model box's volume (one shell around a holed block): s_f was too
+//    coarse for the narrow parts; it shrinks by 1.5 and the search goes on (down to L / 128);
+//  - best candidate: the first step in range; else (f rarely enters the range on real models:
+//    a narrow part is by construction under about three voxels thick) among the steps without a
+//    box over `max_box_share` (if any; one box around a compact model holds little volume but
+//    makes a loose cage), the one whose partial cages (broad voxels and narrow boxes) hold the
+//    least volume, the main term of E_c, and among those within `volume_tolerance` of it the
+//    coarsest. s_f itself is evaluated as one more step when the search has moved away from it
+//    (all broad: a ball), as the finest grid usually holds the least.
 // Throws Error for mu0 <= 0 or mu1 < mu0, Cancelled when `keep_going` returns false.
 AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& model_box,
                                const AutoSizeOptions& options,

@@ -2,6 +2,7 @@
 
 #include <numeric>
 
+#include "narrow_part_boxes.hpp"
 #include "voxelize.hpp"
 
 namespace cagekit {
@@ -118,48 +119,19 @@ Decomposition decompose(const Mesh& model, const VoxelGrid& grid) {
     else d.narrow_part[id] = narrow_id[size_t(c)];
   }
 
-  // Points of each narrow part: all vertices of every triangle overlapping one of its voxels.
-  std::vector<std::vector<Vec3>> part_points(size_t(d.narrow_parts));
-  if (d.narrow_parts > 0) {
-    if (model.F.rows() > 0) {
-      std::vector<int> parts_hit;
-      for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
-        const Vec3 a = vertex(model, model.F(f, 0)), b = vertex(model, model.F(f, 1)),
-                   c = vertex(model, model.F(f, 2));
-        parts_hit.clear();
-        for_each_overlapped_voxel(frame, a, b, c, [&](int i, int j, int k) {
-          const int p = d.narrow_part[size_t(frame.index(i, j, k))];
-          if (p >= 0 && std::find(parts_hit.begin(), parts_hit.end(), p) == parts_hit.end())
-            parts_hit.push_back(p);
-        });
-        for (int p : parts_hit) {
-          auto& pts = part_points[size_t(p)];
-          pts.push_back(a);
-          pts.push_back(b);
-          pts.push_back(c);
-        }
-      }
-    }
-    {
-      for (int v : loose_vertices(model)) {
-        const Vec3 p = vertex(model, v);
-        for_each_overlapped_voxel(frame, p, p, p, [&](int i, int j, int k) {
-          const int part = d.narrow_part[size_t(frame.index(i, j, k))];
-          if (part >= 0) part_points[size_t(part)].push_back(p);
-        });
-      }
-    }
-  }
-  d.narrow_boxes.reserve(part_points.size());
-  for (const auto& pts : part_points) d.narrow_boxes.push_back(pca_oriented_box(pts));
+  const std::vector<int> component = d.narrow_part;
+  d.narrow_components = d.narrow_parts;
+  d.narrow_boxes = narrow_part_boxes(model, frame, d.narrow_part, d.narrow_parts);
 
   d.vertex_broad_part.resize(size_t(model.V.rows()));
   d.vertex_narrow_part.resize(size_t(model.V.rows()));
+  d.vertex_narrow_component.resize(size_t(model.V.rows()));
   for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
     const Eigen::Vector3i c = voxel_of_point(frame, vertex(model, int(v)));
     const size_t id = size_t(frame.index(c.x(), c.y(), c.z()));
     d.vertex_broad_part[size_t(v)] = d.broad_part[id];
     d.vertex_narrow_part[size_t(v)] = d.narrow_part[id];
+    d.vertex_narrow_component[size_t(v)] = component[id];
   }
   return d;
 }

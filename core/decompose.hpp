@@ -15,13 +15,16 @@ struct Decomposition {
   int inner_groups = 0;          // groups before merging
   int broad_parts = 0;           // dilated groups after merging
   int narrow_parts = 0;
+  int narrow_components = 0;     // the paper's P_j^n: narrow parts before loose ones are split
   int absorbed_parts = 0;        // shell remnants joined to a broad part (see decompose)
   // One box per narrow part, holding every vertex of every triangle that overlaps the part's
-  // voxels, and the loose vertices (see loose_vertices) in them; tight, no margin added.
+  // voxels, and the loose vertices (see loose_vertices) in them; tight, no margin added. Loose
+  // parts are split first (see narrow_part_boxes).
   std::vector<OrientedBox> narrow_boxes;
   // Per model vertex: its broad part (or -1) and its narrow part (or -1), from its voxel.
   std::vector<int> vertex_broad_part;
   std::vector<int> vertex_narrow_part;
+  std::vector<int> vertex_narrow_component;
 };
 
 // Groups inner voxels, dilates each group by one layer of surface voxels (26-neighbourhood),

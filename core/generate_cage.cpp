@@ -116,8 +116,13 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
       world = shrink_toward_model(world, 0.5 * r.voxel_size, clearance, &r.refine_stats);
       // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
       // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes many.
-      if (opt.resimplify_distance > 0.0)
+      if (opt.resimplify_distance > 0.0) {
         world = simplify_cage(world, opt.resimplify_distance * delta, clearance, &r.refine_stats);
+        // The second pass leaves faces where the first shrink could not reach: tighten again,
+        // with a finer step last.
+        world = shrink_toward_model(world, 0.5 * r.voxel_size, clearance, &r.refine_stats);
+        world = shrink_toward_model(world, 0.25 * r.voxel_size, clearance, &r.refine_stats);
+      }
     }
     r.cage = std::move(world);
   } else {
