@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "core/generate_cage.hpp"
+#include "core/narrow_part_boxes.hpp"
+#include "core/voxelize.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;
@@ -146,4 +148,57 @@ TEST(SyntheticCages, SelfIntersectingModelWithAFlippedFaceIsEvaluated) {
   const CageResult r = cage_at(m, 0.25);
   expect_encloses(r);
   EXPECT_TRUE(std::isfinite(r.evaluation.quality));
+}
+
+// A ball with a thin bent rod: the rod is one narrow component shaped like an L, whose single
+// box would hold the whole square the L spans; it is split, and every piece's box holds the
+// triangles of its voxels.
+TEST(SyntheticCages, BentRodIsSplitIntoTighterBoxes) {
+  // Rods of short cylinders, so that every triangle is shorter than a voxel.
+  auto rod = [](const Vec3& a, const Vec3& b, Mesh m) {
+    const int n = 30;
+    for (int i = 0; i < n; ++i) m = concatenate(m, cylinder(a + (b - a) * i / n, a + (b - a) * (i + 1) / n, 0.08, 8));
+    return m;
+  };
+  const Mesh m = rod({4, 0, 0}, {4, 3, 0}, rod({1.0, 0, 0}, {4, 0, 0}, sphere({0, 0, 0}, 1.2)));
+  const double s = 0.2;
+  const VoxelLayers layers = compute_voxel_layers(m, s);
+  const Decomposition& d = layers.parts;
+  ASSERT_EQ(d.narrow_components, 1);
+  EXPECT_GE(d.narrow_parts, 2);
+  // The same component unsplit: one box.
+  std::vector<int> whole = d.narrow_part;
+  for (int& p : whole) p = p >= 0 ? 0 : -1;
+  int one = 1;
+  NarrowSplitOptions no_split;
+  no_split.max_parts = 1;
+  const std::vector<OrientedBox> unsplit = narrow_part_boxes(m, layers.grid.frame, whole, one, no_split);
+  ASSERT_EQ(unsplit.size(), 1u);
+  double split_volume = 0.0;
+  for (const OrientedBox& b : d.narrow_boxes) split_volume += 8.0 * b.half_extents.prod();
+  EXPECT_LT(split_volume, 0.5 * 8.0 * unsplit[0].half_extents.prod());
+  // Every triangle overlapping a narrow voxel lies in that voxel's part's box.
+  const VoxelFrame& frame = layers.grid.frame;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const Vec3 a = vertex(m, m.F(f, 0)), b = vertex(m, m.F(f, 1)), c = vertex(m, m.F(f, 2));
+    for_each_overlapped_voxel(frame, a, b, c, [&](int i, int j, int k) {
+      const int p = d.narrow_part[size_t(frame.index(i, j, k))];
+      if (p < 0) return;
+      const OrientedBox& box = d.narrow_boxes[size_t(p)];
+      EXPECT_TRUE(box.contains(a, 1e-9) && box.contains(b, 1e-9) && box.contains(c, 1e-9)) << "face " << f;
+    });
+  }
+  const CageResult r = cage_at(m, s);
+  expect_encloses(r);
+}
+
+// A plate only two s_f thick has no inner voxel at s_f: the auto search goes finer until it
+// finds broad parts, rather than caging the plate with one box.
+TEST(SyntheticCages, AutoSizeFindsBroadPartsInAThinPlate) {
+  const Mesh plate = axis_box({0, 0, 0}, {10, 10, 0.3});
+  const CageResult r = generate_cage(plate, GenerateOptions{});
+  EXPECT_GT(r.grid.count(VoxelClass::Inner), 0);
+  EXPECT_GE(r.parts.broad_parts, 1);
+  EXPECT_LT(r.voxel_size, 0.15);
+  expect_encloses(r);
 }
