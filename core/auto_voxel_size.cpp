@@ -74,7 +74,6 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   // so that the search can find broad parts at all.
   const double thinnest = 2.0 * box.half_extents.minCoeff();
   int it = 0;
-  double finest = fine;
   while (thinnest < 4.0 * fine && fine > longest / 256.0 && it < opt.max_iterations) {
     if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
     const AutoSizeIteration probe = evaluate(fine);
@@ -82,18 +81,28 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     ++it;
     if (probe.inner_voxels > 0 || !within_cap(fine / 1.5)) break;
     coarse = fine;
-    finest = fine /= 1.5;
+    fine /= 1.5;
   }
+  // s_f itself is the first candidate (the finest grid usually holds the least volume).
+  if (result.iterations.empty() && it < opt.max_iterations) {
+    if (keep_going && !keep_going(0.0)) throw Cancelled();
+    result.iterations.push_back(evaluate(fine));
+    ++it;
+  }
+  double least_seen = inf;
+  for (const auto& step : result.iterations) least_seen = std::min(least_seen, step.partial_volume);
   for (; it < opt.max_iterations; ++it) {
     if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
     const double s = std::sqrt(fine * coarse);
     const AutoSizeIteration step = evaluate(s);
     result.iterations.push_back(step);
-    if (distance(step.f) == 0.0) {
+    least_seen = std::min(least_seen, step.partial_volume);
+    if (distance(step.f) == 0.0 && step.partial_volume <= (1.0 + opt.volume_tolerance) * least_seen) {
       result.converged = true;
       result.voxel_size = s;
       return result;
     }
+    // f in range but partial cages holding much more than a finer grid's count as too coarse.
     if (step.f < opt.mu0) fine = s;
     else coarse = s;
     if (coarse < 1.01 * fine) {
@@ -102,18 +111,12 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
       if (step.largest_box_share <= opt.max_box_share || fine <= longest / 128.0 || !within_cap(fine / 1.5))
         break;
       coarse = fine;
-      finest = fine /= 1.5;
+      fine /= 1.5;
     }
   }
   // Not converged: among the steps without a narrow box over `max_box_share` of the model's box
   // (if there are such steps), the one whose partial cages hold the least volume (the tightest
   // cage to come); among those within `volume_tolerance` of it, the coarsest (fewer vertices).
-  // The finest size is a candidate too when the search moved away from it (f < mu0 at some
-  // step: all broad, a ball), as it usually holds the least.
-  if (fine > finest * 1.01) {
-    if (keep_going && !keep_going(1.0)) throw Cancelled();
-    result.iterations.push_back(evaluate(finest));
-  }
   bool any_tight = false;
   for (const auto& step : result.iterations) any_tight |= step.largest_box_share <= opt.max_box_share;
   auto candidate = [&](const AutoSizeIteration& step) {

@@ -12,10 +12,10 @@ namespace cagekit {
 struct AutoSizeOptions {
   double mu0 = 0.8;        // lower end of the accepted range of f
   double mu1 = 1.2;        // upper end
-  int max_iterations = 14; // cap (plus one step at s_f, see below); the best candidate seen is kept
-                           // when f never enters the range
+  int max_iterations = 14; // cap, s_f's step included; the best candidate seen is kept when f
+                           // never enters the range
   double max_box_share = 0.5;     // unconverged: no narrow box over this share of the model box
-  double volume_tolerance = 0.1;  // unconverged: coarsest step within this of the least volume
+  double volume_tolerance = 0.1;  // steps within this of the least partial volume are as good
   double finest_voxels = 8000.0;  // s_f: the size at which the model box holds this many voxels
 };
 
@@ -54,8 +54,11 @@ struct AutoSizeResult {
 //    box over `max_box_share` (if any; one box around a compact model holds little volume but
 //    makes a loose cage), the one whose partial cages (broad voxels and narrow boxes) hold the
 //    least volume, the main term of E_c, and among those within `volume_tolerance` of it the
-//    coarsest. s_f itself is evaluated as one more step when the search has moved away from it
-//    (all broad: a ball), as the finest grid usually holds the least.
+//    coarsest;
+//  - s_f itself is the first step evaluated, and a step whose f is in range counts as converged
+//    only if its partial cages hold at most `volume_tolerance` more than the least seen so far;
+//    otherwise it is treated as too coarse (f in range at 9x8x3 on the default creature gave
+//    E_c 0.07).
 // Throws Error for mu0 <= 0 or mu1 < mu0, Cancelled when `keep_going` returns false.
 AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& model_box,
                                const AutoSizeOptions& options,
