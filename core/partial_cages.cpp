@@ -201,7 +201,9 @@ PartialCages build_partial_cages(const VoxelGrid& grid, const Decomposition& par
     local.center = frame.to_grid(box.center);
     local.axes = frame.axes.transpose() * box.axes;
     local.half_extents = box.half_extents / frame.voxel_size;
-    cages.boxes.push_back(box_mesh(local, kBoxMarginVoxels));
+    Mesh m = box_mesh(local, kBoxMarginVoxels);
+    m.V = (m.V.array() * kBoxSnap).round() / kBoxSnap;
+    cages.boxes.push_back(std::move(m));
   }
   return cages;
 }

@@ -20,6 +20,10 @@ struct PartialCages {
 
 // Margin added to every narrow box, in voxels: turns contact with the model into containment.
 constexpr double kBoxMarginVoxels = 0.02;
+// Box corners are rounded to multiples of 1 / kBoxSnap voxel (moving a face by at most 0.00085
+// voxel, well inside the margin): short exact coordinates keep the exact union's arithmetic
+// cheap where its floating-point filters fail.
+constexpr double kBoxSnap = 1024.0;
 
 PartialCages build_partial_cages(const VoxelGrid& grid, const Decomposition& parts);
 

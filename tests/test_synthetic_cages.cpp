@@ -190,6 +190,13 @@ TEST(SyntheticCages, BentRodIsSplitIntoTighterBoxes) {
   }
   const CageResult r = cage_at(m, s);
   expect_encloses(r);
+  // The partial cages' boxes (margin added, corners snapped) strictly hold the tight boxes.
+  ASSERT_EQ(r.partial.boxes.size(), r.parts.narrow_boxes.size());
+  for (size_t b = 0; b < r.partial.boxes.size(); ++b) {
+    Points corners(8, 3);
+    for (int c = 0; c < 8; ++c) corners.row(c) = r.parts.narrow_boxes[b].corner(c).transpose();
+    EXPECT_EQ(count_points_not_inside(grid_to_world(r.grid.frame, r.partial.boxes[b]), corners), 0) << "box " << b;
+  }
 }
 
 // A plate only two s_f thick has no inner voxel at s_f: the auto search goes finer until it
