@@ -20,8 +20,8 @@ struct GenerateOptions {
                              // neither: automatic voxel size (Algorithm 1)
   AutoSizeOptions auto_size; // mu0, mu1, iteration cap
   double delta = 0.0;        // refinement distance unit: 0 means the voxel size, < 0 no collapses
-  double simplify_distance = 3.0;    // quadric-error collapses stop at this many delta (see simplify_cage)
-  double resimplify_distance = 4.0;  // the same after shrinking, on the shrunk cage's planes, then
+  double simplify_distance = 2.0;    // outward-error collapses stop at this many delta (see simplify_cage)
+  double resimplify_distance = 3.0;  // the same after shrinking, on the shrunk cage's planes, then
                                      // two more shrinks (steps 0.5 and 0.25 voxel); 0: none
   UnionMethod union_method = UnionMethod::Corefine;
   bool refine = true;        // false: the cage is the union itself

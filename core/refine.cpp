@@ -500,23 +500,24 @@ Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& 
 
 namespace {
 
-// Sum of squared distances to a set of planes, as the symmetric 4x4 matrix of Garland and
-// Heckbert's quadric error metric.
-using Quadric = Eigen::Matrix4d;
+// Per vertex: the distinct planes of the faces around it (a plane counts once however many
+// faces lie on it), as (n, d) with n the unit outward normal: n . p + d > 0 outside.
+using Plane = Eigen::Vector4d;
+using PlaneList = std::vector<Plane>;
 
-double quadric_error(const Quadric& q, const Vec3& p) {
-  const Eigen::Vector4d x(p.x(), p.y(), p.z(), 1.0);
-  return std::max(0.0, x.dot(q * x));
+bool same_plane(const Plane& a, const Plane& b) {
+  return (a - b).cwiseAbs().maxCoeff() < 1e-9 * (1.0 + std::abs(a[3]));
 }
 
-// Per vertex: the distinct planes of the faces around it (a plane counts once however many
-// faces lie on it), so the error of a point is the sum of its squared distances to the cage
-// surface's planes near the vertex.
-std::vector<Quadric> vertex_quadrics(const OMesh& m) {
-  std::vector<Quadric> q(m.n_vertices(), Quadric::Zero());
-  std::vector<Eigen::Vector4d> planes;
+void add_plane(PlaneList& list, const Plane& pl) {
+  for (const Plane& o : list)
+    if (same_plane(o, pl)) return;
+  list.push_back(pl);
+}
+
+std::vector<PlaneList> vertex_planes(const OMesh& m) {
+  std::vector<PlaneList> planes(m.n_vertices());
   for (auto v : m.vertices()) {
-    planes.clear();
     for (auto f : m.vf_range(v)) {
       Vec3 c[3];
       int k = 0;
@@ -524,15 +525,23 @@ std::vector<Quadric> vertex_quadrics(const OMesh& m) {
       Vec3 n = (c[1] - c[0]).cross(c[2] - c[0]);
       if (n.norm() == 0.0) continue;
       n.normalize();
-      const Eigen::Vector4d pl(n.x(), n.y(), n.z(), -n.dot(c[0]));
-      bool seen = false;
-      for (const auto& o : planes) seen |= (o - pl).cwiseAbs().maxCoeff() < 1e-9 * (1.0 + std::abs(pl[3]));
-      if (seen) continue;
-      planes.push_back(pl);
-      q[size_t(v.idx())] += pl * pl.transpose();
+      add_plane(planes[size_t(v.idx())], Plane(n.x(), n.y(), n.z(), -n.dot(c[0])));
     }
   }
-  return q;
+  return planes;
+}
+
+// Sum of squared distances of p to those planes of both lists that p lies outside of: moving
+// the surface outwards costs volume; inwards it only tightens the cage (how far it may go, the
+// model decides).
+double outward_error(const PlaneList& a, const PlaneList& b, const Vec3& p) {
+  double e = 0.0;
+  for (const PlaneList* list : {&a, &b})
+    for (const Plane& pl : *list) {
+      const double d = pl.head<3>().dot(p) + pl[3];
+      if (d > 0.0) e += d * d;
+    }
+  return e;
 }
 
 }  // namespace
@@ -541,12 +550,12 @@ Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& 
                    RefineStats* stats) {
   OMesh m = to_openmesh(cage);
   SafeCageEditor editor(m, model, std::pow(1e-6 * max_distance * max_distance, 2));
-  std::vector<Quadric> q = vertex_quadrics(m);
+  std::vector<PlaneList> planes = vertex_planes(m);
   const int n = queue_collapse(
       m, max_distance * max_distance,
       [&](HH h) {
         const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
-        return quadric_error(q[size_t(v0.idx())] + q[size_t(v1.idx())], pos(m, v1));
+        return outward_error(planes[size_t(v0.idx())], planes[size_t(v1.idx())], pos(m, v1));
       },
       [&](HH h) {
         return topology_allows(m, h) && editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h);
@@ -554,7 +563,7 @@ Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& 
       [&](VH v0, VH) { editor.before_change(v0); },
       [&](VH v0, VH v1) {
         editor.after_change(v1);
-        q[size_t(v1.idx())] += q[size_t(v0.idx())];
+        for (const Plane& pl : planes[size_t(v0.idx())]) add_plane(planes[size_t(v1.idx())], pl);
       });
   if (stats) {
     stats->close_merges += n;

@@ -26,11 +26,14 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
 Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& model,
                           RefineStats* stats = nullptr);
 
-// Collapses edges in order of increasing quadric error (Garland and Heckbert) measured against
-// the planes of the input cage's faces, each onto the endpoint with the smaller error, until the
-// cheapest collapse would move the surface by more than about `max_distance` (model units: the
-// error is a sum of squared distances to the planes around both endpoints, compared with
-// max_distance^2). The same acceptance rule as merge_close_vertices keeps enclosure.
+// Collapses edges in order of increasing outward error, each onto the endpoint with the smaller
+// error, until the cheapest collapse would move the surface outwards by more than about
+// `max_distance` (model units). The error of a collapse is a one-sided version of Garland and
+// Heckbert's quadric error: the sum of squared distances of the kept position to those planes
+// of the input cage's faces around both endpoints (each plane once per vertex, lists merged on
+// collapse) that it lies outside of, compared with max_distance^2. Moving inwards costs nothing
+// here: it tightens the cage, and the acceptance rule of merge_close_vertices (which keeps
+// enclosure) decides how far it may go.
 Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& model,
                    RefineStats* stats = nullptr);
 

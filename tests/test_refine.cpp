@@ -50,9 +50,10 @@ TEST(SimplifyCage, NeverLetsTheCageMeetTheModel) {
   EXPECT_TRUE(c.encloses) << c.failures();
 }
 
-TEST(SimplifyCage, ZeroErrorKeepsTheVoxelHullsVolume) {
+TEST(SimplifyCage, ZeroErrorNeverGrowsTheVoxelHull) {
   // The voxel hull of a ball (grid coordinates) around a tiny model at its centre: a zero
-  // error bound allows only collapses that keep every face plane.
+  // error bound allows only collapses that move no face outwards (keeping its plane, or
+  // cutting inwards).
   const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
   const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
   const PartialCages p = build_partial_cages(g, decompose(ball, g));
@@ -61,7 +62,17 @@ TEST(SimplifyCage, ZeroErrorKeepsTheVoxelHullsVolume) {
   const ModelClearance clearance(tiny);
   const Mesh refined = simplify_cage(p.voxel_hull, 1e-9, clearance);
   EXPECT_LT(refined.V.rows(), p.voxel_hull.V.rows() / 2);
-  EXPECT_DOUBLE_EQ(signed_volume(refined), signed_volume(p.voxel_hull));
+  const double before = signed_volume(p.voxel_hull), after = signed_volume(refined);
+  EXPECT_LE(after, before * (1.0 + 1e-12));
+  EXPECT_LT(after, 0.9 * before);  // the staircase's corners were cut
+  // Every point of the refined cage lies in the hull: its vertices are hull vertices and, the
+  // hull being what it grew from, its face centres are not outside.
+  Points centres(refined.F.rows(), 3);
+  for (Eigen::Index f = 0; f < refined.F.rows(); ++f)
+    centres.row(f) = (refined.V.row(refined.F(f, 0)) + refined.V.row(refined.F(f, 1)) + refined.V.row(refined.F(f, 2))) / 3.0;
+  Mesh grown = p.voxel_hull;  // the hull scaled by 1e-6 about its centre: boundary points count
+  grown.V = ((grown.V.rowwise() - centre.transpose()) * (1.0 + 1e-6)).rowwise() + centre.transpose();
+  EXPECT_EQ(count_points_not_inside(grown, centres), 0);
   EXPECT_TRUE(check_cage(refined, tiny).encloses);
 }
 
