@@ -76,7 +76,7 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
     const Eigen::Vector3i c = frame.cell(voxel_ids[size_t(l)]);
     return frame.to_world(c.cast<double>() + Vec3::Constant(0.5));
   };
-  // 26-connected pieces of a voxel set (local numbers), via the grid labels `mark`.
+  // The 26-connected pieces of a set of narrow voxels (local numbers); `mark` labels visits.
   std::vector<int> mark(size_t(K), -1);
   int mark_id = 0;
   auto pieces_of = [&](const std::vector<int>& voxels) {

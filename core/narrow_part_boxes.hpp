@@ -14,9 +14,9 @@ namespace cagekit {
 // the median of its voxel centres along the box's longest axis, each half into its 26-connected
 // pieces, loosest first, while a piece has at least `min_split_voxels` voxels and the part
 // count stays within `max_parts` (each box adds to the union's cost). Each piece keeps the rule
-// above. Only parts whose triangles are all shorter than a voxel are split: pieces of a part
-// made of large triangles (a CAD model's faces) share those triangles and get nearly the same
-// boxes, whose almost coplanar faces make the exact union very slow.
+// above. Only parts with at most `long_triangle_share` of triangles longer than a voxel are
+// split: pieces of a part made of large triangles (a CAD model's faces) share those triangles
+// and get nearly the same boxes, whose almost coplanar faces make the exact union very slow.
 // narrow_part: per voxel of `frame`, the part (-1: none), renumbered in place; returns one box
 // per part, in part order.
 struct NarrowSplitOptions {
