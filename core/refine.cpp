@@ -531,15 +531,18 @@ std::vector<PlaneList> vertex_planes(const OMesh& m) {
   return planes;
 }
 
-// Sum of squared distances of p to those planes of both lists that p lies outside of: moving
-// the surface outwards costs volume; inwards it only tightens the cage (how far it may go, the
-// model decides).
+// Sum of squared distances of p to the planes of both lists, those p lies behind (inside the
+// cage) weighted by kInwardWeight: moving the surface outwards costs volume; inwards it only
+// tightens the cage (how far it may go, the model decides). Not zero: deep inward cuts would
+// all be free, and testing them all against the model (most are refused) doubles the time.
+constexpr double kInwardWeight = 0.3;
+
 double outward_error(const PlaneList& a, const PlaneList& b, const Vec3& p) {
   double e = 0.0;
   for (const PlaneList* list : {&a, &b})
     for (const Plane& pl : *list) {
       const double d = pl.head<3>().dot(p) + pl[3];
-      if (d > 0.0) e += d * d;
+      e += d > 0.0 ? d * d : kInwardWeight * d * d;
     }
   return e;
 }

@@ -28,12 +28,12 @@ Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& 
 
 // Collapses edges in order of increasing outward error, each onto the endpoint with the smaller
 // error, until the cheapest collapse would move the surface outwards by more than about
-// `max_distance` (model units). The error of a collapse is a one-sided version of Garland and
-// Heckbert's quadric error: the sum of squared distances of the kept position to those planes
+// `max_distance` (model units). The error of a collapse is a lopsided version of Garland and
+// Heckbert's quadric error: the sum of squared distances of the kept position to the planes
 // of the input cage's faces around both endpoints (each plane once per vertex, lists merged on
-// collapse) that it lies outside of, compared with max_distance^2. Moving inwards costs nothing
-// here: it tightens the cage, and the acceptance rule of merge_close_vertices (which keeps
-// enclosure) decides how far it may go.
+// collapse), those it lies inside of weighted 0.3, compared with max_distance^2. Moving inwards
+// costs less: it tightens the cage, and the acceptance rule of merge_close_vertices (which
+// keeps enclosure) decides how far it may go.
 Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& model,
                    RefineStats* stats = nullptr);
 

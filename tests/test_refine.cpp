@@ -50,10 +50,9 @@ TEST(SimplifyCage, NeverLetsTheCageMeetTheModel) {
   EXPECT_TRUE(c.encloses) << c.failures();
 }
 
-TEST(SimplifyCage, ZeroErrorNeverGrowsTheVoxelHull) {
+TEST(SimplifyCage, ZeroErrorKeepsTheVoxelHull) {
   // The voxel hull of a ball (grid coordinates) around a tiny model at its centre: a zero
-  // error bound allows only collapses that move no face outwards (keeping its plane, or
-  // cutting inwards).
+  // error bound allows only collapses that keep every face plane.
   const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
   const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
   const PartialCages p = build_partial_cages(g, decompose(ball, g));
@@ -62,11 +61,8 @@ TEST(SimplifyCage, ZeroErrorNeverGrowsTheVoxelHull) {
   const ModelClearance clearance(tiny);
   const Mesh refined = simplify_cage(p.voxel_hull, 1e-9, clearance);
   EXPECT_LT(refined.V.rows(), p.voxel_hull.V.rows() / 2);
-  const double before = signed_volume(p.voxel_hull), after = signed_volume(refined);
-  EXPECT_LE(after, before * (1.0 + 1e-12));
-  EXPECT_LT(after, 0.9 * before);  // the staircase's corners were cut
-  // Every point of the refined cage lies in the hull: its vertices are hull vertices and, the
-  // hull being what it grew from, its face centres are not outside.
+  EXPECT_DOUBLE_EQ(signed_volume(refined), signed_volume(p.voxel_hull));
+  // The refined faces lie on the hull: their centres are inside the hull grown by 1e-6.
   Points centres(refined.F.rows(), 3);
   for (Eigen::Index f = 0; f < refined.F.rows(); ++f)
     centres.row(f) = (refined.V.row(refined.F(f, 0)) + refined.V.row(refined.F(f, 1)) + refined.V.row(refined.F(f, 2))) / 3.0;
