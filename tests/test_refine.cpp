@@ -72,6 +72,19 @@ TEST(SimplifyCage, ZeroErrorKeepsTheVoxelHull) {
   EXPECT_TRUE(check_cage(refined, tiny).encloses);
 }
 
+TEST(SimplifyCage, PrefersCuttingInwardsToFillingOut) {
+  // A ball's voxel hull is a staircase: collapses cut its convex steps (inwards) or fill its
+  // concave ones (outwards). Inward distances weigh less, so the cage loses volume.
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
+  const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
+  const PartialCages p = build_partial_cages(g, decompose(ball, g));
+  const Vec3 centre = p.voxel_hull.V.colwise().mean().transpose();
+  const ModelClearance clearance(sphere(centre, 0.1, 1));
+  const Mesh refined = simplify_cage(p.voxel_hull, 0.8, clearance);  // grid units: voxels
+  EXPECT_LT(signed_volume(refined), 0.97 * signed_volume(p.voxel_hull));  // symmetric: no change
+  EXPECT_TRUE(check_cage(refined, sphere(centre, 0.1, 1)).encloses);
+}
+
 TEST(MergeCloseVertices, CollapsesFreelyWhenNothingIsNear) {
   const Mesh tiny = sphere({0, 0, 0}, 0.1, 1);
   const Mesh cage = sphere({0, 0, 0}, 2.0, 2);
