@@ -13,6 +13,7 @@ add_library(core STATIC
   cage_union.cpp        # CGAL (Epeck, corefinement, Nef)
   cage_checks.cpp       # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)
   model_clearance.cpp   # CGAL (AABB tree, exact predicates)
+  convex_hull_cage.cpp  # CGAL (convex_hull_3)
   refine.cpp
   shape_similarity.cpp
   evaluate.cpp

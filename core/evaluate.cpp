@@ -8,7 +8,9 @@
 
 namespace cagekit {
 
-Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
+namespace {
+
+Evaluation measure(const Mesh& cage, const Mesh& model) {
   Evaluation e;
   e.model_vertices = int(model.V.rows());
   e.cage_vertices = int(cage.V.rows());
@@ -22,8 +24,17 @@ Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
   e.quality = e.model_volume > 0.0
                   ? (1.0 - double(e.cage_vertices) / e.model_vertices) * std::exp(1.0 - e.volume_ratio) * e.similarity
                   : nan;
+  return e;
+}
+
+}  // namespace
+
+Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
+  Evaluation e = measure(cage, model);
   e.checks = check_cage(cage, model);
   return e;
 }
+
+double cage_quality(const Mesh& cage, const Mesh& model) { return measure(cage, model).quality; }
 
 }  // namespace cagekit

@@ -19,4 +19,7 @@ struct Evaluation {
 
 Evaluation evaluate_cage(const Mesh& cage, const Mesh& model);
 
+// E_c alone (Evaluation::quality, without the checks), to compare candidate cages.
+double cage_quality(const Mesh& cage, const Mesh& model);
+
 }  // namespace cagekit

@@ -6,6 +6,7 @@
 #include <future>
 #include <memory>
 
+#include "convex_hull_cage.hpp"
 #include "model_clearance.hpp"
 #include "voxelize.hpp"
 
@@ -112,16 +113,34 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
     if (delta > 0.0) {
       const std::unique_ptr<ModelClearance> clearance_ptr = clearance_future.get();
       const ModelClearance& clearance = *clearance_ptr;
-      world = simplify_cage(world, opt.simplify_distance * delta, clearance, &r.refine_stats);
-      world = shrink_toward_model(world, 0.5 * r.voxel_size, clearance, &r.refine_stats);
-      // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
-      // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes many.
-      if (opt.resimplify_distance > 0.0) {
-        world = simplify_cage(world, opt.resimplify_distance * delta, clearance, &r.refine_stats);
-        // The second pass leaves faces where the first shrink could not reach: tighten again,
-        // with a finer step last.
-        world = shrink_toward_model(world, 0.5 * r.voxel_size, clearance, &r.refine_stats);
-        world = shrink_toward_model(world, 0.25 * r.voxel_size, clearance, &r.refine_stats);
+      auto refine = [&](Mesh cage) {
+        cage = simplify_cage(cage, opt.simplify_distance * delta, clearance, &r.refine_stats);
+        cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, &r.refine_stats);
+        // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
+        // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes
+        // many. It leaves faces where the first shrink could not reach: tighten again, with a
+        // finer step last.
+        if (opt.resimplify_distance > 0.0) {
+          cage = simplify_cage(cage, opt.resimplify_distance * delta, clearance, &r.refine_stats);
+          cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, &r.refine_stats);
+          cage = shrink_toward_model(cage, 0.25 * r.voxel_size, clearance, &r.refine_stats);
+        }
+        return cage;
+      };
+      world = refine(std::move(world));
+      // A convex or nearly convex model: its inflated convex hull, refined the same way, may
+      // make the better cage (a ball's voxel staircase costs vertices its shape does not need).
+      // Tried when the hull has at most 4 times the cage's vertices; kept when its E_c is higher.
+      if (opt.try_convex_hull) {
+        // Grown about one voxel where the model is thinnest, so that collapses have room.
+        Mesh hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
+        if (hull.V.rows() <= 4 * world.V.rows()) {
+          hull = refine(std::move(hull));
+          if (cage_quality(hull, model) > cage_quality(world, model)) {
+            world = std::move(hull);
+            r.cage_source = "convex hull";
+          }
+        }
       }
     }
     r.cage = std::move(world);

@@ -25,6 +25,7 @@ struct GenerateOptions {
                                      // two more shrinks (steps 0.5 and 0.25 voxel); 0: none
   UnionMethod union_method = UnionMethod::Corefine;
   bool refine = true;        // false: the cage is the union itself
+  bool try_convex_hull = true;  // also refine the inflated convex hull; keep it if its E_c is higher
   bool evaluate = true;      // false: skip E_c and the checks (the editor's live preview)
 };
 
@@ -45,6 +46,7 @@ struct CageResult {
   Mesh cage;                  // world coordinates: the final cage
   std::string union_path;     // "corefine", "nef", or "a->b" after a fallback
   std::string union_fallback_reason;
+  std::string cage_source = "voxels";  // "voxels" (the method) or "convex hull" (see options)
   RefineStats refine_stats;
   Evaluation evaluation;      // E_c and checks of `cage` (when options.evaluate)
   StageTimings ms;

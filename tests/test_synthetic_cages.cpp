@@ -209,3 +209,26 @@ TEST(SyntheticCages, AutoSizeFindsBroadPartsInAThinPlate) {
   EXPECT_LT(r.voxel_size, 0.15);
   expect_encloses(r);
 }
+
+// A ball: the inflated convex hull, refined, makes a better cage than the voxel staircase and
+// replaces it; turned off, the voxel cage stays. Both enclose.
+TEST(SyntheticCages, BallTakesTheConvexHullCage) {
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 2);  // 162 vertices, like the CGAL data's sphere.off
+  GenerateOptions opt;
+  opt.voxel_size = 0.1;
+  const CageResult hull = generate_cage(ball, opt);
+  opt.try_convex_hull = false;
+  const CageResult voxels = generate_cage(ball, opt);
+  EXPECT_EQ(hull.cage_source, "convex hull");
+  EXPECT_EQ(voxels.cage_source, "voxels");
+  EXPECT_GT(hull.evaluation.quality, voxels.evaluation.quality);
+  EXPECT_DOUBLE_EQ(hull.evaluation.quality, cage_quality(hull.cage, ball));
+  expect_encloses(hull);
+  expect_encloses(voxels);
+}
+
+// A model with limbs keeps the method's cage: its hull would hold far more than the model.
+TEST(SyntheticCages, DumbbellKeepsTheVoxelCage) {
+  const CageResult r = cage_at(dumbbell(), 0.2);
+  EXPECT_EQ(r.cage_source, "voxels");
+}
