@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "convex_hull_cage.hpp"
+#include "mesh_topology.hpp"
 #include "model_clearance.hpp"
 #include "voxelize.hpp"
 
@@ -130,11 +131,13 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
       world = refine(std::move(world));
       // A convex or nearly convex model: its inflated convex hull, refined the same way, may
       // make the better cage (a ball's voxel staircase costs vertices its shape does not need).
-      // Tried when the hull has at most 4 times the cage's vertices; kept when its E_c is higher.
+      // Tried when the hull has at most 4 times the cage's vertices and at most 3 times its
+      // volume (refinement rarely wins more back); kept when its E_c is higher.
       if (opt.try_convex_hull) {
         // Grown about one voxel where the model is thinnest, so that collapses have room.
         Mesh hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
-        if (hull.V.rows() <= 4 * world.V.rows()) {
+        if (hull.V.rows() <= 4 * world.V.rows() &&
+            std::abs(signed_volume(hull)) <= 3.0 * std::abs(signed_volume(world))) {
           hull = refine(std::move(hull));
           if (cage_quality(hull, model) > cage_quality(world, model)) {
             world = std::move(hull);
