@@ -132,14 +132,17 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
       // A convex or nearly convex model: its inflated convex hull, refined the same way, may
       // make the better cage (a ball's voxel staircase costs vertices its shape does not need).
       // Tried when the hull has at most 4 times the cage's vertices and at most 3 times its
-      // volume (refinement rarely wins more back); kept when its E_c is higher.
+      // volume (refinement rarely wins more back).
       if (opt.try_convex_hull) {
         // Grown about one voxel where the model is thinnest, so that collapses have room.
         Mesh hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
         if (hull.V.rows() <= 4 * world.V.rows() &&
             std::abs(signed_volume(hull)) <= 3.0 * std::abs(signed_volume(world))) {
           hull = refine(std::move(hull));
-          if (cage_quality(hull, model) > cage_quality(world, model)) {
+          // The higher E_c wins; within 5% of it, the cage with fewer vertices (near ties would
+          // otherwise flip with the pose).
+          const double q_hull = cage_quality(hull, model), q_voxels = cage_quality(world, model);
+          if (q_hull > q_voxels || (hull.V.rows() < world.V.rows() && q_hull >= q_voxels - 0.05 * std::abs(q_voxels))) {
             world = std::move(hull);
             r.cage_source = "convex hull";
           }
