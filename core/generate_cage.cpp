@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <future>
 #include <memory>
+#include <optional>
 
 #include "convex_hull_cage.hpp"
 #include "mesh_topology.hpp"
@@ -114,38 +115,58 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
     if (delta > 0.0) {
       const std::unique_ptr<ModelClearance> clearance_ptr = clearance_future.get();
       const ModelClearance& clearance = *clearance_ptr;
-      auto refine = [&](Mesh cage) {
-        cage = simplify_cage(cage, opt.simplify_distance * delta, clearance, &r.refine_stats);
-        cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, &r.refine_stats);
+      auto refine = [&](Mesh cage, RefineStats* stats) {
+        cage = simplify_cage(cage, opt.simplify_distance * delta, clearance, stats);
+        cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, stats);
         // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
         // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes
         // many. It leaves faces where the first shrink could not reach: tighten again, with a
         // finer step last.
         if (opt.resimplify_distance > 0.0) {
-          cage = simplify_cage(cage, opt.resimplify_distance * delta, clearance, &r.refine_stats);
-          cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, &r.refine_stats);
-          cage = shrink_toward_model(cage, 0.25 * r.voxel_size, clearance, &r.refine_stats);
+          cage = simplify_cage(cage, opt.resimplify_distance * delta, clearance, stats);
+          cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, stats);
+          cage = shrink_toward_model(cage, 0.25 * r.voxel_size, clearance, stats);
         }
         return cage;
       };
-      world = refine(std::move(world));
-      // A convex or nearly convex model: its inflated convex hull, refined the same way, may
-      // make the better cage (a ball's voxel staircase costs vertices its shape does not need).
-      // Tried when the hull has at most 4 times the cage's vertices and at most 3 times its
-      // volume (refinement rarely wins more back).
-      if (opt.try_convex_hull) {
-        // Grown about one voxel where the model is thinnest, so that collapses have room.
-        Mesh hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
-        if (hull.V.rows() <= 4 * world.V.rows() &&
-            std::abs(signed_volume(hull)) <= 3.0 * std::abs(signed_volume(world))) {
-          hull = refine(std::move(hull));
-          // The higher E_c wins; within 5% of it, the cage with fewer vertices (near ties would
-          // otherwise flip with the pose).
-          const double q_hull = cage_quality(hull, model), q_voxels = cage_quality(world, model);
-          if (q_hull > q_voxels || (hull.V.rows() < world.V.rows() && q_hull >= q_voxels - 0.05 * std::abs(q_voxels))) {
-            world = std::move(hull);
-            r.cage_source = "convex hull";
+      // A convex or nearly convex model: its inflated convex hull, refined the same way (on a
+      // second thread), may make the better cage (a ball's voxel staircase costs vertices its
+      // shape does not need). Tried for models of at most 100000 vertices (the hull's time) when
+      // the hull has at most 400 vertices and 3.5 times the union's volume (refinement rarely
+      // wins more back).
+      struct Candidate {
+        Mesh cage;
+        RefineStats stats;
+      };
+      std::future<std::optional<Candidate>> hull_future;
+      if (opt.try_convex_hull && model.V.rows() <= 100000) {
+        const double union_volume = std::abs(signed_volume(world));
+        hull_future = std::async(std::launch::async, [&, union_volume]() -> std::optional<Candidate> {
+          constexpr Eigen::Index kMaxHullVertices = 400;
+          // Grown about one voxel where the model is thinnest, so that collapses have room.
+          Mesh hull;
+          try {
+            hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
+          } catch (const Error&) {  // vertices spanning no volume: no candidate
+            return std::nullopt;
           }
+          if (hull.V.rows() > kMaxHullVertices || std::abs(signed_volume(hull)) > 3.5 * union_volume)
+            return std::nullopt;
+          Candidate c;
+          c.cage = refine(hull, &c.stats);
+          return c;
+        });
+      }
+      world = refine(std::move(world), &r.refine_stats);
+      if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
+        // The higher E_c wins; within 5% of it, the cage with fewer vertices (near ties would
+        // otherwise flip with the pose). The stats are those of the cage kept.
+        const double q_hull = cage_quality(hull->cage, model), q_voxels = cage_quality(world, model);
+        if (q_hull > q_voxels ||
+            (hull->cage.V.rows() < world.V.rows() && q_hull >= q_voxels - 0.05 * std::abs(q_voxels))) {
+          world = std::move(hull->cage);
+          r.refine_stats = hull->stats;
+          r.cage_source = "convex hull";
         }
       }
     }
