@@ -11,7 +11,8 @@ struct Decomposition {
   // Per voxel (indexed like VoxelGrid::label), -1 where it does not apply.
   std::vector<int> inner_group;  // connected group g_i of an inner voxel (26-neighbourhood)
   std::vector<int> broad_part;   // merged dilated group g_i^m (inner voxels + one surface layer)
-  std::vector<int> narrow_part;  // part P_j^n of a surface voxel outside every dilated group
+  std::vector<int> narrow_part;  // narrow part of a surface voxel outside every dilated group
+                                 // (a piece of a split component, see narrow_part_boxes)
   int inner_groups = 0;          // groups before merging
   int broad_parts = 0;           // dilated groups after merging
   int narrow_parts = 0;
@@ -21,7 +22,7 @@ struct Decomposition {
   // voxels, and the loose vertices (see loose_vertices) in them; tight, no margin added. Loose
   // parts are split first (see narrow_part_boxes).
   std::vector<OrientedBox> narrow_boxes;
-  // Per model vertex: its broad part (or -1) and its narrow part (or -1), from its voxel.
+  // Per model vertex, from its voxel: its broad part, narrow part and narrow component (or -1).
   std::vector<int> vertex_broad_part;
   std::vector<int> vertex_narrow_part;
   std::vector<int> vertex_narrow_component;
