@@ -295,7 +295,8 @@ void stats_section(const EditorState& s) {
               static_cast<long long>(r->grid.count(VoxelClass::Inner)), static_cast<long long>(r->grid.count(VoxelClass::Outer)));
   ImGui::Text("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
   ImGui::Text("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
-  ImGui::Text("cage: %d vertices, %d faces", int(r->cage.V.rows()), int(r->cage.F.rows()));
+  ImGui::Text("cage: %d vertices, %d faces, from the %s", int(r->cage.V.rows()), int(r->cage.F.rows()),
+              r->cage_source.c_str());
   ImGui::Text("union: %s", r->union_path.c_str());
   if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
   ImGui::Text("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
