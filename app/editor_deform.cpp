@@ -302,6 +302,10 @@ void confirm_discard_edits(EditorState& s, std::function<void()> action) {
   s.deform.ask_discard = true;
 }
 
+void request_quit(EditorState& s) {
+  confirm_discard_edits(s, [&s]() { s.quit = true; });
+}
+
 void set_cage_positions(EditorState& s, const Points& cage, bool full) {
   DeformState& d = s.deform;
   if (!deform_bound(s) || cage.rows() != d.cage.rows()) return;

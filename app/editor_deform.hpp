@@ -28,6 +28,8 @@ int first_selected(const EditorState& s); // -1 if none
 
 // Runs `action` now when there are no edits; otherwise asks first (modal, see draw_panels).
 void confirm_discard_edits(EditorState& s, std::function<void()> action);
+// Quits, after asking when the cage has edits (Ctrl+Q, the menu, the window's close button).
+void request_quit(EditorState& s);
 
 // Sets the current cage positions and updates the model: one weight column per moved vertex
 // when few moved, the full product otherwise (or when `full`).

@@ -153,7 +153,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
     if (ctrl && k.key == GLFW_KEY_O) ui.want_open = true;
     if (ctrl && k.key == GLFW_KEY_E) ui.want_export = true;
-    if (ctrl && k.key == GLFW_KEY_Q) s.quit = true;
+    if (ctrl && k.key == GLFW_KEY_Q) request_quit(s);
     if (ctrl && !io.WantCaptureKeyboard) {  // opposite views, as in Blender
       if (k.key == GLFW_KEY_1) s.camera.set_view(render::ViewPreset::Back);
       if (k.key == GLFW_KEY_3) s.camera.set_view(render::ViewPreset::OtherSide);
@@ -406,8 +406,12 @@ int main(int argc, char** argv) {
     bool was_dragging = false;
     double bind_ms_logged = -1;
     Clock::time_point frame_start = Clock::now();
-    while (!glfwWindowShouldClose(window) && !s.quit) {
+    while (!s.quit) {
       glfwPollEvents();
+      if (glfwWindowShouldClose(window)) {  // the close button asks too when there are edits
+        glfwSetWindowShouldClose(window, GLFW_FALSE);
+        request_quit(s);
+      }
       const double frame_ms = ms_since(frame_start);
       frame_start = Clock::now();
       const bool busy = s.generation.busy();

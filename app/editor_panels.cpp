@@ -96,7 +96,7 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     ImGui::Separator();
     if (ImGui::MenuItem("Save screenshot...", "F12")) ui.want_screenshot = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quit = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit(s);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -422,11 +422,11 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   if (!ImGui::BeginPopupModal("Discard cage edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "discard";
   const int edits = int(d.undo.size() + d.redo.size());
-  ImGui::Text("The cage has %d edit%s (undo and redo). A new cage throws %s away.", edits, edits == 1 ? "" : "s",
+  ImGui::Text("The cage has %d edit%s (undo and redo). Going on throws %s away.", edits, edits == 1 ? "" : "s",
               edits == 1 ? "it" : "them");
-  ImGui::TextDisabled("(A new model or a new cage replaces the edited one.) Export the deformed model");
-  ImGui::TextDisabled("or cage first to keep the edits.");
-  if (ImGui::Button("Discard edits")) {
+  ImGui::TextDisabled("(A new model or a new cage replaces the edited one; quitting ends them.) Export the");
+  ImGui::TextDisabled("deformed model or cage first to keep the edits.");
+  if (ImGui::Button("Discard edits (Enter)") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
     auto action = std::move(d.pending_discard);
     d.pending_discard = nullptr;
     d.undo.clear();

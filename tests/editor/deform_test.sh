@@ -113,7 +113,16 @@ wait_state undo 0 10
 press ctrl+shift+z
 wait_state undo 1 10
 
+# Quitting with an edit asks first: Escape keeps editing, Enter discards and quits.
 press ctrl+q
+wait_state dialog discard 10
+press Escape
+wait_state dialog none 10
+kill -0 "$PID" 2>/dev/null || fail "the editor quit without asking about the edit"
+[[ "$(state undo)" == 1 ]] || fail "keeping the edits lost the edit"
+press ctrl+q
+wait_state dialog discard 10
+press Return
 for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
 kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
 wait "$PID" || fail "the editor exited with status $?"
