@@ -299,7 +299,7 @@ void stats_section(const EditorState& s) {
               r->cage_source.c_str());
   ImGui::Text("union: %s", r->union_path.c_str());
   if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
-  ImGui::Text("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
+  ImGui::TextWrapped("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
               r->refine_stats.close_merges, r->refine_stats.refused);
   if (ImGui::BeginTable("ms", 2, ImGuiTableFlags_SizingFixedFit)) {
     auto row = [](const char* name, double ms) {
