@@ -10,11 +10,20 @@
 using namespace cagekit;
 using namespace cagekit::test;
 
-TEST(MergeCoplanarFaces, KeepsTheVolumeExactlyAndRemovesFlatVertices) {
-  // The voxel hull of a ball: a staircase of unit squares with exact integer corners.
+namespace {
+
+// The partial cages of a unit ball at voxel size 0.2 (grid coordinates): one voxel hull.
+PartialCages ball_partial_cages() {
   const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
   const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
-  const PartialCages p = build_partial_cages(g, decompose(ball, g));
+  return build_partial_cages(g, decompose(ball, g));
+}
+
+}  // namespace
+
+TEST(MergeCoplanarFaces, KeepsTheVolumeExactlyAndRemovesFlatVertices) {
+  // The voxel hull of a ball: a staircase of unit squares with exact integer corners.
+  const PartialCages p = ball_partial_cages();
   RefineStats stats;
   const Mesh merged = merge_coplanar_faces(p.voxel_hull, 1e-9, &stats);
   EXPECT_GT(stats.coplanar_merges, 0);
@@ -53,9 +62,7 @@ TEST(SimplifyCage, NeverLetsTheCageMeetTheModel) {
 TEST(SimplifyCage, ZeroErrorKeepsTheVoxelHull) {
   // The voxel hull of a ball (grid coordinates) around a tiny model at its centre: a zero
   // error bound allows only collapses that keep every face plane.
-  const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
-  const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
-  const PartialCages p = build_partial_cages(g, decompose(ball, g));
+  const PartialCages p = ball_partial_cages();
   const Vec3 centre = p.voxel_hull.V.colwise().mean().transpose();
   const Mesh tiny = sphere(centre, 0.1, 1);
   const ModelClearance clearance(tiny);
@@ -75,9 +82,7 @@ TEST(SimplifyCage, ZeroErrorKeepsTheVoxelHull) {
 TEST(SimplifyCage, PrefersCuttingInwardsToFillingOut) {
   // A ball's voxel hull is a staircase: collapses cut its convex steps (inwards) or fill its
   // concave ones (outwards). Inward distances weigh less, so the cage loses volume.
-  const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
-  const VoxelGrid g = voxelize(ball, make_voxel_frame(pca_oriented_box(ball.V), 0.2));
-  const PartialCages p = build_partial_cages(g, decompose(ball, g));
+  const PartialCages p = ball_partial_cages();
   const Vec3 centre = p.voxel_hull.V.colwise().mean().transpose();
   const ModelClearance clearance(sphere(centre, 0.1, 1));
   const Mesh refined = simplify_cage(p.voxel_hull, 0.8, clearance);  // grid units: voxels
