@@ -8,7 +8,8 @@
 namespace cagekit {
 
 enum class UnionMethod {
-  Corefine,  // PMP::corefine_and_compute_union, exact constructions; fast
+  Corefine,  // PMP::corefine_and_compute_union, exact constructions, parts that are clearly
+             // apart united in one step; fast
   Nef,       // Nef_polyhedron_3 (the paper's choice); robust, slow
 };
 

@@ -10,15 +10,15 @@ namespace cagekit {
 
 namespace {
 
-Evaluation measure(const Mesh& cage, const Mesh& model) {
+Evaluation measure(const Mesh& cage, const ModelMeasure& model) {
   Evaluation e;
-  e.model_vertices = int(model.V.rows());
+  e.model_vertices = model.vertices;
   e.cage_vertices = int(cage.V.rows());
   e.cage_faces = int(cage.F.rows());
-  const Mesh solid = outward_oriented(model);  // faces of some files point every which way
-  e.model_volume = std::abs(signed_volume(solid));
-  e.cage_volume = std::abs(signed_volume(cage));
-  e.similarity = shape_similarity(cage, solid);
+  e.model_volume = model.solid.volume;
+  const VolumeMoments c = volume_moments(cage);
+  e.cage_volume = c.volume;
+  e.similarity = shape_similarity(c, model.solid);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   e.volume_ratio = e.model_volume > 0.0 ? e.cage_volume / e.model_volume : nan;
   e.quality = e.model_volume > 0.0
@@ -29,12 +29,18 @@ Evaluation measure(const Mesh& cage, const Mesh& model) {
 
 }  // namespace
 
+ModelMeasure measure_model(const Mesh& model) {
+  // Faces of some files point every which way.
+  return {int(model.V.rows()), volume_moments(outward_oriented(model))};
+}
+
 Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
-  Evaluation e = measure(cage, model);
+  Evaluation e = measure(cage, measure_model(model));
   e.checks = check_cage(cage, model);
   return e;
 }
 
-double cage_quality(const Mesh& cage, const Mesh& model) { return measure(cage, model).quality; }
+double cage_quality(const Mesh& cage, const ModelMeasure& model) { return measure(cage, model).quality; }
+double cage_quality(const Mesh& cage, const Mesh& model) { return cage_quality(cage, measure_model(model)); }
 
 }  // namespace cagekit

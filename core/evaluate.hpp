@@ -2,6 +2,7 @@
 #pragma once
 #include "cage_checks.hpp"
 #include "mesh.hpp"
+#include "shape_similarity.hpp"
 
 namespace cagekit {
 
@@ -19,7 +20,15 @@ struct Evaluation {
 
 Evaluation evaluate_cage(const Mesh& cage, const Mesh& model);
 
+// What E_c needs of the model, computed once when several cages are compared.
+struct ModelMeasure {
+  int vertices = 0;
+  VolumeMoments solid;  // of the model with its faces oriented outwards (0 volume: point cloud)
+};
+ModelMeasure measure_model(const Mesh& model);
+
 // E_c alone (Evaluation::quality, without the checks), to compare candidate cages.
+double cage_quality(const Mesh& cage, const ModelMeasure& model);
 double cage_quality(const Mesh& cage, const Mesh& model);
 
 }  // namespace cagekit

@@ -137,6 +137,7 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
       struct Candidate {
         Mesh cage;
         RefineStats stats;
+        ModelMeasure model;  // for the comparison, measured on this thread too
       };
       std::future<std::optional<Candidate>> hull_future;
       if (opt.try_convex_hull && model.V.rows() <= 100000) {
@@ -154,6 +155,7 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
             return std::nullopt;
           Candidate c;
           c.cage = refine(hull, &c.stats);
+          c.model = measure_model(model);
           return c;
         });
       }
@@ -161,7 +163,7 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
       if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
         // The higher E_c wins; within 5% of it, the cage with fewer vertices (near ties would
         // otherwise flip with the pose). The stats are those of the cage kept.
-        const double q_hull = cage_quality(hull->cage, model), q_voxels = cage_quality(world, model);
+        const double q_hull = cage_quality(hull->cage, hull->model), q_voxels = cage_quality(world, hull->model);
         if (q_hull > q_voxels ||
             (hull->cage.V.rows() < world.V.rows() && q_hull >= q_voxels - 0.05 * std::abs(q_voxels))) {
           world = std::move(hull->cage);

@@ -29,7 +29,10 @@ VolumeMoments volume_moments(const Mesh& mesh) {
 }
 
 double shape_similarity(const Mesh& cage, const Mesh& model) {
-  const VolumeMoments c = volume_moments(cage), m = volume_moments(model);
+  return shape_similarity(volume_moments(cage), volume_moments(model));
+}
+
+double shape_similarity(const VolumeMoments& c, const VolumeMoments& m) {
   if (!(c.volume > 0.0) || !(m.volume > 0.0)) return 0.0;
   const Mat3 cn = c.covariance / std::cbrt(c.volume * c.volume);
   const Mat3 mn = m.covariance / std::cbrt(m.volume * m.volume);

@@ -22,5 +22,7 @@ VolumeMoments volume_moments(const Mesh& mesh);
 // cage that is a scaled copy of the model about its centroid scores 1 (size is judged by the
 // volume term of E_c, not here). Returns 0 when either volume is zero.
 double shape_similarity(const Mesh& cage, const Mesh& model);
+// The same from the two solids' moments.
+double shape_similarity(const VolumeMoments& cage, const VolumeMoments& model);
 
 }  // namespace cagekit

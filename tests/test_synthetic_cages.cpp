@@ -1,7 +1,9 @@
 // Shapes whose decomposition is known: a box, two balls joined by a thin rod, a torus.
 #include <gtest/gtest.h>
 
+#include "core/cage_union.hpp"
 #include "core/generate_cage.hpp"
+#include "core/mesh_topology.hpp"
 #include "core/narrow_part_boxes.hpp"
 #include "core/voxelize.hpp"
 #include "test_shapes.hpp"
@@ -85,6 +87,30 @@ TEST(SyntheticCages, NefPathGivesAnEnclosingCageToo) {
   const CageResult r = generate_cage(dumbbell(), opt);
   EXPECT_EQ(r.union_path, "nef");
   expect_encloses(r);
+}
+
+// The corefinement path unites parts that are clearly apart in one step: its result must still
+// be the union. Parts: a base, three boxes on it apart from each other, one touching another
+// face to face (never grouped with it), one bridging two, and a rotated one between them.
+TEST(SyntheticCages, UnionOfApartAndOverlappingPartsMatchesNef) {
+  std::vector<Mesh> parts = {axis_box({0, 0, 0}, {4, 1, 1}),
+                             axis_box({0.2, 0.5, 0.2}, {0.8, 1.5, 0.8}),
+                             axis_box({1.2, 0.5, 0.2}, {1.8, 1.5, 0.8}),
+                             axis_box({2.2, 0.5, 0.2}, {2.8, 1.5, 0.8}),
+                             axis_box({2.8, 0.5, 0.2}, {3.4, 1.5, 0.8}),
+                             axis_box({0.5, 1.2, 0.3}, {1.5, 1.4, 0.7})};
+  parts.push_back(transformed(axis_box({-0.3, -0.3, -0.3}, {0.3, 0.3, 0.3}), rotation(0.3, 0.5, 0.7), {2.0, 1.6, 0.5}));
+  const UnionResult corefined = union_meshes(parts, UnionMethod::Corefine);
+  const UnionResult nef = union_meshes(parts, UnionMethod::Nef);
+  EXPECT_EQ(corefined.path, "corefine");
+  const TopologyReport t = check_topology(corefined.mesh);
+  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+  EXPECT_NEAR(signed_volume(corefined.mesh), signed_volume(nef.mesh), 1e-9);
+  // More than the base and less than the sum of the parts: the overlaps are counted once.
+  double sum = 0.0;
+  for (const Mesh& p : parts) sum += signed_volume(p);
+  EXPECT_GT(signed_volume(corefined.mesh), 4.0 + 0.36 * 2.0);
+  EXPECT_LT(signed_volume(corefined.mesh), sum - 0.1);
 }
 
 TEST(SyntheticCages, AutoSizeReportsIterationsAndStaysInCap) {
