@@ -111,7 +111,7 @@ int run_generate(int argc, char** argv) {
   const Eigen::Vector3i g = result.grid.frame.interior_dims();
   std::printf("%s: %d vertices -> cage %d vertices, %d faces; voxel %.4g (%dx%dx%d%s), %d broad + %d narrow parts, union %s%s, E_c %.3f, %.0f ms; %s\n",
               mesh_path.c_str(), model.info.vertices, e.cage_vertices, e.cage_faces, result.voxel_size,
-              g.x(), g.y(), g.z(), result.auto_sized ? ", auto" : "", result.parts.broad_parts,
+              g.x(), g.y(), g.z(), !result.auto_sized ? "" : result.auto_finalists.empty() ? ", auto" : ", auto, better of 2 sizes", result.parts.broad_parts,
               result.parts.narrow_parts, result.union_path.c_str(),
               result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(), e.quality, total,
               e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());

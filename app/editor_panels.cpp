@@ -260,7 +260,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
         ImGui::TableHeadersRow();
         for (const auto& it : as.iterations) {
           ImGui::TableNextRow();
-          const bool chosen = it.voxel_size == as.voxel_size;
+          const bool chosen = it.voxel_size == s.result->voxel_size;
           ImGui::TableNextColumn();
           ImGui::Text(chosen ? "> %.4g" : "  %.4g", it.voxel_size);
           ImGui::TableNextColumn();
@@ -274,6 +274,9 @@ void cage_section(EditorState& s, PanelsUi& ui) {
       }
       ImGui::TreePop();
     }
+    for (const SizeFinalist& f : s.result->auto_finalists)
+      ImGui::TextDisabled("%s %.4g: %d vertices, E_c %.3f", f.voxel_size == s.result->voxel_size ? "kept" : "tried",
+                          f.voxel_size, f.cage_vertices, f.quality);
   }
 }
 

@@ -43,4 +43,11 @@ Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
 double cage_quality(const Mesh& cage, const ModelMeasure& model) { return measure(cage, model).quality; }
 double cage_quality(const Mesh& cage, const Mesh& model) { return cage_quality(cage, measure_model(model)); }
 
+bool better_cage(double q_a, int n_a, double q_b, int n_b) {
+  const double tie = 0.05 * std::abs(q_b);
+  if (q_a > q_b + tie) return true;
+  if (q_a < q_b - tie) return false;
+  return n_a < n_b || (n_a == n_b && q_a > q_b);
+}
+
 }  // namespace cagekit

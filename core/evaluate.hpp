@@ -31,4 +31,9 @@ ModelMeasure measure_model(const Mesh& model);
 double cage_quality(const Mesh& cage, const ModelMeasure& model);
 double cage_quality(const Mesh& cage, const Mesh& model);
 
+// Choosing between two cages of one model by E_c (q) and vertex count (n): a wins when its E_c
+// is over 5% higher, or within 5% with fewer vertices (or as many and a higher E_c). Near ties
+// go to the simpler cage: E_c differences that small flip with the pose.
+bool better_cage(double q_a, int n_a, double q_b, int n_b);
+
 }  // namespace cagekit

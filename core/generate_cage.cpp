@@ -60,6 +60,123 @@ std::vector<Mesh> union_inputs(const PartialCages& partial) {
   return pieces;
 }
 
+namespace {
+
+// Voxels, parts, partial cages, union and refinement at r.voxel_size (r.model_box set), with
+// progress from `from` to `to`; fills r's stages and adds to its stage timings (evaluation
+// excluded).
+// clearance() gives the model's clearance structure (built on another thread).
+void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::function<const ModelClearance&()>& clearance,
+                  const std::function<void(double, const char*)>& step, double from, double to, CageResult& r) {
+  Stopwatch clock;
+  auto at = [&](double t) { return from + t * (to - from); };
+  const VoxelFrame frame = make_voxel_frame(r.model_box, r.voxel_size);
+  step(at(0.0), "voxelizing");
+  r.grid = voxelize(model, frame);
+  r.ms.voxelize += clock.lap();
+
+  step(at(0.1), "decomposing");
+  r.parts = decompose(model, r.grid);
+  r.ms.decompose += clock.lap();
+
+  step(at(0.2), "building partial cages");
+  r.partial = build_partial_cages(r.grid, r.parts);
+  const std::vector<Mesh> pieces = union_inputs(r.partial);
+  r.ms.partial_cages += clock.lap();
+
+  step(at(0.3), "uniting partial cages");
+  UnionResult u = union_meshes(pieces, opt.union_method);
+  r.union_path = u.path;
+  r.union_fallback_reason = u.fallback_reason;
+  r.initial_cage = grid_to_world(frame, u.mesh);
+  r.ms.union_ += clock.lap();
+
+  step(at(0.6), "refining");
+  r.refine_stats = {};
+  r.cage_source = "voxels";
+  if (!opt.refine) {
+    r.cage = r.initial_cage;
+    r.ms.refine += clock.lap();
+    return;
+  }
+  Mesh merged = merge_coplanar_faces(u.mesh, 1e-7, &r.refine_stats);
+  const double delta = opt.delta == 0.0 ? r.voxel_size : opt.delta;
+  Mesh world = grid_to_world(frame, merged);
+  if (delta > 0.0) {
+    const ModelClearance& model_clearance = clearance();
+    auto refine = [&](Mesh cage, RefineStats* stats) {
+      cage = simplify_cage(cage, opt.simplify_distance * delta, model_clearance, stats);
+      cage = shrink_toward_model(cage, 0.5 * r.voxel_size, model_clearance, stats);
+      // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
+      // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes
+      // many. It leaves faces where the first shrink could not reach: tighten again, with a
+      // finer step last.
+      if (opt.resimplify_distance > 0.0) {
+        cage = simplify_cage(cage, opt.resimplify_distance * delta, model_clearance, stats);
+        cage = shrink_toward_model(cage, 0.5 * r.voxel_size, model_clearance, stats);
+        cage = shrink_toward_model(cage, 0.25 * r.voxel_size, model_clearance, stats);
+      }
+      return cage;
+    };
+    // A convex or nearly convex model: its inflated convex hull, refined the same way (on a
+    // second thread), may make the better cage (a ball's voxel staircase costs vertices its
+    // shape does not need). Tried for models of at most 100000 vertices (the hull's time) when
+    // the hull has at most 400 vertices and 3.5 times the union's volume (refinement rarely
+    // wins more back).
+    struct Candidate {
+      Mesh cage;
+      RefineStats stats;
+      ModelMeasure model;  // for the comparison, measured on this thread too
+    };
+    std::future<std::optional<Candidate>> hull_future;
+    if (opt.try_convex_hull && model.V.rows() <= 100000) {
+      const double union_volume = std::abs(signed_volume(world));
+      hull_future = std::async(std::launch::async, [&, union_volume]() -> std::optional<Candidate> {
+        constexpr Eigen::Index kMaxHullVertices = 400;
+        // Grown about one voxel where the model is thinnest, so that collapses have room.
+        Mesh hull;
+        try {
+          hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
+        } catch (const Error&) {  // vertices spanning no volume: no candidate
+          return std::nullopt;
+        }
+        if (hull.V.rows() > kMaxHullVertices || std::abs(signed_volume(hull)) > 3.5 * union_volume)
+          return std::nullopt;
+        Candidate c;
+        c.cage = refine(hull, &c.stats);
+        c.model = measure_model(model);
+        return c;
+      });
+    }
+    world = refine(std::move(world), &r.refine_stats);
+    if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
+      // The stats are those of the cage kept.
+      if (better_cage(cage_quality(hull->cage, hull->model), int(hull->cage.V.rows()),
+                      cage_quality(world, hull->model), int(world.V.rows()))) {
+        world = std::move(hull->cage);
+        r.refine_stats = hull->stats;
+        r.cage_source = "convex hull";
+      }
+    }
+  }
+  r.cage = std::move(world);
+  r.ms.refine += clock.lap();
+}
+
+// The finest step of Algorithm 1 that is a candidate (no narrow box over max_box_share of the
+// model box, if some step has none), or 0.
+double finest_candidate(const AutoSizeResult& a, double max_box_share) {
+  bool any_tight = false;
+  for (const auto& step : a.iterations) any_tight |= step.largest_box_share <= max_box_share;
+  double finest = 0.0;
+  for (const auto& step : a.iterations)
+    if ((!any_tight || step.largest_box_share <= max_box_share) && (finest == 0.0 || step.voxel_size < finest))
+      finest = step.voxel_size;
+  return finest;
+}
+
+}  // namespace
+
 CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const ProgressCallback& progress) {
   auto step = [&](double fraction, const char* stage) {
     if (progress && !progress(fraction, stage)) throw Cancelled();
@@ -68,11 +185,16 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
   CageResult r;
   r.model_box = validated_model_box(model);
 
-  // The model's AABB tree for refinement builds on a second thread while the voxels and the
-  // union are computed.
+  // The model's clearance grid for refinement builds on a second thread while the voxels and
+  // the union are computed.
   std::future<std::unique_ptr<ModelClearance>> clearance_future;
+  std::unique_ptr<ModelClearance> clearance_ptr;
   if (opt.refine)
     clearance_future = std::async(std::launch::async, [&model] { return std::make_unique<ModelClearance>(model); });
+  auto clearance = [&]() -> const ModelClearance& {
+    if (!clearance_ptr) clearance_ptr = clearance_future.get();
+    return *clearance_ptr;
+  };
   step(0.0, "choosing voxel size");
   if (opt.voxel_size != 0.0) {
     r.voxel_size = opt.voxel_size;
@@ -81,108 +203,40 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
   } else {
     r.auto_sized = true;
     r.auto_size = auto_voxel_size(model, r.model_box, opt.auto_size,
-                                  [&](double f) { return !progress || progress(0.4 * f, "auto voxel size"); });
+                                  [&](double f) { return !progress || progress(0.3 * f, "auto voxel size"); });
     r.voxel_size = r.auto_size.voxel_size;
   }
-  const VoxelFrame frame = make_voxel_frame(r.model_box, r.voxel_size);
+  (void)make_voxel_frame(r.model_box, r.voxel_size);  // a bad size or a grid over the cap throws here
   r.ms.auto_size = clock.lap();
 
-  step(0.4, "voxelizing");
-  r.grid = voxelize(model, frame);
-  r.ms.voxelize = clock.lap();
-
-  step(0.45, "decomposing");
-  r.parts = decompose(model, r.grid);
-  r.ms.decompose = clock.lap();
-
-  step(0.5, "building partial cages");
-  r.partial = build_partial_cages(r.grid, r.parts);
-  const std::vector<Mesh> pieces = union_inputs(r.partial);
-  r.ms.partial_cages = clock.lap();
-
-  step(0.55, "uniting partial cages");
-  UnionResult u = union_meshes(pieces, opt.union_method);
-  r.union_path = u.path;
-  r.union_fallback_reason = u.fallback_reason;
-  r.initial_cage = grid_to_world(frame, u.mesh);
-  r.ms.union_ = clock.lap();
-
-  step(0.75, "refining");
-  if (opt.refine) {
-    Mesh merged = merge_coplanar_faces(u.mesh, 1e-7, &r.refine_stats);
-    const double delta = opt.delta == 0.0 ? r.voxel_size : opt.delta;
-    Mesh world = grid_to_world(frame, merged);
-    if (delta > 0.0) {
-      const std::unique_ptr<ModelClearance> clearance_ptr = clearance_future.get();
-      const ModelClearance& clearance = *clearance_ptr;
-      auto refine = [&](Mesh cage, RefineStats* stats) {
-        cage = simplify_cage(cage, opt.simplify_distance * delta, clearance, stats);
-        cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, stats);
-        // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
-        // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes
-        // many. It leaves faces where the first shrink could not reach: tighten again, with a
-        // finer step last.
-        if (opt.resimplify_distance > 0.0) {
-          cage = simplify_cage(cage, opt.resimplify_distance * delta, clearance, stats);
-          cage = shrink_toward_model(cage, 0.5 * r.voxel_size, clearance, stats);
-          cage = shrink_toward_model(cage, 0.25 * r.voxel_size, clearance, stats);
-        }
-        return cage;
-      };
-      // A convex or nearly convex model: its inflated convex hull, refined the same way (on a
-      // second thread), may make the better cage (a ball's voxel staircase costs vertices its
-      // shape does not need). Tried for models of at most 100000 vertices (the hull's time) when
-      // the hull has at most 400 vertices and 3.5 times the union's volume (refinement rarely
-      // wins more back).
-      struct Candidate {
-        Mesh cage;
-        RefineStats stats;
-        ModelMeasure model;  // for the comparison, measured on this thread too
-      };
-      std::future<std::optional<Candidate>> hull_future;
-      if (opt.try_convex_hull && model.V.rows() <= 100000) {
-        const double union_volume = std::abs(signed_volume(world));
-        hull_future = std::async(std::launch::async, [&, union_volume]() -> std::optional<Candidate> {
-          constexpr Eigen::Index kMaxHullVertices = 400;
-          // Grown about one voxel where the model is thinnest, so that collapses have room.
-          Mesh hull;
-          try {
-            hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
-          } catch (const Error&) {  // vertices spanning no volume: no candidate
-            return std::nullopt;
-          }
-          if (hull.V.rows() > kMaxHullVertices || std::abs(signed_volume(hull)) > 3.5 * union_volume)
-            return std::nullopt;
-          Candidate c;
-          c.cage = refine(hull, &c.stats);
-          c.model = measure_model(model);
-          return c;
-        });
-      }
-      world = refine(std::move(world), &r.refine_stats);
-      if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
-        // The higher E_c wins; within 5% of it, the cage with fewer vertices (near ties would
-        // otherwise flip with the pose). The stats are those of the cage kept.
-        const double q_hull = cage_quality(hull->cage, hull->model), q_voxels = cage_quality(world, hull->model);
-        if (q_hull > q_voxels ||
-            (hull->cage.V.rows() < world.V.rows() && q_hull >= q_voxels - 0.05 * std::abs(q_voxels))) {
-          world = std::move(hull->cage);
-          r.refine_stats = hull->stats;
-          r.cage_source = "convex hull";
-        }
-      }
-    }
-    r.cage = std::move(world);
-  } else {
-    r.cage = r.initial_cage;
+  // Unconverged auto size: Algorithm 1's pick is a guess from partial-cage volumes, which favour
+  // coarse grids whose few vertices cannot follow the model. The finest candidate step, when it
+  // is over 10% finer, is carried through too, and the better cage is kept (better_cage).
+  const double finest = r.auto_sized && !r.auto_size.converged && opt.refine
+                            ? finest_candidate(r.auto_size, opt.auto_size.max_box_share)
+                            : 0.0;
+  const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
+  cage_at_size(model, opt, clearance, step, 0.3, second ? 0.6 : 0.9, r);
+  if (second) {
+    CageResult fine = r;
+    fine.voxel_size = finest;
+    cage_at_size(model, opt, clearance, step, 0.6, 0.9, fine);
+    const ModelMeasure measured = measure_model(model);
+    const double q_chosen = cage_quality(r.cage, measured), q_fine = cage_quality(fine.cage, measured);
+    const std::vector<SizeFinalist> finalists = {{r.voxel_size, q_chosen, int(r.cage.V.rows())},
+                                                 {finest, q_fine, int(fine.cage.V.rows())}};
+    const StageTimings both = fine.ms;  // fine started from r's timings: both runs
+    if (better_cage(q_fine, int(fine.cage.V.rows()), q_chosen, int(r.cage.V.rows()))) r = std::move(fine);
+    r.auto_finalists = finalists;
+    r.ms = both;
   }
-  r.ms.refine = clock.lap();
 
   if (opt.evaluate) {
     step(0.9, "checking the cage");
+    Stopwatch check;
     r.evaluation = evaluate_cage(r.cage, model);
+    r.ms.evaluate = check.lap();
   }
-  r.ms.evaluate = clock.lap();
   r.ms.total = total.lap();
   step(1.0, "done");
   return r;

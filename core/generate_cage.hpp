@@ -25,13 +25,20 @@ struct GenerateOptions {
                                      // two more shrinks (steps 0.5 and 0.25 voxel); 0: none
   UnionMethod union_method = UnionMethod::Corefine;
   bool refine = true;        // false: the cage is the union itself
-  bool try_convex_hull = true;  // also refine the inflated convex hull; keep it if its E_c is higher
+  bool try_convex_hull = true;  // also refine the inflated convex hull; keep it if better (better_cage)
   bool evaluate = true;      // false: skip E_c and the checks (the editor's live preview)
 };
 
-struct StageTimings {  // milliseconds
+struct StageTimings {  // milliseconds; with two auto-size finalists, stages sum both runs
   double auto_size = 0, voxelize = 0, decompose = 0, partial_cages = 0, union_ = 0, refine = 0,
          evaluate = 0, total = 0;
+};
+
+// A voxel size carried through the whole method when auto size did not converge.
+struct SizeFinalist {
+  double voxel_size = 0.0;
+  double quality = 0.0;  // E_c of its cage
+  int cage_vertices = 0;
 };
 
 struct CageResult {
@@ -39,6 +46,9 @@ struct CageResult {
   double voxel_size = 0.0;
   bool auto_sized = false;
   AutoSizeResult auto_size;   // iterations, when auto_sized
+  std::vector<SizeFinalist> auto_finalists;  // Algorithm 1's pick and the finest candidate step,
+                                             // when both were carried through (the better cage,
+                                             // see better_cage, is kept: voxel_size)
   VoxelGrid grid;
   Decomposition parts;
   PartialCages partial;       // grid coordinates (grid.frame)

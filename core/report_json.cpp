@@ -121,6 +121,10 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
     j.open().num("voxel_size", it.voxel_size).num("f", it.f).integer("narrow_parts", it.narrow_parts)
         .integer("inner_voxels", it.inner_voxels).num("broad_fraction", it.broad_fraction)
         .num("partial_volume", it.partial_volume).num("largest_box_share", it.largest_box_share).close();
+  j.close(']');
+  j.open("finalists", '[');
+  for (const auto& f : r.auto_finalists)
+    j.open().num("voxel_size", f.voxel_size).num("E_c", f.quality).integer("cage_vertices", f.cage_vertices).close();
   j.close(']').close();
   j.open("refine").integer("coplanar_merges", r.refine_stats.coplanar_merges)
       .integer("close_merges", r.refine_stats.close_merges).integer("refused", r.refine_stats.refused)

@@ -22,6 +22,27 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
   EXPECT_GE(r.evaluation.similarity, 0.0);
   EXPECT_LE(r.evaluation.similarity, 1.0);
   EXPECT_GT(r.evaluation.volume_ratio, 1.0);  // a cage around the model holds more volume
+
+  // Unconverged, with a candidate step over 10% finer than Algorithm 1's pick: both sizes were
+  // carried through and the better cage kept.
+  double finest = 0.0;
+  bool any_tight = false;
+  for (const auto& it : r.auto_size.iterations) any_tight |= it.largest_box_share <= 0.5;
+  for (const auto& it : r.auto_size.iterations)
+    if ((!any_tight || it.largest_box_share <= 0.5) && (finest == 0.0 || it.voxel_size < finest)) finest = it.voxel_size;
+  const bool two = !r.auto_size.converged && finest < r.auto_size.voxel_size / 1.1;
+  ASSERT_EQ(r.auto_finalists.size(), two ? 2u : 0u) << GetParam();
+  if (two) {
+    const SizeFinalist &pick = r.auto_finalists[0], &fine = r.auto_finalists[1];
+    EXPECT_EQ(pick.voxel_size, r.auto_size.voxel_size);
+    EXPECT_EQ(fine.voxel_size, finest);
+    const bool kept_fine = r.voxel_size == fine.voxel_size;
+    EXPECT_TRUE(kept_fine || r.voxel_size == pick.voxel_size);
+    const SizeFinalist &kept = kept_fine ? fine : pick, &other = kept_fine ? pick : fine;
+    EXPECT_NEAR(kept.quality, r.evaluation.quality, 1e-9);
+    EXPECT_EQ(kept.cage_vertices, r.cage.V.rows());
+    EXPECT_FALSE(better_cage(other.quality, other.cage_vertices, kept.quality, kept.cage_vertices));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(CgalData, RealModel,

@@ -113,6 +113,16 @@ TEST(SyntheticCages, UnionOfApartAndOverlappingPartsMatchesNef) {
   EXPECT_LT(signed_volume(corefined.mesh), sum - 0.1);
 }
 
+TEST(BetterCage, HigherQualityWinsAndNearTiesGoToFewerVertices) {
+  EXPECT_TRUE(better_cage(0.60, 90, 0.50, 60));   // 20% higher
+  EXPECT_FALSE(better_cage(0.52, 90, 0.50, 60));  // within 5%, more vertices
+  EXPECT_TRUE(better_cage(0.49, 50, 0.50, 60));   // within 5%, fewer vertices
+  EXPECT_FALSE(better_cage(0.40, 50, 0.50, 60));  // 20% lower
+  EXPECT_TRUE(better_cage(0.51, 60, 0.50, 60));   // a tie in vertices: the higher E_c
+  EXPECT_FALSE(better_cage(0.50, 60, 0.50, 60));  // no cage is better than itself
+  EXPECT_TRUE(better_cage(-0.1, 10, -0.3, 10));   // E_c can be negative (more cage than model vertices)
+}
+
 TEST(SyntheticCages, AutoSizeReportsIterationsAndStaysInCap) {
   GenerateOptions opt;  // auto
   const CageResult r = generate_cage(dumbbell(), opt);
