@@ -111,11 +111,12 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
     OrientedBox box;
     double excess;  // box volume beyond max_box_to_voxels times the voxels' volume
     bool final;
+    bool fine_triangles;  // inherited by the pieces of a split
   };
   const double voxel_volume = std::pow(frame.voxel_size, 3);
   std::vector<Piece> pieces;
   auto add_piece = [&](std::vector<int> voxels) {
-    Piece p{std::move(voxels), {}, 0.0, false};
+    Piece p{std::move(voxels), {}, 0.0, false, true};
     p.box = box_of(p.voxels);
     p.excess = 8.0 * p.box.half_extents.prod() - opt.max_box_to_voxels * double(p.voxels.size()) * voxel_volume;
     p.final = int(p.voxels.size()) < opt.min_split_voxels || p.excess <= 0.0;
@@ -125,9 +126,9 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
     std::vector<std::vector<int>> components(static_cast<size_t>(narrow_parts));
     for (int l = 0; l < K; ++l) components[size_t(narrow_part[size_t(voxel_ids[size_t(l)])])].push_back(l);
     for (auto& c : components) {
-      const bool splittable = fine_triangles(c);
+      const bool fine = fine_triangles(c);
       add_piece(std::move(c));
-      pieces.back().final |= !splittable;
+      pieces.back().fine_triangles = fine;
     }
   }
   // The loosest piece first, while the part count stays within the cap.
@@ -150,8 +151,17 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
     std::vector<std::vector<int>> split = pieces_of(low), upper = pieces_of(high);
     for (auto& u : upper) split.push_back(std::move(u));
     if (int(pieces.size() + split.size()) - 1 > opt.max_parts) continue;
+    const bool fine = p.fine_triangles;
+    const double parent_volume = 8.0 * p.box.half_extents.prod();
+    const size_t first_child = pieces.size();
+    for (auto& piece : split) add_piece(std::move(piece)), pieces.back().fine_triangles = fine;
+    double children_volume = 0.0;
+    for (size_t i = first_child; i < pieces.size(); ++i) children_volume += 8.0 * pieces[i].box.half_extents.prod();
+    if (!fine && children_volume > opt.max_split_volume * parent_volume) {
+      pieces.resize(first_child);  // large triangles and no gain: keep the part whole
+      continue;
+    }
     pieces.erase(pieces.begin() + worst);
-    for (auto& piece : split) add_piece(std::move(piece));
   }
   std::vector<OrientedBox> boxes;
   for (size_t i = 0; i < pieces.size(); ++i) {

@@ -237,6 +237,39 @@ TEST(SyntheticCages, BentRodIsSplitIntoTighterBoxes) {
 
 // A plate only two s_f thick has no inner voxel at s_f: the auto search goes finer until it
 // finds broad parts, rather than caging the plate with one box.
+// Stretched along its legs, the rod's triangles are longer than a voxel (as in a model scaled
+// along one axis, or a CAD part): it is still split, because its pieces' boxes hold much less.
+TEST(SyntheticCages, StretchedBentRodIsStillSplit) {
+  auto rod = [](const Vec3& a, const Vec3& b, Mesh m) {
+    const int n = 30;
+    for (int i = 0; i < n; ++i) m = concatenate(m, cylinder(a + (b - a) * i / n, a + (b - a) * (i + 1) / n, 0.08, 8));
+    return m;
+  };
+  const Mesh bent = rod({4, 0, 0}, {4, 3, 0}, rod({1.0, 0, 0}, {4, 0, 0}, sphere({0, 0, 0}, 1.2)));
+  const Mesh m = transformed(bent, Vec3(3.0, 3.0, 1.0).asDiagonal(), Vec3::Zero());
+  const double s = 0.2;
+  int long_sides = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    long_sides += (vertex(m, m.F(f, 1)) - vertex(m, m.F(f, 0))).norm() > s ||
+                  (vertex(m, m.F(f, 2)) - vertex(m, m.F(f, 1))).norm() > s ||
+                  (vertex(m, m.F(f, 0)) - vertex(m, m.F(f, 2))).norm() > s;
+  ASSERT_GT(long_sides, m.F.rows() / 10);  // the rule for fine triangles does not apply
+  const VoxelLayers layers = compute_voxel_layers(m, s);
+  const Decomposition& d = layers.parts;
+  ASSERT_EQ(d.narrow_components, 1);
+  EXPECT_GE(d.narrow_parts, 2);
+  std::vector<int> whole = d.narrow_part;
+  for (int& p : whole) p = p >= 0 ? 0 : -1;
+  int one = 1;
+  NarrowSplitOptions no_split;
+  no_split.max_parts = 1;
+  const std::vector<OrientedBox> unsplit = narrow_part_boxes(m, layers.grid.frame, whole, one, no_split);
+  double split_volume = 0.0;
+  for (const OrientedBox& b : d.narrow_boxes) split_volume += 8.0 * b.half_extents.prod();
+  EXPECT_LT(split_volume, NarrowSplitOptions{}.max_split_volume * 8.0 * unsplit[0].half_extents.prod());
+  expect_encloses(cage_at(m, s));
+}
+
 TEST(SyntheticCages, AutoSizeFindsBroadPartsInAThinPlate) {
   const Mesh plate = axis_box({0, 0, 0}, {10, 10, 0.3});
   const CageResult r = generate_cage(plate, GenerateOptions{});
