@@ -216,24 +216,33 @@ long declared_vertex_count(const std::string& path) {
   return vertices;
 }
 
-// Plain ASCII OFF, checked token by token as OpenMesh reads it: the three counts, 3 numbers per
-// vertex, then per face line a vertex count and that many vertex indices (extra values on a face
-// line, such as colours, are allowed). OpenMesh reserves counts before reading and reads on from
-// a failed stream, so a corrupt file can make it allocate gigabytes (found by the fuzzer: a face
-// count of 4 billion, a non-numeric index, counts split over lines). Other OFF variants (COFF,
-// NOFF, binary) are left to OpenMesh.
+// ASCII OFF, checked as OpenMesh 9 reads it, before OpenMesh reads it: it reserves counts
+// before reading and reads on from a failed stream, so a corrupt file can make it allocate
+// gigabytes (found by the fuzzer: a face count of 4 billion, a non-numeric index, counts split
+// over lines, a negative vertex count in a face read as 4 billion). OpenMesh reads the three
+// counts as tokens; per vertex three coordinates as tokens (variants: colours, normals, ...
+// after them) and then skips to the end of the line; faces as one stream of tokens, a vertex
+// count then that many indices, so values after a face's indices on its line (colours) are read
+// as the next face (load_mesh strips them first). Checked here: the counts, each vertex on one
+// line starting with three numbers, and each face's vertex count (1 to the vertex count) and
+// indices (below it), in OpenMesh's order. Comments (from '#' to the end of a line) are
+// ignored. Binary OFF is left to OpenMesh.
 void check_off_structure(const std::string& path, const std::string& shown) {
   std::ifstream in(path, std::ios::binary);
-  std::vector<std::vector<std::string>> lines;  // tokens per non-empty line
+  std::vector<std::vector<std::string>> lines;  // tokens per non-empty line, comments removed
   for (std::string line; std::getline(in, line);) {
-    std::istringstream l(line);
+    std::istringstream l(line.substr(0, line.find('#')));
     std::vector<std::string> tokens;
     for (std::string t; l >> t;) tokens.push_back(t);
     if (!tokens.empty()) lines.push_back(std::move(tokens));
   }
-  // Plain OFF: the keyword first (OpenMesh, like us, ignores what follows it on its line, e.g. a
-  // stray control character); variants put letters before it (COFF, NOFF, STOFF, 4OFF, nOFF).
-  if (lines.empty() || lines[0][0].rfind("OFF", 0) != 0) return;
+  // The keyword first (OpenMesh, like us, ignores what follows it on its line, e.g. a stray
+  // control character); variants put letters before it (COFF, NOFF, STOFF, 4OFF, nOFF).
+  if (lines.empty()) return;
+  const std::string& keyword = lines[0][0];
+  const size_t at = keyword.find("OFF");
+  if (at == std::string::npos || at > 2) return;
+  if (lines[0].size() > 1 && lines[0][1] == "BINARY") return;
   auto shown_token = [](std::string t) {  // as it can be printed in a one-line message
     for (char& c : t)
       if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
@@ -259,24 +268,31 @@ void check_off_structure(const std::string& path, const std::string& shown) {
   for (long& c : counts)
     if (!next(t) || !integer(t, c) || c < 0) throw corrupt("the header's vertex, face and edge counts are not three counts");
   const long nv = counts[0], nf = counts[1];
-  for (long i = 0; i < 3 * nv; ++i) {
-    if (!next(t)) return;  // truncated: reported after loading
-    char* end = nullptr;
-    std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || end != t.c_str() + t.size())
-      throw corrupt("vertex " + std::to_string(i / 3) + " has '" + shown_token(t) + "' for a coordinate");
+  for (long v = 0; v < nv; ++v) {
+    if (ti >= lines[li].size()) ++li, ti = 0;  // a vertex starts a line
+    if (li >= lines.size()) return;            // truncated: reported after loading
+    if (ti != 0 || lines[li].size() < 3)
+      throw corrupt("vertex " + std::to_string(v) + " is not a line of three or more numbers");
+    for (size_t k = 0; k < 3; ++k) {
+      const std::string& c = lines[li][k];
+      char* end = nullptr;
+      std::strtod(c.c_str(), &end);
+      if (end == c.c_str() || end != c.c_str() + c.size())
+        throw corrupt("vertex " + std::to_string(v) + " has '" + shown_token(c) + "' for a coordinate");
+    }
+    ++li, ti = 0;  // the rest of the line is skipped
   }
-  ++li, ti = 0;  // faces start on the line after the last coordinate
-  for (long f = 0; f < nf && li < lines.size(); ++f, ++li) {
-    const std::vector<std::string>& face = lines[li];
+  for (long f = 0; f < nf; ++f) {
     long k = 0;
-    if (!integer(face[0], k) || k < 1 || k > nv || k > long(face.size()) - 1)
-      throw corrupt("face " + std::to_string(f) + " declares " + shown_token(face[0]) +
-                    " vertices, which its line does not list");
-    for (long i = 1; i <= k; ++i) {
+    if (!next(t)) return;  // truncated
+    if (!integer(t, k) || k < 1 || k > nv)
+      throw corrupt("face " + std::to_string(f) + " starts with '" + shown_token(t) + "', not a vertex count from 1 to " +
+                    std::to_string(nv));
+    for (long i = 0; i < k; ++i) {
       long id = 0;
-      if (!integer(face[size_t(i)], id) || id < 0 || id >= nv)
-        throw corrupt("face " + std::to_string(f) + " refers to vertex '" + shown_token(face[size_t(i)]) +
+      if (!next(t)) return;  // truncated
+      if (!integer(t, id) || id < 0 || id >= nv)
+        throw corrupt("face " + std::to_string(f) + " refers to vertex '" + shown_token(t) +
                       "', which is not an index below " + std::to_string(nv));
     }
   }
@@ -304,8 +320,9 @@ Mesh load_mesh(const std::string& path) {
   }
   check_ascii_numbers(path);
 
-  // OpenMesh wants the OFF keyword first and alone on its line, and no comments (files from CGAL
-  // tools have '#' lines): such files are read from a cleaned temporary copy.
+  // OpenMesh wants the OFF keyword first and alone on its line, no comments (files from CGAL
+  // tools have '#' lines), and nothing after a face's indices (it reads face colours as the next
+  // face): such files are read from a cleaned temporary copy, without the colours.
   std::string read_path = path, stripped;
   struct RemoveOnExit {  // the comment-free copy goes however loading ends
     const std::string& file;
@@ -317,11 +334,31 @@ Mesh load_mesh(const std::string& path) {
   if (lower_extension(path) == ".off") {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream clean;
-    bool rewrite = false, first = true;
+    bool rewrite = false, first = true, counts_read = false;
+    long vertex_lines = 0;  // once the counts are read: vertex lines still to come, then faces
     for (std::string line; std::getline(in, line);) {
       const size_t hash = line.find('#');
       if (hash != std::string::npos) line.erase(hash), rewrite = true;
       if (line.find_first_not_of(" \t\r\v\f") == std::string::npos) continue;
+      std::istringstream fields(line);
+      std::vector<std::string> tokens;
+      for (std::string t; fields >> t;) tokens.push_back(t);
+      if (!counts_read) {  // on the keyword line after the keyword, or alone on the next line
+        if ((first && tokens.size() == 4) || (!first && tokens.size() == 3)) {
+          counts_read = true;
+          vertex_lines = std::strtol(tokens[first ? 1 : 0].c_str(), nullptr, 10);
+        }
+      } else if (vertex_lines > 0) {
+        --vertex_lines;
+      } else {  // a face line: keep its vertex count and that many indices
+        char* end = nullptr;
+        const long k = std::strtol(tokens[0].c_str(), &end, 10);
+        if (*end == '\0' && k >= 1 && long(tokens.size()) > k + 1) {
+          line = tokens[0];
+          for (long i = 1; i <= k; ++i) line += ' ' + tokens[size_t(i)];
+          rewrite = true;
+        }
+      }
       if (first) {
         // OpenMesh reads the counts from the line after the keyword; "OFF 8 12 0" on one line
         // (legal OFF) would have it read a coordinate as a count (found by the fuzzer).

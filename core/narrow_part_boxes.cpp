@@ -19,18 +19,16 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
     if (narrow_part[id] >= 0) local[id] = int(voxel_ids.size()), voxel_ids.push_back(int64_t(id));
   const int K = int(voxel_ids.size());
   std::vector<std::pair<int, int>> hits;  // (narrow voxel, triangle or -1 - loose vertex)
+  auto narrow = [&](int i, int j, int k) { return local[size_t(frame.index(i, j, k))] >= 0; };
   for (Eigen::Index f = 0; f < model.F.rows(); ++f)
-    for_each_overlapped_voxel(frame, vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)),
-                              vertex(model, model.F(f, 2)), [&](int i, int j, int k) {
-                                const int l = local[size_t(frame.index(i, j, k))];
-                                if (l >= 0) hits.push_back({l, int(f)});
-                              });
+    for_each_overlapped_voxel(
+        frame, vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)), vertex(model, model.F(f, 2)),
+        [&](int i, int j, int k) { hits.push_back({local[size_t(frame.index(i, j, k))], int(f)}); }, narrow);
   for (int v : loose_vertices(model)) {
     const Vec3 p = vertex(model, v);
-    for_each_overlapped_voxel(frame, p, p, p, [&](int i, int j, int k) {
-      const int l = local[size_t(frame.index(i, j, k))];
-      if (l >= 0) hits.push_back({l, -1 - v});
-    });
+    for_each_overlapped_voxel(
+        frame, p, p, p, [&](int i, int j, int k) { hits.push_back({local[size_t(frame.index(i, j, k))], -1 - v}); },
+        narrow);
   }
   std::sort(hits.begin(), hits.end());
   std::vector<int> first(size_t(K) + 1, 0);

@@ -42,7 +42,8 @@ bool triangle_overlaps_box(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
 }
 
 void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec3& b, const Vec3& c,
-                               const std::function<void(int, int, int)>& visit) {
+                               const std::function<void(int, int, int)>& visit,
+                               const std::function<bool(int, int, int)>& wanted) {
   const Vec3 ga = frame.to_grid(a), gb = frame.to_grid(b), gc = frame.to_grid(c);
   const Vec3 lo = ga.cwiseMin(gb).cwiseMin(gc), hi = ga.cwiseMax(gb).cwiseMax(gc);
   int i0[3], i1[3];
@@ -55,7 +56,8 @@ void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec
   for (int k = i0[2]; k <= i1[2]; ++k)
     for (int j = i0[1]; j <= i1[1]; ++j)
       for (int i = i0[0]; i <= i1[0]; ++i)
-        if (single || triangle_overlaps_box(ga, gb, gc, Vec3(i + 0.5, j + 0.5, k + 0.5), half))
+        if ((!wanted || wanted(i, j, k)) &&
+            (single || triangle_overlaps_box(ga, gb, gc, Vec3(i + 0.5, j + 0.5, k + 0.5), half)))
           visit(i, j, k);
 }
 

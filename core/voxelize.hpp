@@ -16,9 +16,11 @@ bool triangle_overlaps_box(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
                            const Vec3& half);
 
 // Calls visit(i, j, k) for every voxel of `frame` that the triangle (world coordinates) overlaps
-// by triangle_overlaps_box with kOverlapTolerance.
+// by triangle_overlaps_box with kOverlapTolerance; with `wanted`, only for voxels it accepts
+// (the others are not tested).
 void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec3& b, const Vec3& c,
-                               const std::function<void(int, int, int)>& visit);
+                               const std::function<void(int, int, int)>& visit,
+                               const std::function<bool(int, int, int)>& wanted = nullptr);
 
 // Voxel of `frame` containing the world point p (clamped into the grid).
 Eigen::Vector3i voxel_of_point(const VoxelFrame& frame, const Vec3& p);

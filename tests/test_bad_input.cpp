@@ -93,6 +93,23 @@ std::vector<Case> corpus() {
                "OFF 8 12 0\n-1 -1 -1\n-1 1 -1\n1 1 -1\n1 -1 -1\n-1 -1 1\n-1 1 1\n1 1 1\n1 -1 1\n"
                "3 0 1 2\n3 0 2 3\n3 4 6 5\n3 4 7 6\n3 0 4 5\n3 0 5 1\n3 1 5 6\n3 1 6 2\n3 2 6 7\n3 2 7 3\n3 3 7 4\n3 3 4 0\n",
                Expect::Cage});
+  // Regression (fuzzer, 10-minute run): a vertex spread over two lines shifted OpenMesh's reading
+  // (three coordinates, then the rest of the line skipped), so "-2" after a face's indices became
+  // the next face's vertex count, read as 4 billion: a 6 GB allocation.
+  c.push_back({"vertex_over_two_lines.off",
+               "OFF\n8 3  0 4 1\n3  3  7 2 6\n3  4 0 3\n3  7 4 3\n3  6 4 7\n3  6 5 4\n3  \n3 1 5 2 \n3 2 3 0 \n"
+               "3 3 5 4 \n3 1 2 0 -2 5 \x88\n3  2 1 6\n",
+               Expect::Error});
+  // Colours after a face's indices: OpenMesh would read them as the next face; they are dropped.
+  c.push_back({"face_colours.off",
+               "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 .7 0 0\n3 0 1 3 .7 0 0\n3 0 3 2 .7 0 0\n3 1 2 3 .7 0 0\n",
+               Expect::Cage});
+  // Vertex colours (COFF) and comments load.
+  c.push_back({"coff_with_comments.off",
+               "# a comment\nCOFF\n8 12 0\n-1 -1 -1 255 0 0 255\n-1 1 -1 255 0 0 255 # red\n1 1 -1 0 255 0 255\n"
+               "1 -1 -1 0 255 0 255\n-1 -1 1 0 0 255 255\n-1 1 1 0 0 255 255\n1 1 1 9 9 9 255\n1 -1 1 9 9 9 255\n"
+               "3 0 1 2\n3 0 2 3\n3 4 6 5\n3 4 7 6\n3 0 4 5\n3 0 5 1\n3 1 5 6\n3 1 6 2\n3 2 6 7\n3 2 7 3\n3 3 7 4\n3 3 4 0\n",
+               Expect::Cage});
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Expect::Error});
   c.push_back({"one_point.off", "OFF\n1 0 0\n0.5 0.5 0.5\n", Expect::Error});
   c.push_back({"empty_mesh.off", "OFF\n0 0 0\n", Expect::Error});

@@ -48,7 +48,7 @@ TEST(Cli, GenerateWritesCageAndReportAndEvaluateAgrees) {
   ASSERT_TRUE(fs::exists(cage));
   const std::string json = slurp(report);
   for (const char* key : {"\"model\"", "\"voxel_size\"", "\"grid\"", "\"voxels\"", "\"inner_groups\"",
-                          "\"broad_parts\"", "\"narrow_parts\"", "\"obbs\"", "\"union_path\"", "\"auto\"",
+                          "\"broad_parts\"", "\"narrow_parts\"", "\"obbs\"", "\"union_path\"", "\"auto\"", "\"finalists\"",
                           "\"timings_ms\"", "\"cage\"", "\"volume_ratio\"", "\"S\"", "\"E_c\"", "\"checks\"",
                           "\"encloses\": true", "\"vertices_outside\": 0"})
     EXPECT_NE(json.find(key), std::string::npos) << key;
