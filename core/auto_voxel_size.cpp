@@ -127,8 +127,12 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     if (candidate(step)) least = std::min(least, step.partial_volume);
   result.voxel_size = 0.0;
   for (const auto& step : result.iterations)
-    if (candidate(step) && step.partial_volume <= (1.0 + opt.volume_tolerance) * least)
-      result.voxel_size = std::max(result.voxel_size, step.voxel_size);
+    if (candidate(step)) {
+      if (step.partial_volume <= (1.0 + opt.volume_tolerance) * least)
+        result.voxel_size = std::max(result.voxel_size, step.voxel_size);
+      if (result.finest_candidate == 0.0 || step.voxel_size < result.finest_candidate)
+        result.finest_candidate = step.voxel_size;
+    }
   if (result.iterations.empty()) result.voxel_size = std::sqrt(fine * coarse);
   return result;
 }

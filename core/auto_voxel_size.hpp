@@ -32,6 +32,7 @@ struct AutoSizeIteration {
 struct AutoSizeResult {
   double voxel_size = 0.0;            // the chosen size
   bool converged = false;             // f(voxel_size) in [mu0, mu1]
+  double finest_candidate = 0.0;      // not converged: the finest step the choice considered
   std::vector<AutoSizeIteration> iterations;
 };
 

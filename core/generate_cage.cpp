@@ -163,18 +163,6 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
   r.ms.refine += clock.lap();
 }
 
-// The finest step of Algorithm 1 that is a candidate (no narrow box over max_box_share of the
-// model box, if some step has none), or 0.
-double finest_candidate(const AutoSizeResult& a, double max_box_share) {
-  bool any_tight = false;
-  for (const auto& step : a.iterations) any_tight |= step.largest_box_share <= max_box_share;
-  double finest = 0.0;
-  for (const auto& step : a.iterations)
-    if ((!any_tight || step.largest_box_share <= max_box_share) && (finest == 0.0 || step.voxel_size < finest))
-      finest = step.voxel_size;
-  return finest;
-}
-
 }  // namespace
 
 CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const ProgressCallback& progress) {
@@ -212,15 +200,21 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
   // Unconverged auto size: Algorithm 1's pick is a guess from partial-cage volumes, which favour
   // coarse grids whose few vertices cannot follow the model. The finest candidate step, when it
   // is over 10% finer, is carried through too, and the better cage is kept (better_cage).
-  const double finest = r.auto_sized && !r.auto_size.converged && opt.refine
-                            ? finest_candidate(r.auto_size, opt.auto_size.max_box_share)
-                            : 0.0;
+  // A failure at the finer size keeps the first cage.
+  const double finest = r.auto_sized && !r.auto_size.converged && opt.refine ? r.auto_size.finest_candidate : 0.0;
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
   cage_at_size(model, opt, clearance, step, 0.3, second ? 0.6 : 0.9, r);
+  CageResult fine;
   if (second) {
-    CageResult fine = r;
+    fine = r;
     fine.voxel_size = finest;
-    cage_at_size(model, opt, clearance, step, 0.6, 0.9, fine);
+    try {
+      cage_at_size(model, opt, clearance, step, 0.6, 0.9, fine);
+    } catch (const Error&) {
+      fine.cage = Mesh();
+    }
+  }
+  if (second && fine.cage.V.rows() > 0) {
     const ModelMeasure measured = measure_model(model);
     const double q_chosen = cage_quality(r.cage, measured), q_fine = cage_quality(fine.cage, measured);
     const std::vector<SizeFinalist> finalists = {{r.voxel_size, q_chosen, int(r.cage.V.rows())},

@@ -25,11 +25,10 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
 
   // Unconverged, with a candidate step over 10% finer than Algorithm 1's pick: both sizes were
   // carried through and the better cage kept.
-  double finest = 0.0;
-  bool any_tight = false;
-  for (const auto& it : r.auto_size.iterations) any_tight |= it.largest_box_share <= 0.5;
-  for (const auto& it : r.auto_size.iterations)
-    if ((!any_tight || it.largest_box_share <= 0.5) && (finest == 0.0 || it.voxel_size < finest)) finest = it.voxel_size;
+  const double finest = r.auto_size.finest_candidate;
+  bool listed = false;
+  for (const auto& it : r.auto_size.iterations) listed |= it.voxel_size == finest;
+  EXPECT_TRUE(r.auto_size.converged || listed);
   const bool two = !r.auto_size.converged && finest < r.auto_size.voxel_size / 1.1;
   ASSERT_EQ(r.auto_finalists.size(), two ? 2u : 0u) << GetParam();
   if (two) {
