@@ -271,6 +271,7 @@ void check_off_structure(const std::string& path, const std::string& shown) {
   for (long v = 0; v < nv; ++v) {
     if (ti >= lines[li].size()) ++li, ti = 0;  // a vertex starts a line
     if (li >= lines.size()) return;            // truncated: reported after loading
+    if (ti == 0 && li + 1 == lines.size() && lines[li].size() < 3) return;  // truncated inside the last line
     if (ti != 0 || lines[li].size() < 3)
       throw corrupt("vertex " + std::to_string(v) + " is not a line of three or more numbers");
     for (size_t k = 0; k < 3; ++k) {
