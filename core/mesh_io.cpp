@@ -354,7 +354,7 @@ Mesh load_mesh(const std::string& path) {
       } else {  // a face line: keep its vertex count and that many indices
         char* end = nullptr;
         const long k = std::strtol(tokens[0].c_str(), &end, 10);
-        if (*end == '\0' && k >= 1 && long(tokens.size()) > k + 1) {
+        if (*end == '\0' && k >= 1 && k < long(tokens.size()) - 1) {  // more values than indices
           line = tokens[0];
           for (long i = 1; i <= k; ++i) line += ' ' + tokens[size_t(i)];
           rewrite = true;

@@ -104,6 +104,11 @@ std::vector<Case> corpus() {
   c.push_back({"face_colours.off",
                "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 .7 0 0\n3 0 1 3 .7 0 0\n3 0 3 2 .7 0 0\n3 1 2 3 .7 0 0\n",
                Expect::Cage});
+  // Regression (fuzzer): a face's vertex count of 61 digits overflowed the colour stripping.
+  c.push_back({"face_count_61_digits_with_values.off",
+               "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n4111111111111111111111111111111111111111111111111111111111111 0 1 3\n"
+               "3 0 3 2\n3 1 2 3\n",
+               Expect::Error});
   // Vertex colours (COFF) and comments load.
   c.push_back({"coff_with_comments.off",
                "# a comment\nCOFF\n8 12 0\n-1 -1 -1 255 0 0 255\n-1 1 -1 255 0 0 255 # red\n1 1 -1 0 255 0 255\n"
