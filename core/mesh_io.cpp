@@ -269,8 +269,8 @@ void check_off_structure(const std::string& path, const std::string& shown) {
     if (!next(t) || !integer(t, c) || c < 0) throw corrupt("the header's vertex, face and edge counts are not three counts");
   const long nv = counts[0], nf = counts[1];
   for (long v = 0; v < nv; ++v) {
-    if (ti >= lines[li].size()) ++li, ti = 0;  // a vertex starts a line
-    if (li >= lines.size()) return;            // truncated: reported after loading
+    if (li < lines.size() && ti >= lines[li].size()) ++li, ti = 0;  // a vertex starts a line
+    if (li >= lines.size()) return;                                  // truncated: reported after loading
     if (ti == 0 && li + 1 == lines.size() && lines[li].size() < 3) return;  // truncated inside the last line
     if (ti != 0 || lines[li].size() < 3)
       throw corrupt("vertex " + std::to_string(v) + " is not a line of three or more numbers");

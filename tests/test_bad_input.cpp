@@ -109,6 +109,8 @@ std::vector<Case> corpus() {
                "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n4111111111111111111111111111111111111111111111111111111111111 0 1 3\n"
                "3 0 3 2\n3 1 2 3\n",
                Expect::Error});
+  // Regression (fuzzer): the file ends right after a vertex line while more vertices are declared.
+  c.push_back({"ends_after_a_vertex_line.off", "OFF\n6 8 0\n0.0 1.686 0.0\n1.192 .192 0.000003 2 5 \n", Expect::Error});
   // Vertex colours (COFF) and comments load.
   c.push_back({"coff_with_comments.off",
                "# a comment\nCOFF\n8 12 0\n-1 -1 -1 255 0 0 255\n-1 1 -1 255 0 0 255 # red\n1 1 -1 0 255 0 255\n"
