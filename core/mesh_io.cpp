@@ -242,6 +242,7 @@ void check_off_structure(const std::string& path, const std::string& shown) {
   const std::string& keyword = lines[0][0];
   const size_t at = keyword.find("OFF");
   if (at == std::string::npos || at > 2) return;
+  if (keyword.find('n') < at) return;  // nOFF: a dimension before the counts; left to OpenMesh
   if (lines[0].size() > 1 && lines[0][1] == "BINARY") return;
   auto shown_token = [](std::string t) {  // as it can be printed in a one-line message
     for (char& c : t)
