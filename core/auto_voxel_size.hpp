@@ -14,7 +14,7 @@ struct AutoSizeOptions {
   double mu1 = 1.2;        // upper end
   int max_iterations = 14; // cap, s_f's step included; the best candidate seen is kept when f
                            // never enters the range
-  double max_box_share = 0.5;     // unconverged: no narrow box over this share of the model box
+  double max_box_share = 0.3;     // unconverged: no narrow box over this share of the model box
   double volume_tolerance = 0.1;  // steps within this of the least partial volume are as good
   double finest_voxels = 8000.0;  // s_f: the size at which the model box holds this many voxels
 };
