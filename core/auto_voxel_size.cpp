@@ -91,9 +91,11 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   }
   double least_seen = inf;
   for (const auto& step : result.iterations) least_seen = std::min(least_seen, step.partial_volume);
+  bool probe_fine = false;
   for (; it < opt.max_iterations; ++it) {
     if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
-    const double s = std::sqrt(fine * coarse);
+    const double s = probe_fine ? fine : std::sqrt(fine * coarse);
+    probe_fine = false;
     const AutoSizeIteration step = evaluate(s);
     result.iterations.push_back(step);
     least_seen = std::min(least_seen, step.partial_volume);
@@ -107,11 +109,14 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     else coarse = s;
     if (coarse < 1.01 * fine) {
       // The interval has closed. If a narrow box still holds much of the model, s_f was too
-      // coarse for its narrow parts: s_f shrinks and the search goes on; else it stops.
+      // coarse for its narrow parts: s_f shrinks, the new s_f is evaluated next (with f above
+      // mu1, as it mostly is, that step closes the interval at once: one iteration per shrink,
+      // not a bisection each), and the search goes on; else it stops.
       if (step.largest_box_share <= opt.max_box_share || fine <= longest / 128.0 || !within_cap(fine / 1.5))
         break;
       coarse = fine;
       fine /= 1.5;
+      probe_fine = true;
     }
   }
   // Not converged: among the steps without a narrow box over `max_box_share` of the model's box

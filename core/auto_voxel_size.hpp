@@ -49,7 +49,8 @@ struct AutoSizeResult {
 //  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
 //  - the search closes at s_f (every f above mu1) while a narrow box still holds over
 //    `max_box_share` of the model box's volume (one shell around a holed block): s_f was too
-//    coarse for the narrow parts; it shrinks by 1.5 and the search goes on (down to L / 128);
+//    coarse for the narrow parts; it shrinks by 1.5, the new s_f is the next step, and the
+//    search goes on (down to L / 128);
 //  - best candidate: the first step in range; else (f rarely enters the range on real models:
 //    a narrow part is by construction under about three voxels thick) among the steps without a
 //    box over `max_box_share` (if any; one box around a compact model holds little volume but
