@@ -43,7 +43,7 @@ const char* kUsage =
     "  --screenshot-panels  the screenshot includes the panels\n"
     "  --export-cage OUT    wait for the cage, export it (format from the extension) and exit\n"
     "  --ui-state FILE      keep FILE up to date with the UI state for tests driving it with X events:\n"
-    "                       voxel_slider X0 X1 Y, status, dialog, generations, previews\n"
+    "                       frame, voxel_slider X0 X1 Y, status, dialog, generations, previews\n"
     "  --verbose            print timings to stderr\n";
 
 struct Options {
@@ -275,8 +275,8 @@ void appendf(std::string& out, const char* fmt, ...) {
 
 std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   std::string out;
-  appendf(out, "voxel_slider %d %d %d\nstatus %s\ndialog %s\nmodel %s\ngenerations %d\npreviews %d\n",
-          int(ui.slider_x0), int(ui.slider_x1), int(ui.slider_y), status_word(s),
+  appendf(out, "frame %d\nvoxel_slider %d %d %d\nstatus %s\ndialog %s\nmodel %s\ngenerations %d\npreviews %d\n",
+          ImGui::GetFrameCount(), int(ui.slider_x0), int(ui.slider_x1), int(ui.slider_y), status_word(s),
           ui.dialog.empty() ? "none" : ui.dialog.c_str(), s.model ? file_name(s.model_path).c_str() : "-",
           s.stats.generations, s.stats.previews);
   const DeformState& d = s.deform;
