@@ -48,6 +48,8 @@ Mesh to_double(const ExactMesh& sm) {
   }
   m.F.resize(Eigen::Index(tris.size()), 3);
   for (size_t i = 0; i < tris.size(); ++i) m.F.row(Eigen::Index(i)) << tris[i][0], tris[i][1], tris[i][2];
+  // CGAL's output order depends on memory addresses; refinement breaks ties by index.
+  sort_canonically(m);
   return m;
 }
 

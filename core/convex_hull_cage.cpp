@@ -33,6 +33,7 @@ Mesh inflated_convex_hull(const Mesh& model, double growth) {
     for (auto v : CGAL::vertices_around_face(hull.halfedge(face), hull)) m.F(f, k++) = id[v.idx()];
     ++f;
   }
+  sort_canonically(m);  // the hull's order depends on memory addresses
   const Eigen::RowVector3d centre = m.V.colwise().mean();
   m.V = ((m.V.rowwise() - centre) * (1.0 + growth)).rowwise() + centre;
   return m;

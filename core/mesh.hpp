@@ -37,6 +37,12 @@ inline Vec3 vertex(const Mesh& m, int i) { return m.V.row(i).transpose(); }
 // list more vertices than its faces use). They are part of the model to enclose.
 std::vector<int> loose_vertices(const Mesh& m);
 
+// Reorders the vertices by their coordinates (lexicographically) and the faces by their vertex
+// indices, each face starting at its smallest index (orientation kept): the same mesh, in an
+// order that does not depend on how a library produced it (results that break ties by index,
+// such as refinement, then repeat from run to run).
+void sort_canonically(Mesh& m);
+
 // Axis-aligned bounding box diagonal length (0 for an empty mesh).
 double bounding_diagonal(const Points& V);
 
