@@ -1,5 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <array>
+
+#include <set>
+
+#include <numeric>
+
+#include <random>
+
 #include <filesystem>
 #include <fstream>
 
@@ -83,3 +93,45 @@ TEST(MeshIo, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 1);
 }
+
+// The same mesh in any vertex and face order sorts to one mesh, with every face kept (same
+// corners, same orientation).
+TEST(SortCanonically, AnyOrderGivesTheSameMesh) {
+  const Mesh ball = cagekit::test::sphere({0.1, -0.2, 0.3}, 1.0, 2);
+  std::mt19937 rng(7);
+  std::vector<int> perm(static_cast<size_t>(ball.V.rows()));
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  Mesh shuffled = ball;
+  for (Eigen::Index i = 0; i < ball.V.rows(); ++i) shuffled.V.row(perm[size_t(i)]) = ball.V.row(i);
+  for (Eigen::Index f = 0; f < ball.F.rows(); ++f) {
+    const int r = int(rng() % 3);  // also start each face at another corner
+    for (int k = 0; k < 3; ++k) shuffled.F(f, k) = perm[size_t(ball.F(f, (k + r) % 3))];
+  }
+  for (Eigen::Index f = ball.F.rows() - 1; f > 0; --f) shuffled.F.row(f).swap(shuffled.F.row(Eigen::Index(rng() % uint32_t(f + 1))));
+  Mesh a = ball, b = shuffled;
+  sort_canonically(a);
+  sort_canonically(b);
+  EXPECT_EQ(a.V, b.V);
+  EXPECT_EQ(a.F, b.F);
+  // Vertices ascend; the faces are the input's, as oriented corner triples.
+  for (Eigen::Index i = 1; i < a.V.rows(); ++i)
+    EXPECT_TRUE(std::lexicographical_compare(a.V.row(i - 1).data(), a.V.row(i - 1).data() + 3, a.V.row(i).data(), a.V.row(i).data() + 3));
+  auto corner_triples = [](const Mesh& m) {
+    std::set<std::array<double, 9>> out;
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+      int k0 = 0;  // start at the lexicographically smallest corner, keeping the cycle
+      for (int k = 1; k < 3; ++k)
+        if (std::lexicographical_compare(m.V.row(m.F(f, k)).data(), m.V.row(m.F(f, k)).data() + 3,
+                                         m.V.row(m.F(f, k0)).data(), m.V.row(m.F(f, k0)).data() + 3))
+          k0 = k;
+      std::array<double, 9> t;
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c) t[size_t(3 * k + c)] = m.V(m.F(f, (k0 + k) % 3), c);
+      out.insert(t);
+    }
+    return out;
+  };
+  EXPECT_EQ(corner_triples(a), corner_triples(ball));
+}
+
