@@ -1,17 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <array>
-
-#include <set>
-
-#include <numeric>
-
-#include <random>
-
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <random>
+#include <set>
 
 #include "core/mesh_io.hpp"
 #include "test_shapes.hpp"
