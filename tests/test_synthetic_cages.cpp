@@ -35,6 +35,29 @@ Mesh dumbbell() {
                      cylinder({-1.8, 0, 0}, {1.8, 0, 0}, 0.08));
 }
 
+// A ball with a thin rod bent into an L, of short cylinders (every triangle shorter than 0.2).
+Mesh ball_with_bent_rod() {
+  auto rod = [](const Vec3& a, const Vec3& b, Mesh m) {
+    const int n = 30;
+    for (int i = 0; i < n; ++i) m = concatenate(m, cylinder(a + (b - a) * i / n, a + (b - a) * (i + 1) / n, 0.08, 8));
+    return m;
+  };
+  return rod({4, 0, 0}, {4, 3, 0}, rod({1.0, 0, 0}, {4, 0, 0}, sphere({0, 0, 0}, 1.2)));
+}
+
+// Volumes of the narrow boxes as split, and of the single box of all narrow voxels unsplit.
+std::pair<double, double> split_and_unsplit_volume(const Mesh& m, const VoxelLayers& layers) {
+  std::vector<int> whole = layers.parts.narrow_part;
+  for (int& p : whole) p = p >= 0 ? 0 : -1;
+  int one = 1;
+  NarrowSplitOptions no_split;
+  no_split.max_parts = 1;
+  const std::vector<OrientedBox> unsplit = narrow_part_boxes(m, layers.grid.frame, whole, one, no_split);
+  double split = 0.0;
+  for (const OrientedBox& b : layers.parts.narrow_boxes) split += 8.0 * b.half_extents.prod();
+  return {split, unsplit.size() == 1 ? 8.0 * unsplit[0].half_extents.prod() : 0.0};
+}
+
 }  // namespace
 
 TEST(SyntheticCages, BoxIsOneBroadPartWithoutBoxes) {
@@ -190,29 +213,14 @@ TEST(SyntheticCages, SelfIntersectingModelWithAFlippedFaceIsEvaluated) {
 // box would hold the whole square the L spans; it is split, and every piece's box holds the
 // triangles of its voxels.
 TEST(SyntheticCages, BentRodIsSplitIntoTighterBoxes) {
-  // Rods of short cylinders, so that every triangle is shorter than a voxel.
-  auto rod = [](const Vec3& a, const Vec3& b, Mesh m) {
-    const int n = 30;
-    for (int i = 0; i < n; ++i) m = concatenate(m, cylinder(a + (b - a) * i / n, a + (b - a) * (i + 1) / n, 0.08, 8));
-    return m;
-  };
-  const Mesh m = rod({4, 0, 0}, {4, 3, 0}, rod({1.0, 0, 0}, {4, 0, 0}, sphere({0, 0, 0}, 1.2)));
+  const Mesh m = ball_with_bent_rod();
   const double s = 0.2;
   const VoxelLayers layers = compute_voxel_layers(m, s);
   const Decomposition& d = layers.parts;
   ASSERT_EQ(d.narrow_components, 1);
   EXPECT_GE(d.narrow_parts, 2);
-  // The same component unsplit: one box.
-  std::vector<int> whole = d.narrow_part;
-  for (int& p : whole) p = p >= 0 ? 0 : -1;
-  int one = 1;
-  NarrowSplitOptions no_split;
-  no_split.max_parts = 1;
-  const std::vector<OrientedBox> unsplit = narrow_part_boxes(m, layers.grid.frame, whole, one, no_split);
-  ASSERT_EQ(unsplit.size(), 1u);
-  double split_volume = 0.0;
-  for (const OrientedBox& b : d.narrow_boxes) split_volume += 8.0 * b.half_extents.prod();
-  EXPECT_LT(split_volume, 0.5 * 8.0 * unsplit[0].half_extents.prod());
+  const auto [split_volume, unsplit_volume] = split_and_unsplit_volume(m, layers);
+  EXPECT_LT(split_volume, 0.5 * unsplit_volume);
   // Every triangle overlapping a narrow voxel lies in that voxel's part's box.
   const VoxelFrame& frame = layers.grid.frame;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
@@ -240,13 +248,7 @@ TEST(SyntheticCages, BentRodIsSplitIntoTighterBoxes) {
 // Stretched along its legs, the rod's triangles are longer than a voxel (as in a model scaled
 // along one axis, or a CAD part): it is still split, because its pieces' boxes hold much less.
 TEST(SyntheticCages, StretchedBentRodIsStillSplit) {
-  auto rod = [](const Vec3& a, const Vec3& b, Mesh m) {
-    const int n = 30;
-    for (int i = 0; i < n; ++i) m = concatenate(m, cylinder(a + (b - a) * i / n, a + (b - a) * (i + 1) / n, 0.08, 8));
-    return m;
-  };
-  const Mesh bent = rod({4, 0, 0}, {4, 3, 0}, rod({1.0, 0, 0}, {4, 0, 0}, sphere({0, 0, 0}, 1.2)));
-  const Mesh m = transformed(bent, Vec3(3.0, 3.0, 1.0).asDiagonal(), Vec3::Zero());
+  const Mesh m = transformed(ball_with_bent_rod(), Vec3(3.0, 3.0, 1.0).asDiagonal(), Vec3::Zero());
   const double s = 0.2;
   int long_sides = 0;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)
@@ -255,18 +257,10 @@ TEST(SyntheticCages, StretchedBentRodIsStillSplit) {
                   (vertex(m, m.F(f, 0)) - vertex(m, m.F(f, 2))).norm() > s;
   ASSERT_GT(long_sides, m.F.rows() / 10);  // the rule for fine triangles does not apply
   const VoxelLayers layers = compute_voxel_layers(m, s);
-  const Decomposition& d = layers.parts;
-  ASSERT_EQ(d.narrow_components, 1);
-  EXPECT_GE(d.narrow_parts, 2);
-  std::vector<int> whole = d.narrow_part;
-  for (int& p : whole) p = p >= 0 ? 0 : -1;
-  int one = 1;
-  NarrowSplitOptions no_split;
-  no_split.max_parts = 1;
-  const std::vector<OrientedBox> unsplit = narrow_part_boxes(m, layers.grid.frame, whole, one, no_split);
-  double split_volume = 0.0;
-  for (const OrientedBox& b : d.narrow_boxes) split_volume += 8.0 * b.half_extents.prod();
-  EXPECT_LT(split_volume, NarrowSplitOptions{}.max_split_volume * 8.0 * unsplit[0].half_extents.prod());
+  ASSERT_EQ(layers.parts.narrow_components, 1);
+  EXPECT_GE(layers.parts.narrow_parts, 2);
+  const auto [split_volume, unsplit_volume] = split_and_unsplit_volume(m, layers);
+  EXPECT_LT(split_volume, NarrowSplitOptions{}.max_split_volume * unsplit_volume);
   expect_encloses(cage_at(m, s));
 }
 
