@@ -15,7 +15,9 @@
 #include <fstream>
 #include <mutex>
 #include <random>
+#include <cctype>
 #include <sstream>
+#include <string_view>
 
 namespace cagekit {
 namespace {
@@ -342,10 +344,10 @@ Mesh load_mesh(const std::string& path) {
       const size_t hash = line.find('#');
       if (hash != std::string::npos) line.erase(hash), rewrite = true;
       if (line.find_first_not_of(" \t\r\v\f") == std::string::npos) continue;
-      std::istringstream fields(line);
-      std::vector<std::string> tokens;
-      for (std::string t; fields >> t;) tokens.push_back(t);
       if (!counts_read) {  // on the keyword line after the keyword, or alone on the next line
+        std::istringstream fields(line);
+        std::vector<std::string> tokens;
+        for (std::string t; fields >> t;) tokens.push_back(t);
         if ((first && tokens.size() == 4) || (!first && tokens.size() == 3)) {
           counts_read = true;
           vertex_lines = std::strtol(tokens[first ? 1 : 0].c_str(), nullptr, 10);
@@ -353,11 +355,19 @@ Mesh load_mesh(const std::string& path) {
       } else if (vertex_lines > 0) {
         --vertex_lines;
       } else {  // a face line: keep its vertex count and that many indices
+        const char* p = line.c_str();
         char* end = nullptr;
-        const long k = std::strtol(tokens[0].c_str(), &end, 10);
-        if (*end == '\0' && k >= 1 && k < long(tokens.size()) - 1) {  // more values than indices
-          line = tokens[0];
-          for (long i = 1; i <= k; ++i) line += ' ' + tokens[size_t(i)];
+        auto whole = [&] { return end != p && (*end == '\0' || std::isspace(static_cast<unsigned char>(*end))); };
+        const long k = std::strtol(p, &end, 10);
+        long read = 0;
+        if (whole() && k >= 1)
+          for (p = end; read < k; ++read, p = end) {  // each index a whole token
+            std::strtol(p, &end, 10);
+            if (!whole()) break;
+          }
+        // All k indices read and more values after them: cut them off.
+        if (read == k && k >= 1 && std::string_view(p).find_first_not_of(" \t\r\v\f") != std::string_view::npos) {
+          line.resize(size_t(p - line.c_str()));
           rewrite = true;
         }
       }
