@@ -227,7 +227,8 @@ long declared_vertex_count(const std::string& path) {
 // count then that many indices, so values after a face's indices on its line (colours) are read
 // as the next face (load_mesh strips them first). Checked here: the counts, each vertex on one
 // line starting with three numbers, and each face's vertex count (1 to the vertex count) and
-// indices (below it), in OpenMesh's order. Comments (from '#' to the end of a line) are
+// indices (below it), in OpenMesh's order; a file that ends before its last face is truncated
+// (OpenMesh would repeat the last face it read). Comments (from '#' to the end of a line) are
 // ignored. Binary OFF is left to OpenMesh.
 void check_off_structure(const std::string& path, const std::string& shown) {
   std::ifstream in(path, std::ios::binary);
@@ -286,20 +287,114 @@ void check_off_structure(const std::string& path, const std::string& shown) {
     }
     ++li, ti = 0;  // the rest of the line is skipped
   }
+  auto truncated = [&](long f) {
+    return Error("cannot read '" + shown + "': the file is truncated (its header declares " + std::to_string(nf) +
+                 " faces, it holds " + std::to_string(f) + ")");
+  };
   for (long f = 0; f < nf; ++f) {
     long k = 0;
-    if (!next(t)) return;  // truncated
+    if (!next(t)) throw truncated(f);  // OpenMesh would repeat the last face
     if (!integer(t, k) || k < 1 || k > nv)
       throw corrupt("face " + std::to_string(f) + " starts with '" + shown_token(t) + "', not a vertex count from 1 to " +
                     std::to_string(nv));
     for (long i = 0; i < k; ++i) {
       long id = 0;
-      if (!next(t)) return;  // truncated
+      if (!next(t)) throw truncated(f);
       if (!integer(t, id) || id < 0 || id >= nv)
         throw corrupt("face " + std::to_string(f) + " refers to vertex '" + shown_token(t) +
                       "', which is not an index below " + std::to_string(nv));
     }
   }
+}
+
+// An ASCII OFF file as OpenMesh can read it: comments and blank lines dropped, "OFF 8 12 0"
+// split after the keyword, and (with cut_face_values) values after a face's indices on its
+// line (colours) cut off.
+struct OffCopy {
+  std::string text;
+  bool rewritten = false;          // text differs from the file
+  bool cut_values = false;         // some face line had values cut off
+  bool faces_form_stream = false;  // the face lines, uncut, are exactly the declared faces as
+                                   // one stream of tokens (a vertex count, then its indices)
+};
+
+OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
+  OffCopy copy;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream clean;
+  bool first = true, counts_read = false, stream_ok = true;
+  long vertex_lines = 0;   // once the counts are read: vertex lines still to come, then faces
+  long face_count = 0;     // declared
+  long stream_faces = 0;   // faces read so far as a stream of tokens
+  long stream_need = 0;    // indices the stream's current face still needs
+  for (std::string line; std::getline(in, line);) {
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash), copy.rewritten = true;
+    if (line.find_first_not_of(" \t\r\v\f") == std::string::npos) continue;
+    if (!counts_read) {  // on the keyword line after the keyword, or alone on the next line
+      std::istringstream fields(line);
+      std::vector<std::string> tokens;
+      for (std::string t; fields >> t;) tokens.push_back(t);
+      if ((first && tokens.size() == 4) || (!first && tokens.size() == 3)) {
+        counts_read = true;
+        vertex_lines = std::strtol(tokens[first ? 1 : 0].c_str(), nullptr, 10);
+        face_count = std::strtol(tokens[first ? 2 : 1].c_str(), nullptr, 10);
+      }
+    } else if (vertex_lines > 0) {
+      --vertex_lines;
+    } else {  // a face line: its vertex count and that many indices
+      const char* p = line.c_str();
+      char* end = nullptr;
+      auto whole = [&] { return end != p && (*end == '\0' || std::isspace(static_cast<unsigned char>(*end))); };
+      const long k = std::strtol(p, &end, 10);
+      long read = 0;
+      if (whole() && k >= 1)
+        for (p = end; read < k; ++read, p = end) {  // each index a whole token
+          std::strtol(p, &end, 10);
+          if (!whole()) break;
+        }
+      const size_t indices_end = size_t(p - line.c_str());
+      const bool more = read == k && k >= 1 && std::string_view(p).find_first_not_of(" \t\r\v\f") != std::string_view::npos;
+      if (stream_need == 0 && read == k && k >= 1 && !more) {
+        ++stream_faces;  // one face, alone on its line
+      } else if (stream_ok) {  // the line's tokens as a stream: counts and indices
+        for (p = line.c_str();; p = end) {
+          const long v = std::strtol(p, &end, 10);
+          if (end == p) break;
+          if (!whole()) {
+            stream_ok = false;
+            break;
+          }
+          if (stream_need > 0) --stream_need;
+          else if (v >= 1) stream_need = v, ++stream_faces;
+          else stream_ok = false;
+        }
+        if (std::string_view(end).find_first_not_of(" \t\r\v\f") != std::string_view::npos) stream_ok = false;
+      }
+      if (more) {
+        copy.cut_values = true;
+        if (cut_face_values) line.resize(indices_end), copy.rewritten = true;
+      }
+    }
+    if (first) {
+      // OpenMesh reads the counts from the line after the keyword; "OFF 8 12 0" on one line
+      // (legal OFF) would have it read a coordinate as a count (found by the fuzzer).
+      first = false;
+      std::istringstream l(line);
+      std::string keyword, rest;
+      l >> keyword;
+      std::getline(l, rest);
+      if (rest.find_first_not_of(" \t\r\v\f") != std::string::npos) {
+        clean << keyword << '\n' << rest << '\n';
+        copy.rewritten = true;
+        continue;
+      }
+    }
+    clean << line << '\n';
+  }
+  copy.faces_form_stream = stream_ok && stream_need == 0 && stream_faces == face_count;
+  copy.text = clean.str();
+  return copy;
 }
 
 }  // namespace
@@ -336,61 +431,14 @@ Mesh load_mesh(const std::string& path) {
     }
   } remove_stripped{stripped};
   if (lower_extension(path) == ".off") {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream clean;
-    bool rewrite = false, first = true, counts_read = false;
-    long vertex_lines = 0;  // once the counts are read: vertex lines still to come, then faces
-    for (std::string line; std::getline(in, line);) {
-      const size_t hash = line.find('#');
-      if (hash != std::string::npos) line.erase(hash), rewrite = true;
-      if (line.find_first_not_of(" \t\r\v\f") == std::string::npos) continue;
-      if (!counts_read) {  // on the keyword line after the keyword, or alone on the next line
-        std::istringstream fields(line);
-        std::vector<std::string> tokens;
-        for (std::string t; fields >> t;) tokens.push_back(t);
-        if ((first && tokens.size() == 4) || (!first && tokens.size() == 3)) {
-          counts_read = true;
-          vertex_lines = std::strtol(tokens[first ? 1 : 0].c_str(), nullptr, 10);
-        }
-      } else if (vertex_lines > 0) {
-        --vertex_lines;
-      } else {  // a face line: keep its vertex count and that many indices
-        const char* p = line.c_str();
-        char* end = nullptr;
-        auto whole = [&] { return end != p && (*end == '\0' || std::isspace(static_cast<unsigned char>(*end))); };
-        const long k = std::strtol(p, &end, 10);
-        long read = 0;
-        if (whole() && k >= 1)
-          for (p = end; read < k; ++read, p = end) {  // each index a whole token
-            std::strtol(p, &end, 10);
-            if (!whole()) break;
-          }
-        // All k indices read and more values after them: cut them off.
-        if (read == k && k >= 1 && std::string_view(p).find_first_not_of(" \t\r\v\f") != std::string_view::npos) {
-          line.resize(size_t(p - line.c_str()));
-          rewrite = true;
-        }
-      }
-      if (first) {
-        // OpenMesh reads the counts from the line after the keyword; "OFF 8 12 0" on one line
-        // (legal OFF) would have it read a coordinate as a count (found by the fuzzer).
-        first = false;
-        std::istringstream l(line);
-        std::string keyword, rest;
-        l >> keyword;
-        std::getline(l, rest);
-        if (rest.find_first_not_of(" \t\r\v\f") != std::string::npos) {
-          clean << keyword << '\n' << rest << '\n';
-          rewrite = true;
-          continue;
-        }
-      }
-      clean << line << '\n';
-    }
-    if (rewrite) {
+    OffCopy copy = cleaned_off(path, true);
+    // Values after face indices that are really the next faces (several faces on one line):
+    // the file reads right as a stream of faces, uncut.
+    if (copy.cut_values && copy.faces_form_stream) copy = cleaned_off(path, false);
+    if (copy.rewritten) {
       stripped = temporary_sibling(
           (std::filesystem::temp_directory_path() / std::filesystem::path(path).filename()).string());
-      write_file_atomically(stripped, clean.str());
+      write_file_atomically(stripped, copy.text);
       read_path = stripped;
     }
   }

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "core/mesh_io.hpp"
 #include "test_shapes.hpp"
@@ -52,6 +53,39 @@ TEST(MeshIo, RoundTripsEveryFormat) {
       EXPECT_LT((back.V - m.V).cwiseAbs().maxCoeff(), 1e-5) << ext;
     }
   }
+}
+
+// The faces of an OFF file as one stream of tokens, on one line or two per line, are the
+// file's faces (regression: they were cut as colours after the first face, and OpenMesh then
+// repeated that face for every declared one).
+TEST(MeshIo, OffFacesSharingLinesLoadAsTheyAre) {
+  const Mesh m = sphere({0, 0, 0}, 1.0, 1);
+  std::ostringstream vertices, one_line, two_per_line;
+  vertices.precision(17);
+  vertices << "OFF\n" << m.V.rows() << " " << m.F.rows() << " 0\n";
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) vertices << m.V(i, 0) << " " << m.V(i, 1) << " " << m.V(i, 2) << "\n";
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const std::string face = "3 " + std::to_string(m.F(f, 0)) + " " + std::to_string(m.F(f, 1)) + " " + std::to_string(m.F(f, 2));
+    one_line << face << " ";
+    two_per_line << face << (f % 2 ? "\n" : " ");
+  }
+  for (const std::string& faces : {one_line.str() + "\n", two_per_line.str()}) {
+    const Mesh back = load_mesh(write_text("shared_lines.off", vertices.str() + faces));
+    ASSERT_EQ(back.F.rows(), m.F.rows());
+    EXPECT_EQ(back.F, m.F);
+  }
+}
+
+// Regression: a file cut in its face section loaded, OpenMesh repeating the last face it read
+// for the missing ones (the cow gave an open model and a convex-hull cage).
+TEST(MeshIo, OffCutInItsFacesIsTruncated) {
+  const std::string path = (scratch() / "whole.off").string();
+  save_mesh(sphere({0, 0, 0}, 1.0, 2), path);
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string error = error_of(write_text("cut.off", text.substr(0, text.size() - 200)));
+  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+  EXPECT_NE(error.find("faces"), std::string::npos) << error;
 }
 
 TEST(MeshIo, BadFilesAreClearErrors) {
