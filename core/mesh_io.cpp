@@ -164,9 +164,6 @@ void write_triangle_soup(const Mesh& m, const std::string& path) {
   write_file_atomically(path, out.str());
 }
 
-// The vertex count of the file: what an OFF/PLY header declares, the "v" lines of an OBJ (-1 for
-// STL or a header that cannot be read). Tells a truncated file from other damage, and which
-// vertices OpenMesh added itself.
 // The vertex and face counts an OFF or PLY header declares; false where there is no header to
 // read (the counts are then -1). Counts may be negative: the caller refuses those.
 bool header_counts(const std::string& path, long& vertices, long& faces) {
@@ -206,6 +203,9 @@ bool header_counts(const std::string& path, long& vertices, long& faces) {
   return found;
 }
 
+// The vertex count of the file: what an OFF/PLY header declares, the "v" lines of an OBJ (-1 for
+// STL or a header that cannot be read). Tells a truncated file from other damage, and which
+// vertices OpenMesh added itself.
 long declared_vertex_count(const std::string& path) {
   if (lower_extension(path) == ".obj") {
     std::ifstream in(path, std::ios::binary);
@@ -397,6 +397,29 @@ OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
   return copy;
 }
 
+// ASCII PLY: one line per element, so a file with fewer data lines than its header declares
+// elements is truncated (OpenMesh reads what is there and reports success: a cut file gave an
+// open model). Binary PLY is left to OpenMesh.
+void check_ply_data_lines(const std::string& path, const std::string& shown) {
+  std::ifstream in(path, std::ios::binary);
+  long declared = 0;
+  bool ascii = false;
+  std::string line;
+  while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+    std::istringstream l(line);
+    std::string a, b;
+    long n = 0;
+    if (l >> a >> b && a == "format") ascii = b == "ascii";
+    else if (a == "element" && l >> n && n > 0) declared += n;
+  }
+  if (!ascii) return;
+  long lines = 0;
+  while (std::getline(in, line)) lines += line.find_first_not_of(" \t\r\v\f") != std::string::npos;
+  if (lines < declared)
+    throw Error("cannot read '" + shown + "': the file is truncated (its header declares " + std::to_string(declared) +
+                " vertices and faces, it holds " + std::to_string(lines) + " lines of them)");
+}
+
 }  // namespace
 
 bool is_supported_mesh_extension(const std::string& path) {
@@ -458,6 +481,7 @@ Mesh load_mesh(const std::string& path) {
                   " faces, more than its " + std::to_string(long(bytes)) + " bytes can hold)");
   }
   if (lower_extension(path) == ".off") check_off_structure(read_path, path);
+  if (lower_extension(path) == ".ply") check_ply_data_lines(read_path, path);
   OMesh om;
   std::string messages;
   bool ok = false;

@@ -76,16 +76,18 @@ TEST(MeshIo, OffFacesSharingLinesLoadAsTheyAre) {
   }
 }
 
-// Regression: a file cut in its face section loaded, OpenMesh repeating the last face it read
-// for the missing ones (the cow gave an open model and a convex-hull cage).
-TEST(MeshIo, OffCutInItsFacesIsTruncated) {
-  const std::string path = (scratch() / "whole.off").string();
-  save_mesh(sphere({0, 0, 0}, 1.0, 2), path);
-  std::ifstream in(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string error = error_of(write_text("cut.off", text.substr(0, text.size() - 200)));
-  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
-  EXPECT_NE(error.find("faces"), std::string::npos) << error;
+// Regression: a file cut in its face section loaded: OpenMesh repeated the last OFF face it read
+// for the missing ones and read a cut ASCII PLY as far as it went (the cow gave an open model and
+// a convex-hull cage).
+TEST(MeshIo, FileCutInItsFacesIsTruncated) {
+  for (const char* ext : {".off", ".ply"}) {
+    const std::string path = (scratch() / (std::string("whole") + ext)).string();
+    save_mesh(sphere({0, 0, 0}, 1.0, 2), path);
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string error = error_of(write_text(std::string("cut") + ext, text.substr(0, text.size() - 200)));
+    EXPECT_NE(error.find("truncated"), std::string::npos) << ext << ": " << error;
+  }
 }
 
 TEST(MeshIo, BadFilesAreClearErrors) {
