@@ -126,8 +126,10 @@ void check_ascii_numbers(const std::string& path) {
   }
 }
 
-// Plain writers for meshes OpenMesh cannot hold (ASCII OBJ/OFF/PLY, binary STL).
-void write_triangle_soup(const Mesh& m, const std::string& path) {
+// Writes ASCII OBJ, OFF or PLY with 17 digits (OpenMesh 9 writes float: 7 digits, which moves a
+// cage far from the origin off its place), or binary STL (float by the format). The vertex order
+// and faces are the mesh's, manifold or not.
+void write_mesh_text(const Mesh& m, const std::string& path) {
   const std::string ext = lower_extension(path);
   std::ostringstream out;
   out.precision(17);
@@ -230,7 +232,8 @@ long declared_vertex_count(const std::string& path) {
 // indices (below it), in OpenMesh's order; a file that ends before its last face is truncated
 // (OpenMesh would repeat the last face it read). Comments (from '#' to the end of a line) are
 // ignored. Binary OFF is left to OpenMesh.
-void check_off_structure(const std::string& path, const std::string& shown) {
+// Fills `coordinates` with the vertices' first three numbers as doubles (4OFF excepted).
+void check_off_structure(const std::string& path, const std::string& shown, std::vector<Vec3>& coordinates) {
   std::ifstream in(path, std::ios::binary);
   std::vector<std::vector<std::string>> lines;  // tokens per non-empty line, comments removed
   for (std::string line; std::getline(in, line);) {
@@ -278,13 +281,15 @@ void check_off_structure(const std::string& path, const std::string& shown) {
     if (ti == 0 && li + 1 == lines.size() && lines[li].size() < 3) return;  // truncated inside the last line
     if (ti != 0 || lines[li].size() < 3)
       throw corrupt("vertex " + std::to_string(v) + " is not a line of three or more numbers");
+    Vec3 xyz;
     for (size_t k = 0; k < 3; ++k) {
       const std::string& c = lines[li][k];
       char* end = nullptr;
-      std::strtod(c.c_str(), &end);
+      xyz[int(k)] = std::strtod(c.c_str(), &end);
       if (end == c.c_str() || end != c.c_str() + c.size())
         throw corrupt("vertex " + std::to_string(v) + " has '" + shown_token(c) + "' for a coordinate");
     }
+    if (keyword.find('4') >= at) coordinates.push_back(xyz);  // 4OFF: homogeneous, OpenMesh's
     ++li, ti = 0;  // the rest of the line is skipped
   }
   auto truncated = [&](long f) {
@@ -420,6 +425,58 @@ void check_ply_data_lines(const std::string& path, const std::string& shown) {
                 " vertices and faces, it holds " + std::to_string(lines) + " lines of them)");
 }
 
+// The vertex coordinates of an ASCII OBJ ("v" lines) or ASCII PLY (x, y, z of a first "vertex"
+// element) file as doubles, in file order; empty where the file is of another kind.
+std::vector<Vec3> exact_obj_ply_coordinates(const std::string& path) {
+  std::vector<Vec3> out;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  auto parse = [&](const char* p, const int* columns) {  // columns: of x, y and z
+    Vec3 xyz = Vec3::Zero();
+    for (int column = 0, k = 0; k < 3 && *p; ++column) {
+      char* end = nullptr;
+      const double value = std::strtod(p, &end);
+      if (end == p) return false;
+      for (int c = 0; c < 3; ++c)
+        if (columns[c] == column) xyz[c] = value, ++k;
+      p = end;
+    }
+    out.push_back(xyz);
+    return true;
+  };
+  const std::string ext = lower_extension(path);
+  if (ext == ".obj") {
+    const int columns[3] = {0, 1, 2};
+    while (std::getline(in, line))
+      if (line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t') && !parse(line.c_str() + 2, columns))
+        return {};
+  } else if (ext == ".ply") {
+    long count = -1;
+    int columns[3] = {-1, -1, -1}, column = 0;
+    bool ascii = false, in_vertex = false, first_element = true;
+    while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+      std::istringstream l(line);
+      std::string a, b, c;
+      l >> a >> b;
+      if (a == "format") ascii = b == "ascii";
+      if (a == "element") {
+        in_vertex = first_element && b == "vertex" && l >> count;
+        first_element = false;
+      }
+      if (a == "property" && in_vertex) {
+        if (b == "list") return {};
+        l >> c;
+        if (c == "x" || c == "y" || c == "z") columns[c[0] - 'x'] = column;
+        ++column;
+      }
+    }
+    if (!ascii || count < 0 || columns[0] < 0 || columns[1] < 0 || columns[2] < 0) return {};
+    for (long v = 0; v < count && std::getline(in, line);)
+      if (line.find_first_not_of(" \t\r\v\f") != std::string::npos && (++v, !parse(line.c_str(), columns))) return {};
+  }
+  return out;
+}
+
 }  // namespace
 
 bool is_supported_mesh_extension(const std::string& path) {
@@ -480,7 +537,11 @@ Mesh load_mesh(const std::string& path) {
                   std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                   " faces, more than its " + std::to_string(long(bytes)) + " bytes can hold)");
   }
-  if (lower_extension(path) == ".off") check_off_structure(read_path, path);
+  // OpenMesh 9 reads ASCII coordinates as float: 7 digits, which moves the vertices of a model far
+  // from the origin by a visible part of its size. The file's own digits replace them below.
+  std::vector<Vec3> exact;
+  if (lower_extension(path) == ".off") check_off_structure(read_path, path, exact);
+  else exact = exact_obj_ply_coordinates(read_path);
   if (lower_extension(path) == ".ply") check_ply_data_lines(read_path, path);
   OMesh om;
   std::string messages;
@@ -548,6 +609,8 @@ Mesh load_mesh(const std::string& path) {
       mesh.V(vh.idx(), k) = p[k];
     }
   }
+  if (exact.size() >= size_t(std::min<long>(declared, long(kept))) && declared > 0)
+    for (long i = 0; i < std::min<long>(declared, long(kept)); ++i) mesh.V.row(Eigen::Index(i)) = exact[size_t(i)].transpose();
   std::vector<std::array<int, 3>> tris;
   tris.reserve(om.n_faces());
   for (auto fh : om.faces()) {
@@ -567,40 +630,7 @@ Mesh load_mesh(const std::string& path) {
 void save_mesh(const Mesh& mesh, const std::string& path) {
   if (!is_supported_mesh_extension(path))
     throw Error("cannot write '" + path + "': unsupported format (use .obj, .off, .ply or .stl)");
-  OMesh om;
-  std::vector<OMesh::VertexHandle> vh(static_cast<size_t>(mesh.V.rows()));
-  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i)
-    vh[static_cast<size_t>(i)] = om.add_vertex(OMesh::Point(mesh.V(i, 0), mesh.V(i, 1), mesh.V(i, 2)));
-  {
-    std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
-    CapturedOpenMeshErrors captured;
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-      om.add_face(vh[mesh.F(f, 0)], vh[mesh.F(f, 1)], vh[mesh.F(f, 2)]);
-  }
-  if (static_cast<Eigen::Index>(om.n_faces()) != mesh.F.rows()) {
-    // OpenMesh holds only manifold meshes; a non-manifold model (a deformed input, say) is
-    // written as it is, vertex order and faces unchanged.
-    write_triangle_soup(mesh, path);
-    return;
-  }
-
-  const std::string tmp = temporary_sibling(path);
-  bool ok = false;
-  std::string messages;
-  {
-    std::lock_guard<std::mutex> lock(openmesh_stream_mutex());
-    CapturedOpenMeshErrors captured;
-    OpenMesh::IO::Options opt;
-    if (lower_extension(path) == ".stl") opt += OpenMesh::IO::Options::Binary;
-    ok = OpenMesh::IO::write_mesh(om, tmp, opt, 17);
-    messages = captured.text.str();
-  }
-  if (!ok) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw Error("cannot write '" + path + "': the folder does not exist or is not writable");
-  }
-  rename_into_place(tmp, path);
+  write_mesh_text(mesh, path);
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

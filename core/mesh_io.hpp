@@ -10,13 +10,14 @@ namespace cagekit {
 // Throws Error (one line: file name and problem) for a missing, unreadable, empty, truncated or
 // unsupported file, an unknown extension, NaN or infinite coordinates, coordinates beyond 1e150,
 // and face indices out of range. Faces with a repeated vertex are dropped (they bound no area).
+// ASCII OBJ, OFF and PLY coordinates are read as doubles (OpenMesh reads them as float).
 Mesh load_mesh(const std::string& path);
 
 // Writes a triangle mesh; the format follows the extension (.obj .off .ply .stl, any case).
 // The file is written to a temporary sibling and renamed into place, so a failure (bad path,
 // full disk) never leaves a half-written file where `path` was. Throws Error on failure.
-// Vertex order and faces are kept; a non-manifold mesh (which OpenMesh cannot hold) goes through
-// plain writers (ASCII OBJ/OFF/PLY, binary STL).
+// Vertex order and faces are kept, manifold or not. OBJ, OFF and PLY are ASCII with 17 digits
+// (doubles round-trip); STL is binary, float by the format.
 void save_mesh(const Mesh& mesh, const std::string& path);
 
 // True when the extension is one save_mesh/load_mesh understands.

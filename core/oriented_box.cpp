@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 
 namespace cagekit {
 
@@ -109,25 +110,47 @@ OrientedBox model_oriented_box(const Mesh& model) {
   const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(cov).eigenvalues();  // increasing
   const bool ambiguous = ev[1] > 0.8 * ev[2] || ev[0] > 0.8 * ev[1];
   if (!ambiguous) return pca;
-  // Candidate frames from the normals of the largest faces (first in file order among equals).
+  // Faces as (area, unit normal); candidate frames from the normals of the largest faces (first
+  // in file order among equals). Areas are compared in steps of 1e-6 of the largest: a rotation
+  // changes them by rounding, which must not reorder faces of equal area.
   std::vector<std::pair<double, Vec3>> faces;
+  double largest_area = 0.0, total_area = 0.0;
   for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
     const Vec3 a = point_at(size_t(model.F(f, 0))), b = point_at(size_t(model.F(f, 1))),
                c = point_at(size_t(model.F(f, 2)));
     const Vec3 nrm = (b - a).cross(c - a);
     if (nrm.norm() > 0) faces.emplace_back(nrm.norm(), nrm.normalized());
+    largest_area = std::max(largest_area, nrm.norm());
+    total_area += nrm.norm();
   }
-  std::stable_sort(faces.begin(), faces.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::vector<size_t> by_area(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) by_area[i] = i;
+  auto area_step = [&](size_t i) { return std::round(faces[i].first / largest_area * 1e6); };
+  std::stable_sort(by_area.begin(), by_area.end(), [&](size_t x, size_t y) { return area_step(x) > area_step(y); });
   std::vector<Vec3> normals;
-  for (const auto& [area, nrm] : faces) {
+  for (size_t i : by_area) {
     bool distinct = true;
-    for (const Vec3& m : normals) distinct &= std::abs(m.dot(nrm)) < 0.999;
-    if (distinct) normals.push_back(nrm);
+    for (const Vec3& m : normals) distinct &= std::abs(m.dot(faces[i].second)) < 0.999;
+    if (distinct) normals.push_back(faces[i].second);
     if (normals.size() == 8) break;
   }
-  double best_volume = pca.half_extents.prod();
-  Mat3 best;
-  bool found = false;
+  struct Candidate {
+    Mat3 frame;
+    double volume, aligned;  // box volume; share of the surface area facing along an axis
+  };
+  auto candidate = [&](const Mat3& frame) {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (size_t v = 0; v < n; ++v) {
+      const Vec3 local = frame.transpose() * (point_at(v) - mean);
+      lo = lo.cwiseMin(local);
+      hi = hi.cwiseMax(local);
+    }
+    double aligned = 0.0;
+    for (const auto& [area, nrm] : faces)
+      if ((frame.transpose() * nrm).cwiseAbs().maxCoeff() > 0.999) aligned += area;
+    return Candidate{frame, (0.5 * (hi - lo)).prod(), aligned / total_area};
+  };
+  std::vector<Candidate> candidates = {candidate(pca.axes)};
   for (size_t i = 0; i < normals.size(); ++i)
     for (size_t j = i + 1; j < normals.size(); ++j) {
       if (std::abs(normals[i].dot(normals[j])) > 0.95) continue;
@@ -135,16 +158,25 @@ OrientedBox model_oriented_box(const Mesh& model) {
       frame.col(0) = normals[i];
       frame.col(1) = (normals[j] - normals[j].dot(normals[i]) * normals[i]).normalized();
       frame.col(2) = frame.col(0).cross(frame.col(1));
-      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-      for (size_t v = 0; v < n; ++v) {
-        const Vec3 local = frame.transpose() * (point_at(v) - mean);
-        lo = lo.cwiseMin(local);
-        hi = hi.cwiseMax(local);
-      }
-      const double volume = (0.5 * (hi - lo)).prod();
-      if (volume < 0.98 * best_volume) best_volume = volume, best = frame, found = true;
+      candidates.push_back(candidate(frame));
     }
-  return found ? box_in_frame(n, point_at, best, mean, cov.trace()) : pca;
+  // A model whose faces mostly face along some frame's axes (a machined part, a cross): the
+  // grid follows the frame that aligns the most area (the least volume among those within 1%
+  // of it). Otherwise the least volume, the PCA frame kept unless another is 2% smaller.
+  size_t best = 0;
+  double most_aligned = 0.0;
+  for (const Candidate& c : candidates) most_aligned = std::max(most_aligned, c.aligned);
+  if (most_aligned >= 0.5) {
+    best = candidates.size();
+    for (size_t i = 0; i < candidates.size(); ++i)
+      if (candidates[i].aligned >= most_aligned - 0.01 &&
+          (best == candidates.size() || candidates[i].volume < 0.98 * candidates[best].volume))
+        best = i;
+  } else {
+    for (size_t i = 1; i < candidates.size(); ++i)
+      if (candidates[i].volume < 0.98 * candidates[best].volume) best = i;
+  }
+  return best == 0 ? pca : box_in_frame(n, point_at, candidates[best].frame, mean, cov.trace());
 }
 
 Mesh box_mesh(const OrientedBox& box, double margin) {

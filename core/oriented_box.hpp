@@ -25,9 +25,13 @@ OrientedBox pca_oriented_box(const std::vector<Vec3>& points);
 OrientedBox pca_oriented_box(const Points& points);
 
 // The model's box, which the voxel grid follows: the PCA box, except where the PCA axes are
-// ambiguous (two covariance eigenvalues within 20%: a cube, an octahedron, a sphere), where the
-// frame spanned by the normals of two of the largest faces is taken if its box is at least 2%
-// smaller. Rotating the model rotates the box either way.
+// ambiguous (two covariance eigenvalues within 20%: a cube, a cross, a rotor, a sphere). There
+// the candidates are the PCA frame and the frames spanned by the normals of two of the largest
+// faces. A model with half or more of its area facing along some candidate's axes (a machined
+// part, a cross) gets the candidate aligning the most area (PCA's turn about a symmetry axis is
+// set by rounding, so a rotated copy would get another grid); else the one with the least box
+// volume, PCA's unless another is 2% smaller. Rotating the model rotates the box, except for
+// round models without such faces, where PCA's turn stays arbitrary.
 OrientedBox model_oriented_box(const Mesh& model);
 
 // The box as a closed triangle mesh (8 vertices, 12 outward triangles), grown by `margin`.

@@ -55,6 +55,20 @@ TEST(MeshIo, RoundTripsEveryFormat) {
   }
 }
 
+// Regression: OpenMesh reads and writes ASCII coordinates as float, which moved a model 1e5 from
+// the origin by up to 0.004 (its cage could leave it when saved).
+TEST(MeshIo, AsciiFormatsKeepDoublesFarFromTheOrigin) {
+  const Mesh m = sphere({3e4, -5e4, 7e4}, 1.0, 2);
+  for (const char* ext : {".obj", ".off", ".ply"}) {
+    const std::string path = (scratch() / (std::string("far") + ext)).string();
+    save_mesh(m, path);
+    const Mesh back = load_mesh(path);
+    ASSERT_EQ(back.V.rows(), m.V.rows()) << ext;
+    EXPECT_EQ(back.V, m.V) << ext;
+    EXPECT_EQ(back.F, m.F) << ext;
+  }
+}
+
 // The faces of an OFF file as one stream of tokens, on one line or two per line, are the
 // file's faces (regression: they were cut as colours after the first face, and OpenMesh then
 // repeated that face for every declared one).

@@ -39,3 +39,19 @@ TEST(OrientedBox, BoxMeshIsOutwardAndGrownByTheMargin) {
     volume += vertex(m, m.F(f, 0)).dot(vertex(m, m.F(f, 1)).cross(vertex(m, m.F(f, 2)))) / 6.0;
   EXPECT_NEAR(volume, 3.0 * 5.0 * 7.0, 1e-9);
 }
+
+// A model whose PCA leaves two axes ambiguous (equal variances): PCA's turn about the third is
+// set by rounding, so the box of a rotated copy used to be another box. A cross of two equal
+// bars has its faces along the bars: its box follows them, in any pose.
+TEST(OrientedBox, AmbiguousModelBoxRotatesWithTheModel) {
+  const Mesh cross = concatenate(axis_box({-3, -0.5, -0.25}, {3, 0.5, 0.25}), axis_box({-0.5, -3, -0.25}, {0.5, 3, 0.25}));
+  for (const Mat3& R : {Mat3(Mat3::Identity()), rotation(0.4, -1.1, 2.0), rotation(2.9, 0.3, -0.7)}) {
+    const OrientedBox b = model_oriented_box(transformed(cross, R, {1e3, -2e3, 5e2}));
+    // 6 x 6 x 0.5, not the 45-degree square of least area, nor a turn in between.
+    EXPECT_NEAR(b.half_extents[0], 3.0, 1e-9);
+    EXPECT_NEAR(b.half_extents[1], 3.0, 1e-9);
+    EXPECT_NEAR(b.half_extents[2], 0.25, 1e-9);
+    for (int k = 0; k < 3; ++k)  // each axis along a bar or across both
+      EXPECT_NEAR((R.transpose() * b.axes.col(k)).cwiseAbs().maxCoeff(), 1.0, 1e-9);
+  }
+}
