@@ -47,6 +47,7 @@ Mesh posed(const Mesh& m, const std::string& pose, unsigned seed) {
   } else if (pose == "far") {
     t = Vec3(u(rng), u(rng), u(rng)).normalized() * 1e4 * size;
   }
+  if (pose == "as given") return out;  // untouched: (v - c) + c is not always v in floating point
   for (Eigen::Index i = 0; i < m.V.rows(); ++i)
     out.V.row(i) = (A * (vertex(m, int(i)) - centre) + centre + t).transpose();
   return out;
