@@ -609,8 +609,16 @@ Mesh load_mesh(const std::string& path) {
       mesh.V(vh.idx(), k) = p[k];
     }
   }
-  if (exact.size() >= size_t(std::min<long>(declared, long(kept))) && declared > 0)
-    for (long i = 0; i < std::min<long>(declared, long(kept)); ++i) mesh.V.row(Eigen::Index(i)) = exact[size_t(i)].transpose();
+  // The file's digits, where they are OpenMesh's vertices to float precision (a vertex OpenMesh
+  // read otherwise, or skipped, keeps OpenMesh's reading for all).
+  const Eigen::Index exact_rows = std::min<Eigen::Index>(Eigen::Index(std::max(0L, declared)), mesh.V.rows());
+  bool exact_matches = exact_rows > 0 && exact.size() >= size_t(exact_rows);
+  for (Eigen::Index i = 0; i < exact_rows && exact_matches; ++i)
+    exact_matches = ((exact[size_t(i)] - mesh.V.row(i).transpose()).array().abs() <=
+                     1e-6 * (1.0 + mesh.V.row(i).transpose().array().abs()))
+                        .all();
+  if (exact_matches)
+    for (Eigen::Index i = 0; i < exact_rows; ++i) mesh.V.row(i) = exact[size_t(i)].transpose();
   std::vector<std::array<int, 3>> tris;
   tris.reserve(om.n_faces());
   for (auto fh : om.faces()) {
