@@ -14,6 +14,9 @@ for f in cube.off octahedron.off hedra.off u.off; do
   [ -f "build/cgal-data/data/meshes/$f" ] && { printf '\x00'; cat "build/cgal-data/data/meshes/$f"; } > "build-fuzz/corpus/seed-$f"
 done
 printf '\x00OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > build-fuzz/corpus/seed-tet
+printf '\x01v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' > build-fuzz/corpus/seed-tet-obj
+printf '\x02ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > build-fuzz/corpus/seed-tet-ply
+printf '\x00OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 3 0 1 3\n3 0 3 2 3 1 2 3\n' > build-fuzz/corpus/seed-tet-shared-lines
 # OpenMesh keeps (and never frees) one small allocation per stream connection; not ours to fix.
 LSAN_OPTIONS=suppressions=fuzz/lsan.supp build-fuzz/bin/cagekit-fuzz build-fuzz/corpus -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=20000 \
   -artifact_prefix=fuzz/crashes/ -print_final_stats=1
