@@ -201,6 +201,7 @@ bool header_counts(const std::string& path, long& vertices, long& faces) {
         if (b == "face") faces = n, found = true;
       }
     }
+    if (vertices >= 0 && faces < 0) faces = 0;  // no face element: a point cloud
   }
   return found;
 }
@@ -402,21 +403,29 @@ OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
   return copy;
 }
 
-// ASCII PLY: one line per element, so a file with fewer data lines than its header declares
-// elements is truncated (OpenMesh reads what is there and reports success: a cut file gave an
-// open model). Binary PLY is left to OpenMesh.
-void check_ply_data_lines(const std::string& path, const std::string& shown) {
+// PLY, before OpenMesh reads it: the header must end ("end_header"; OpenMesh 9 loops forever on
+// a header with an unknown keyword and no end, found by the fuzzer). ASCII PLY has one line per
+// element, so a file with fewer data lines than its header declares elements is truncated
+// (OpenMesh reads what is there and reports success: a cut file gave an open model). Binary
+// data is left to OpenMesh.
+void check_ply_structure(const std::string& path, const std::string& shown) {
   std::ifstream in(path, std::ios::binary);
   long declared = 0;
-  bool ascii = false;
+  bool ascii = false, ended = false;
   std::string line;
-  while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+  while (std::getline(in, line)) {
+    if (line.rfind("end_header", 0) == 0) {
+      ended = true;
+      break;
+    }
     std::istringstream l(line);
     std::string a, b;
     long n = 0;
     if (l >> a >> b && a == "format") ascii = b == "ascii";
     else if (a == "element" && l >> n && n > 0) declared += n;
   }
+  if (!ended)
+    throw Error("cannot read '" + shown + "': its PLY header has no end_header line (the file is truncated or corrupt)");
   if (!ascii) return;
   long lines = 0;
   while (std::getline(in, line)) lines += line.find_first_not_of(" \t\r\v\f") != std::string::npos;
@@ -542,7 +551,7 @@ Mesh load_mesh(const std::string& path) {
   std::vector<Vec3> exact;
   if (lower_extension(path) == ".off") check_off_structure(read_path, path, exact);
   else exact = exact_obj_ply_coordinates(read_path);
-  if (lower_extension(path) == ".ply") check_ply_data_lines(read_path, path);
+  if (lower_extension(path) == ".ply") check_ply_structure(read_path, path);
   OMesh om;
   std::string messages;
   bool ok = false;

@@ -162,6 +162,21 @@ std::vector<Case> corpus() {
     t.insert(t.size() / 2 + 700 < t.size() ? 700 : t.size() / 2, 1, '\0');
     c.push_back({"nul_in_ascii.off", t, Expect::Error});  // corrupt: an error, and promptly
   }
+  // Regression (fuzzer, 600 s): a PLY header with an unknown keyword and no end_header made
+  // OpenMesh loop forever.
+  c.push_back({"ply_header_without_end.ply",
+               std::string("ply\nformat ascii 1.0\nek\0ment vertex 4\npropehar int vertex_indi\xff\xff\xff\n3  3\n", 71),
+               Expect::Error});
+  // A PLY with a vertex element and no face element is a point cloud (it was refused: "a
+  // negative face count").
+  c.push_back({"point_cloud.ply", [&] {
+                 const Mesh pc = test::sphere({0, 0, 0}, 1.0, 2);
+                 std::ostringstream t;
+                 t << "ply\nformat ascii 1.0\nelement vertex " << pc.V.rows()
+                   << "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+                 for (Eigen::Index i = 0; i < pc.V.rows(); ++i) t << pc.V(i, 0) << " " << pc.V(i, 1) << " " << pc.V(i, 2) << "\n";
+                 return t.str();
+               }(), Expect::Cage});
   c.push_back({"point_cloud.off", [&] {
                  Mesh pc;
                  pc.V = test::sphere({0, 0, 0}, 1.0, 4).V;
