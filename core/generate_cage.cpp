@@ -45,11 +45,34 @@ OrientedBox validated_model_box(const Mesh& model) {
   return box;
 }
 
+namespace {
+
+// The model box as its own frame: centre 0, axes the identity (box coordinates, partial_cages.hpp).
+OrientedBox own_frame(const OrientedBox& box) {
+  OrientedBox local;
+  local.half_extents = box.half_extents;
+  return local;
+}
+
+// Maps what was computed in box coordinates of `box` (frame, narrow boxes) to world coordinates.
+void frame_to_world(const OrientedBox& box, VoxelGrid& grid, Decomposition& parts) {
+  grid.frame.origin = box.center + box.axes * grid.frame.origin;
+  grid.frame.axes = box.axes * grid.frame.axes;
+  for (OrientedBox& b : parts.narrow_boxes) {
+    b.center = box.center + box.axes * b.center;
+    b.axes = box.axes * b.axes;
+  }
+}
+
+}  // namespace
+
 VoxelLayers compute_voxel_layers(const Mesh& model, double voxel_size) {
   VoxelLayers layers;
   layers.model_box = validated_model_box(model);
-  layers.grid = voxelize(model, make_voxel_frame(layers.model_box, voxel_size));
-  layers.parts = decompose(model, layers.grid);
+  const Mesh local = world_to_box(layers.model_box, model);  // as generate_cage works
+  layers.grid = voxelize(local, make_voxel_frame(own_frame(layers.model_box), voxel_size));
+  layers.parts = decompose(local, layers.grid);
+  frame_to_world(layers.model_box, layers.grid, layers.parts);
   return layers;
 }
 
@@ -64,7 +87,7 @@ namespace {
 
 // Voxels, parts, partial cages, union and refinement at r.voxel_size (r.model_box set), with
 // progress from `from` to `to`; fills r's stages and adds to its stage timings (evaluation
-// excluded).
+// excluded). All in box coordinates: `model` and r.model_box are in the box's own frame.
 // clearance() gives the model's clearance structure (built on another thread).
 void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::function<const ModelClearance&()>& clearance,
                   const std::function<void(double, const char*)>& step, double from, double to, CageResult& r) {
@@ -101,7 +124,7 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
   }
   Mesh merged = merge_coplanar_faces(u.mesh, 1e-7, &r.refine_stats);
   const double delta = opt.delta == 0.0 ? r.voxel_size : opt.delta;
-  Mesh world = grid_to_world(frame, merged);
+  Mesh local = grid_to_world(frame, merged);
   if (delta > 0.0) {
     const ModelClearance& model_clearance = clearance();
     auto refine = [&](Mesh cage, RefineStats* stats) {
@@ -130,7 +153,7 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
     };
     std::future<std::optional<Candidate>> hull_future;
     if (opt.try_convex_hull && model.V.rows() <= 100000) {
-      const double union_volume = std::abs(signed_volume(world));
+      const double union_volume = std::abs(signed_volume(local));
       hull_future = std::async(std::launch::async, [&, union_volume]() -> std::optional<Candidate> {
         constexpr Eigen::Index kMaxHullVertices = 400;
         // Grown about one voxel where the model is thinnest, so that collapses have room.
@@ -144,34 +167,41 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
           return std::nullopt;
         Candidate c;
         c.cage = refine(hull, &c.stats);
-        c.model = measure_model(model);
+        c.model = measure_model(model);  // E_c does not depend on the frame
         return c;
       });
     }
-    world = refine(std::move(world), &r.refine_stats);
+    r.cage = refine(std::move(local), &r.refine_stats);
     if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
       // The stats are those of the cage kept.
       if (better_cage(cage_quality(hull->cage, hull->model), int(hull->cage.V.rows()),
-                      cage_quality(world, hull->model), int(world.V.rows()))) {
-        world = std::move(hull->cage);
+                      cage_quality(r.cage, hull->model), int(r.cage.V.rows()))) {
+        r.cage = std::move(hull->cage);
         r.refine_stats = hull->stats;
         r.cage_source = "convex hull";
       }
     }
+  } else {
+    r.cage = std::move(local);
   }
-  r.cage = std::move(world);
   r.ms.refine += clock.lap();
 }
 
 }  // namespace
 
-CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const ProgressCallback& progress) {
+CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, const ProgressCallback& progress) {
   auto step = [&](double fraction, const char* stage) {
     if (progress && !progress(fraction, stage)) throw Cancelled();
   };
   Stopwatch clock, total;
   CageResult r;
-  r.model_box = validated_model_box(model);
+  const OrientedBox world_box = validated_model_box(world_model);
+  // The method runs in the box's own frame (box coordinates): a rotated or moved model is the
+  // same model there but for rounding, where in world coordinates rounding decided near ties
+  // (voxel planes a little tilted, folds seen or not by exact predicates) differently in every
+  // pose. The results are mapped to world coordinates at the end.
+  const Mesh model = world_to_box(world_box, world_model);
+  r.model_box = own_frame(world_box);
 
   // The model's clearance grid for refinement builds on a second thread while the voxels and
   // the union are computed.
@@ -225,10 +255,15 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& opt, const Pr
     r.ms = both;
   }
 
+  r.model_box = world_box;
+  frame_to_world(world_box, r.grid, r.parts);
+  r.initial_cage = box_to_world(world_box, r.initial_cage);
+  r.cage = box_to_world(world_box, r.cage);
+
   if (opt.evaluate) {
     step(0.9, "checking the cage");
     Stopwatch check;
-    r.evaluation = evaluate_cage(r.cage, model);
+    r.evaluation = evaluate_cage(r.cage, world_model);
     r.ms.evaluate = check.lap();
   }
   r.ms.total = total.lap();

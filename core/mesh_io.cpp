@@ -290,7 +290,7 @@ void check_off_structure(const std::string& path, const std::string& shown, std:
       if (end == c.c_str() || end != c.c_str() + c.size())
         throw corrupt("vertex " + std::to_string(v) + " has '" + shown_token(c) + "' for a coordinate");
     }
-    if (keyword.find('4') >= at) coordinates.push_back(xyz);  // 4OFF: homogeneous, OpenMesh's
+    if (keyword.find('4') >= at) coordinates.push_back(xyz);  // 4OFF is homogeneous: OpenMesh's reading stands
     ++li, ti = 0;  // the rest of the line is skipped
   }
   auto truncated = [&](long f) {

@@ -181,6 +181,14 @@ Mesh world_to_grid(const VoxelFrame& frame, const Mesh& world_mesh) {
   return transformed(world_mesh, [&](const Vec3& p) { return frame.to_grid(p); });
 }
 
+Mesh world_to_box(const OrientedBox& box, const Mesh& world_mesh) {
+  return transformed(world_mesh, [&](const Vec3& p) { return Vec3(box.axes.transpose() * (p - box.center)); });
+}
+
+Mesh box_to_world(const OrientedBox& box, const Mesh& box_mesh) {
+  return transformed(box_mesh, [&](const Vec3& b) { return Vec3(box.center + box.axes * b); });
+}
+
 PartialCages build_partial_cages(const VoxelGrid& grid, const Decomposition& parts) {
   const VoxelFrame& frame = grid.frame;
   PartialCages cages;

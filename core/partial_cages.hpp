@@ -32,4 +32,9 @@ Mesh grid_to_world(const VoxelFrame& frame, const Mesh& grid_mesh);
 // The mesh mapped from world coordinates to grid coordinates of `frame`.
 Mesh world_to_grid(const VoxelFrame& frame, const Mesh& world_mesh);
 
+// Box coordinates: axes^T (p - center) of the model box `box`, the box's own frame. A rotated
+// or moved model has the same box coordinates but for rounding.
+Mesh world_to_box(const OrientedBox& box, const Mesh& world_mesh);
+Mesh box_to_world(const OrientedBox& box, const Mesh& box_mesh);
+
 }  // namespace cagekit

@@ -159,15 +159,18 @@ class CandidateHeap {
 // Halfedges into the ring from outside keep their fans and targets, so their entries stay.
 // A refused edge is tried again only when its neighbourhood changes. cost(h) may depend only on
 // both endpoints' data and v0's fan. accept(h) decides a candidate, topology_allows included.
-// before(v0, v1) runs just before the collapse, after(v0, v1) just after it.
+// before(v0, v1) runs just before the collapse, after(v0, v1) just after it. Costs are rounded
+// to multiples of tie_step, so that costs equal but for rounding (a voxel staircase is full of
+// them, and a moved model rounds differently) tie exactly and go in halfedge order.
 template <class Cost, class Accept, class Before, class After>
-int queue_collapse(OMesh& m, double max_cost, Cost cost, Accept accept, Before before, After after) {
+int queue_collapse(OMesh& m, double max_cost, double tie_step, Cost cost, Accept accept, Before before, After after) {
   std::vector<uint32_t> version(m.n_vertices(), 0);
   CandidateHeap heap(m.n_halfedges());
   auto push = [&](HH h) {
     if (m.status(m.edge_handle(h)).deleted()) return;
-    const double c = cost(h);
+    double c = cost(h);
     if (!(c <= max_cost)) return;
+    c = std::round(c / tie_step) * tie_step;
     const int from = m.from_vertex_handle(h).idx(), to = m.to_vertex_handle(h).idx();
     heap.push({c, h.idx(), from, to, version[size_t(from)]});
   };
@@ -249,7 +252,7 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
   }
   // Shortest first; an edge whose collapse would change the surface waits for its neighbourhood to change.
   const int n = queue_collapse(
-      m, std::numeric_limits<double>::infinity(),
+      m, std::numeric_limits<double>::infinity(), 1e-9 * diag,
       [&](HH h) {
         return corner[size_t(m.from_vertex_handle(h).idx())] ? std::numeric_limits<double>::infinity()
                                                               : edge_length(m, h);
@@ -486,7 +489,7 @@ Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& 
   OMesh m = to_openmesh(cage);
   SafeCageEditor editor(m, model, std::pow(1e-6 * delta * delta, 2));
   const int n = queue_collapse(
-      m, delta, [&](HH h) { return edge_length(m, h); },
+      m, delta, 1e-9 * delta, [&](HH h) { return edge_length(m, h); },
       [&](HH h) {
         return topology_allows(m, h) && editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h);
       },
@@ -555,7 +558,7 @@ Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& 
   SafeCageEditor editor(m, model, std::pow(1e-6 * max_distance * max_distance, 2));
   std::vector<PlaneList> planes = vertex_planes(m);
   const int n = queue_collapse(
-      m, max_distance * max_distance,
+      m, max_distance * max_distance, 1e-9 * max_distance * max_distance,
       [&](HH h) {
         const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
         return outward_error(planes[size_t(v0.idx())], planes[size_t(v1.idx())], pos(m, v1));

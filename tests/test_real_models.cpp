@@ -64,3 +64,43 @@ TEST_P(PoseStability, RotatedAndTranslatedCopyGivesSameGroupsAndParts) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability, ::testing::Values("cow", "hand", "armadillo"));
+
+// The method runs in the model box's own frame, and refinement breaks near ties of cost by
+// index: a rotated copy, or one moved 1e4 times its size away, gets the same cage, moved. (Not
+// for every model: where rounding still decides an exact test, the cages differ; the hand's by
+// a few refused collapses, with the same vertex count.)
+class RigidMotion : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RigidMotion, RotatedOrMovedCopyGetsTheSameCageMoved) {
+  const Mesh model = load_mesh(cgal_model(GetParam() + ".off"));
+  const double diag = bounding_diagonal(model.V);
+  GenerateOptions opt;
+  opt.resolution = 24;
+  const CageResult a = generate_cage(model, opt);
+  struct Pose {
+    Mat3 R;
+    Vec3 t;
+  };
+  for (const Pose& pose : {Pose{rotation(0.9, -0.4, 2.1), Vec3(3, -2, 5) * diag},
+                           Pose{Mat3::Identity(), Vec3(0.6, -0.48, 0.64) * 1e4 * diag}}) {
+    const CageResult b = generate_cage(transformed(model, pose.R, pose.t), opt);
+    EXPECT_EQ(a.parts.inner_groups, b.parts.inner_groups);
+    EXPECT_EQ(a.parts.broad_parts, b.parts.broad_parts);
+    EXPECT_EQ(a.parts.narrow_parts, b.parts.narrow_parts);
+    EXPECT_NEAR(a.voxel_size, b.voxel_size, 1e-9 * diag);
+    EXPECT_TRUE(b.evaluation.checks.encloses) << b.evaluation.checks.failures();
+    ASSERT_EQ(a.cage.V.rows(), b.cage.V.rows());
+    EXPECT_EQ(a.cage.F.rows(), b.cage.F.rows());
+    double worst = 0.0;  // each vertex of b at a moved vertex of a
+    for (Eigen::Index i = 0; i < b.cage.V.rows(); ++i) {
+      double nearest = HUGE_VAL;
+      for (Eigen::Index j = 0; j < a.cage.V.rows(); ++j)
+        nearest = std::min(nearest, (vertex(b.cage, int(i)) - (pose.R * vertex(a.cage, int(j)) + pose.t)).norm());
+      worst = std::max(worst, nearest);
+    }
+    EXPECT_LT(worst, 1e-6 * diag);
+    EXPECT_NEAR(a.evaluation.quality, b.evaluation.quality, 1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(CgalData, RigidMotion, ::testing::Values("cow", "elephant", "armadillo"));
