@@ -16,6 +16,7 @@
 #include <mutex>
 #include <random>
 #include <cctype>
+#include <set>
 #include <sstream>
 #include <string_view>
 
@@ -403,26 +404,59 @@ OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
   return copy;
 }
 
-// PLY, before OpenMesh reads it: the header must end ("end_header"; OpenMesh 9 loops forever on
-// a header with an unknown keyword and no end, found by the fuzzer). ASCII PLY has one line per
-// element, so a file with fewer data lines than its header declares elements is truncated
-// (OpenMesh reads what is there and reports success: a cut file gave an open model). Binary
-// data is left to OpenMesh.
+// PLY, before OpenMesh reads it. The header must be well formed: "ply", a format line, then
+// comment, obj_info, element (name, count) and property (type and name, or list, two types and
+// name) lines with known types, and end_header; OpenMesh 9 loops forever on some malformed
+// headers (found by the fuzzer: an unknown keyword and no end; an unknown property type). ASCII
+// PLY has one line per element, so a file with fewer data lines than its header declares
+// elements is truncated (OpenMesh reads what is there and reports success: a cut file gave an
+// open model). Binary data is left to OpenMesh.
 void check_ply_structure(const std::string& path, const std::string& shown) {
+  static const std::set<std::string> types = {"char",  "uchar", "short",  "ushort", "int",    "uint",
+                                              "float", "double", "int8",  "uint8",  "int16",  "uint16",
+                                              "int32", "uint32", "float32", "float64"};
   std::ifstream in(path, std::ios::binary);
-  long declared = 0;
-  bool ascii = false, ended = false;
+  auto corrupt = [&](long number, const std::string& line) {
+    std::string shown_line = line.substr(0, 40);
+    for (char& c : shown_line)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+    return Error("cannot read '" + shown + "': its PLY header is corrupt at line " + std::to_string(number) + " ('" +
+                 shown_line + "')");
+  };
+  long declared = 0, number = 0;
+  bool ascii = false, ended = false, in_element = false;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.rfind("end_header", 0) == 0) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream l(line);
+    std::vector<std::string> w;
+    for (std::string t; l >> t;) w.push_back(t);
+    if (number == 1) {
+      if (w.size() != 1 || w[0] != "ply") throw corrupt(number, line);
+      continue;
+    }
+    if (w.empty()) throw corrupt(number, line);
+    if (w[0] == "end_header" && w.size() == 1) {
       ended = true;
       break;
     }
-    std::istringstream l(line);
-    std::string a, b;
-    long n = 0;
-    if (l >> a >> b && a == "format") ascii = b == "ascii";
-    else if (a == "element" && l >> n && n > 0) declared += n;
+    if (w[0] == "comment" || w[0] == "obj_info") continue;
+    char* end = nullptr;
+    if (w[0] == "format" && w.size() == 3 && number == 2 &&
+        (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian")) {
+      ascii = w[1] == "ascii";
+    } else if (w[0] == "element" && w.size() == 3) {
+      const long n = std::strtol(w[2].c_str(), &end, 10);
+      if (end != w[2].c_str() + w[2].size() || n < 0) throw corrupt(number, line);
+      declared += n;
+      in_element = true;
+    } else if (w[0] == "property" && in_element &&
+               ((w.size() == 3 && types.count(w[1])) ||
+                (w.size() == 5 && w[1] == "list" && types.count(w[2]) && types.count(w[3])))) {
+    } else {
+      throw corrupt(number, line);
+    }
   }
   if (!ended)
     throw Error("cannot read '" + shown + "': its PLY header has no end_header line (the file is truncated or corrupt)");

@@ -167,6 +167,12 @@ std::vector<Case> corpus() {
   c.push_back({"ply_header_without_end.ply",
                std::string("ply\nformat ascii 1.0\nek\0ment vertex 4\npropehar int vertex_indi\xff\xff\xff\n3  3\n", 71),
                Expect::Error});
+  // Regression (fuzzer, second run): OpenMesh also looped forever on an unknown property type.
+  c.push_back({"ply_unknown_property_type.ply",
+               "ply\nformat ascii 1.0\nelement vertex 4\nproperty doubl-1.192000 e x\nproperty double y\n"
+               "property double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+               "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+               Expect::Error});
   // A PLY with a vertex element and no face element is a point cloud (it was refused: "a
   // negative face count").
   c.push_back({"point_cloud.ply", [&] {
