@@ -83,7 +83,17 @@ Points tool_positions(const EditorState& s, glm::vec2 pos) {
       t = v3(on_view_plane(v, pos, g3(c)) - on_view_plane(v, d.mouse_start, g3(c)));
     } else {
       const glm::vec3 a = g3(axis_vector(d.axis));
-      t = axis_vector(d.axis) * double(on_axis(v, pos, g3(c), a) - on_axis(v, d.mouse_start, g3(c), a));
+      const float facing = glm::dot(a, toward_camera(v));
+      if (std::abs(facing) > 0.95f) {
+        // The axis points nearly at the camera: the point on it closest to the mouse ray runs
+        // off as the mouse moves (60 px moved the cow's vertex 4.6 units). Vertical mouse motion
+        // moves along it instead, up toward the camera, a pixel per pixel at the selection.
+        const float pixel = glm::length(on_view_plane(v, d.mouse_start + glm::vec2(0.0f, 1.0f), g3(c)) -
+                                        on_view_plane(v, d.mouse_start, g3(c)));
+        t = axis_vector(d.axis) * double((facing > 0 ? 1.0f : -1.0f) * (d.mouse_start.y - pos.y) * pixel);
+      } else {
+        t = axis_vector(d.axis) * double(on_axis(v, pos, g3(c), a) - on_axis(v, d.mouse_start, g3(c), a));
+      }
     }
   } else {
     glm::vec2 cs;

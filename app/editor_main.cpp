@@ -101,9 +101,21 @@ bool parse(int argc, char** argv, Options& o) {
 
 std::vector<std::string> g_dropped;  // filled by the GLFW drop callback, consumed by the loop
 
+// Frames still to draw after the last input. An idle editor waits for input instead of
+// redrawing (it used a whole core doing nothing); a few frames after each event let Dear ImGui
+// settle (hover, popups opening).
+constexpr int kFramesAfterInput = 6;
+int g_frames_to_draw = kFramesAfterInput;
+void on_input() { g_frames_to_draw = kFramesAfterInput; }
+
 void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+  on_input();
 }
+void on_cursor(GLFWwindow*, double, double) { on_input(); }
+void on_scroll(GLFWwindow*, double, double) { on_input(); }
+void on_char(GLFWwindow*, unsigned int) { on_input(); }
+void on_refresh(GLFWwindow*) { on_input(); }
 
 // Key presses since the last frame. ImGui 1.86 keeps only key-down state per frame, so a press
 // and release between two (slow, software-rendered) frames would be lost; shortcuts read this.
@@ -114,6 +126,7 @@ std::vector<KeyPress> g_key_presses;
 
 void on_key(GLFWwindow*, int key, int, int action, int mods) {
   if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
+  on_input();
 }
 
 // Mouse button events since the last frame, with the cursor where they happened: a click that
@@ -128,6 +141,7 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   double x = 0, y = 0;
   glfwGetCursorPos(w, &x, &y);
   g_mouse_events.push_back({button, action, mods, glm::vec2(float(x), float(y))});
+  on_input();
 }
 
 void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "cagekit: GLFW %d: %s\n", code, text); }
@@ -187,7 +201,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
       case GLFW_KEY_7: s.camera.set_view(render::ViewPreset::Top); break;
       case GLFW_KEY_M: l.model = !l.model; break;
       case GLFW_KEY_W: l.wireframe = !l.wireframe; break;
-      case GLFW_KEY_V: l.voxels = !l.voxels; break;
+      case GLFW_KEY_V: l.voxels = !l.voxels, s.voxels_dirty = true; break;
       case GLFW_KEY_G: l.inner_groups = !l.inner_groups; break;
       case GLFW_KEY_B: l.broad_groups = !l.broad_groups; break;
       case GLFW_KEY_N: l.narrow_parts = !l.narrow_parts; s.model_dirty = true; break;
@@ -340,6 +354,10 @@ int main(int argc, char** argv) {
   glfwSetDropCallback(window, on_drop);
   glfwSetKeyCallback(window, on_key);  // before ImGui's backend, which chains to it
   glfwSetMouseButtonCallback(window, on_mouse_button);
+  glfwSetCursorPosCallback(window, on_cursor);
+  glfwSetScrollCallback(window, on_scroll);  // ImGui's backend chains to these two
+  glfwSetCharCallback(window, on_char);
+  glfwSetWindowRefreshCallback(window, on_refresh);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -407,7 +425,16 @@ int main(int argc, char** argv) {
     double bind_ms_logged = -1;
     Clock::time_point frame_start = Clock::now();
     while (!s.quit) {
-      glfwPollEvents();
+      // Redraw while something moves (a job, a drag, frames after input) or a test hook waits.
+      const bool working = s.generation.busy() || s.preview_job.busy() || s.deform.bind_job.busy() ||
+                           deform_dragging(s) || hook || !opt.ui_state.empty() || !g_dropped.empty();
+      if (working || g_frames_to_draw > 0) {
+        glfwPollEvents();
+        g_frames_to_draw = std::max(0, g_frames_to_draw - 1);
+      } else {
+        glfwWaitEventsTimeout(0.5);
+      }
+      const Clock::time_point draw_start = Clock::now();
       if (glfwWindowShouldClose(window)) {  // the close button asks too when there are edits
         glfwSetWindowShouldClose(window, GLFW_FALSE);
         request_quit(s);
@@ -495,6 +522,7 @@ int main(int argc, char** argv) {
         if (!save_png(shot, 0, 0, fb_w, fb_h)) s.error = "cannot write " + shot;
       }
       glfwSwapBuffers(window);
+      s.stats.draw_ms = ms_since(draw_start);
 
       // Measurements, taken after the swap that put the new content on screen.
       if (cage_before && s.awaiting_first_cage) {
@@ -526,7 +554,7 @@ int main(int argc, char** argv) {
                      s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
 
       if (opt.verbose && frames_since_ready_log >= 0 && ++frames_since_ready_log == 60)
-        std::fprintf(stderr, "cagekit: idle frame %.1f ms\n", 1000.0f / std::max(ImGui::GetIO().Framerate, 1e-3f));
+        std::fprintf(stderr, "cagekit: idle frame %.1f ms to draw\n", s.stats.draw_ms);
       if (cage_before) frames_since_ready_log = 0;
       if (!opt.ui_state.empty()) {
         const std::string text = ui_state_text(s, ui);

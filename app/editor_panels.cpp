@@ -49,8 +49,10 @@ const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
 ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f : c.a); }
 
 void swatch(const char* id, const glm::vec4& c) {
+  ImGui::PushID("swatch");  // a swatch labelled like its checkbox must not share its ID
   ImGui::ColorButton(id, im(c), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
                      ImVec2(14, 14));
+  ImGui::PopID();
   ImGui::SameLine();
 }
 
@@ -139,7 +141,7 @@ void layers_section(EditorState& s) {
   ImGui::Checkbox("inner", &l.voxels_inner);
   ImGui::SameLine();
   swatch("outer", legend::kOuter);
-  ImGui::Checkbox("outer", &l.voxels_outer);
+  voxels |= ImGui::Checkbox("outer", &l.voxels_outer);
   ImGui::Unindent(22);
   palette_swatches("groups", 6, 0);
   ImGui::Checkbox("Inner groups (G)", &l.inner_groups);
@@ -163,7 +165,7 @@ void layers_section(EditorState& s) {
   ImGui::SliderFloat("face opacity", &s.cage_alpha, 0.05f, 1.0f, "%.2f");
   ImGui::Unindent(22);
   if (model_colors) s.model_dirty = true;
-  (void)voxels;
+  if (voxels) s.voxels_dirty = true;  // outer voxels are built only while shown
 
   // Slice control: peel the grid layer by layer along one grid axis.
   const VoxelGrid* grid = EditorScene::shown_grid(s);
@@ -196,6 +198,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   ImGui::SetNextItemWidth(slider_width);
   const bool changed = ImGui::SliderScalar("voxel size", ImGuiDataType_Double, &v, &lo, &hi, "%.4g",
                                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
+  if (ImGui::IsItemActivated()) ui.voxel_size_on_activation = p.voxel_size;
   {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     ui.slider_x0 = a.x;
@@ -208,8 +211,15 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     request_preview(s, v);
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) {
-    p.auto_size = false;
-    request_generation(s);
+    // Esc in a typed value restores the shown text, "%.4g" of the old value: the same value.
+    if (std::abs(p.voxel_size - ui.voxel_size_on_activation) > 5e-4 * ui.voxel_size_on_activation) {
+      p.auto_size = false;
+      request_generation(s);
+    } else {  // edited back: the old value, and the cage's own voxels again
+      p.voxel_size = ui.voxel_size_on_activation;
+      s.preview.reset();
+      s.voxels_dirty = true;
+    }
   }
   int res = 0;
   if (const VoxelGrid* g = EditorScene::shown_grid(s)) res = g->frame.interior_dims().maxCoeff();
@@ -283,8 +293,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
 void stats_section(const EditorState& s) {
   if (s.model)
     ImGui::Text("model: %d vertices, %d faces", int(s.model->V.rows()), int(s.model->F.rows()));
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::Text("frame: %.1f ms (%.0f fps)", 1000.0f / std::max(io.Framerate, 1e-3f), io.Framerate);
+  ImGui::Text("frame: %.1f ms to draw (idle: waits for input)", s.stats.draw_ms);
   if (s.stats.frames_busy > 0)
     ImGui::Text("frame while generating: avg %.1f, max %.1f ms", s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
   if (s.stats.open_to_cage_ms >= 0) ImGui::Text("open -> cage on screen: %.0f ms", s.stats.open_to_cage_ms);
@@ -421,15 +430,19 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   if (d.ask_discard) {
     d.ask_discard = false;
     ImGui::OpenPopup("Discard cage edits?");
+    ui.discard_opened_frame = ImGui::GetFrameCount();
   }
   if (!ImGui::BeginPopupModal("Discard cage edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "discard";
+  // Keys count from the frame after the dialog opened: the Enter that submitted a path or a
+  // voxel size (and so asked) must not also answer, throwing the edits away unseen.
+  const bool keys = ImGui::GetFrameCount() > ui.discard_opened_frame;
   const int edits = int(d.undo.size() + d.redo.size());
   ImGui::Text("The cage has %d edit%s (undo and redo). Going on throws %s away.", edits, edits == 1 ? "" : "s",
               edits == 1 ? "it" : "them");
   ImGui::TextDisabled("(A new model or a new cage replaces the edited one; quitting ends them.) Export the");
   ImGui::TextDisabled("deformed model or cage first to keep the edits.");
-  if (ImGui::Button("Discard edits (Enter)") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+  if (ImGui::Button("Discard edits (Enter)") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false))) {
     auto action = std::move(d.pending_discard);
     d.pending_discard = nullptr;
     d.undo.clear();
@@ -439,7 +452,7 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
     if (action) action();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Keep editing") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+  if (ImGui::Button("Keep editing") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false))) {
     d.pending_discard = nullptr;
     s.params = d.params_committed;  // the parameters of the cage being edited
     s.preview.reset();

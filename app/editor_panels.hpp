@@ -30,8 +30,10 @@ struct PanelsUi {
   float panel_width = 370.0f;
   float top = 0.0f;  // menu bar height
   float slider_x0 = 0, slider_x1 = 0, slider_y = 0;  // voxel-size slider
+  double voxel_size_on_activation = 0.0;  // the slider's value when it was grabbed or typed into
   bool slider_seen = false;
   std::string dialog;  // the open dialog this frame: open, export, screenshot, shortcuts, discard; "" none
+  int discard_opened_frame = -1;  // ImGui frame in which the discard dialog opened
 };
 
 void draw_panels(EditorState& s, PanelsUi& ui);

@@ -98,11 +98,14 @@ void EditorScene::upload_voxels(const EditorState& s) {
     frame_ = grid->frame;
     const int64_t n = int64_t(grid->label.size());
     const bool have_parts = parts && parts->inner_group.size() == size_t(n);
+    // Outer voxels are most of a fine grid (a million at voxel 0.006 on the cow, a frozen frame
+    // of seconds): built only while shown (toggling the layer rebuilds).
+    const bool outer_shown = s.layers.voxels && s.layers.voxels_outer;
     for (int64_t i = 0; i < n; ++i) {
       const VoxelClass c = grid->label[size_t(i)];
       if (c == VoxelClass::Surface) surface.add(grid->frame, i, legend::kSurface);
       else if (c == VoxelClass::Inner) inner.add(grid->frame, i, legend::kInner);
-      else {
+      else if (outer_shown) {
         // Outer voxels: skip the padding layer, which only exists for the flood fill.
         const Eigen::Vector3i v = grid->frame.cell(i);
         const Eigen::Vector3i d = grid->frame.dims;

@@ -64,6 +64,7 @@ struct Stats {
   bool cage_arrived = false;  // a generation result was swapped in this frame
   Clock::time_point preview_requested;
   double preview_compute_ms = 0;  // compute_voxel_layers alone
+  double draw_ms = 0;             // the last frame, from its events to its swap (waits excluded)
 };
 
 // The viewport rectangle in window coordinates (pixels, origin top-left) and the camera matrices

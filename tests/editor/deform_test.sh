@@ -113,6 +113,20 @@ wait_state undo 0 10
 press ctrl+shift+z
 wait_state undo 1 10
 
+# Regression: the Enter that submits a path in the Open dialog must not also answer the discard
+# question (it threw the edits away unseen).
+echo "open another model with Enter: the discard question stays up"
+press ctrl+o
+wait_state dialog open 10
+press ctrl+a
+xdotool type --delay 8 "$MODEL"
+sleep 0.1
+press Return
+wait_state dialog discard 10
+press Escape
+wait_state dialog none 10
+[[ "$(state undo)" == 1 ]] || fail "opening a model with Enter threw the edit away"
+
 # Quitting with an edit asks first: Escape keeps editing, Enter discards and quits.
 press ctrl+q
 wait_state dialog discard 10
