@@ -10,20 +10,10 @@
 
 namespace cagekit::editor {
 
-bool open_model(EditorState& s, const std::string& path) {
-  if (deform_edited(s)) {  // another model throws the cage edits away: ask first
-    confirm_discard_edits(s, [&s, path]() { open_model(s, path); });
-    return true;
-  }
-  std::shared_ptr<Mesh> mesh;
-  OrientedBox box;
-  try {
-    mesh = std::make_shared<Mesh>(load_mesh(path));
-    box = validated_model_box(*mesh);
-  } catch (const std::exception& e) {
-    s.error = e.what();
-    return false;
-  }
+namespace {
+
+// Puts a loaded model in the editor, in place of the open one and its cage.
+void show_model(EditorState& s, const std::string& path, const std::shared_ptr<Mesh>& mesh, const OrientedBox& box) {
   s.generation.cancel();
   s.preview_job.cancel();
   clear_deform(s);  // a new model: the old binding and its edits mean nothing for it
@@ -34,6 +24,7 @@ bool open_model(EditorState& s, const std::string& path) {
   s.result.reset();
   s.preview.reset();
   s.error.clear();
+  s.notice.clear();
   s.generation_failed = false;
   s.slice = SliceControl{};
   s.params.auto_size = true;
@@ -46,6 +37,26 @@ bool open_model(EditorState& s, const std::string& path) {
   save_recent_files(s.recent);
   frame_model(s);
   request_generation(s);
+}
+
+}  // namespace
+
+bool open_model(EditorState& s, const std::string& path) {
+  // Loaded first: a file that cannot be read keeps the open model and its cage edits.
+  std::shared_ptr<Mesh> mesh;
+  OrientedBox box;
+  try {
+    mesh = std::make_shared<Mesh>(load_mesh(path));
+    box = validated_model_box(*mesh);
+  } catch (const std::exception& e) {
+    s.error = e.what();
+    return false;
+  }
+  if (deform_edited(s)) {  // another model throws the cage edits away: ask first
+    confirm_discard_edits(s, [&s, path, mesh, box]() { show_model(s, path, mesh, box); });
+    return true;
+  }
+  show_model(s, path, mesh, box);
   return true;
 }
 

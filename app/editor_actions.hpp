@@ -8,7 +8,8 @@
 namespace cagekit::editor {
 
 // Loads the mesh and starts an automatic-size generation. On failure sets state.error and keeps
-// the previous model and cage; returns false. With cage edits it asks first (and returns true).
+// the previous model, cage and edits; returns false. With cage edits a loaded model asks first
+// (and returns true).
 bool open_model(EditorState& s, const std::string& path);
 
 // Starts (or restarts, cancelling a running one) the full generation with state.params.

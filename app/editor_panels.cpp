@@ -25,7 +25,7 @@ const char* kShortcutsText =
     "Left drag: orbit    Middle or Shift+left drag: pan    Wheel: zoom\n"
     "M: model    W: wireframe    V: voxels    G: inner groups    B: dilated groups\n"
     "N: narrow parts    O: OBBs    I: initial cage    C: cage\n"
-    "X: slice axis (off, i, j, k)    [ / ]: move the slice\n"
+    "X: slice axis (off, i, j, k)    [ / ]: lower / raise the slice's upper bound\n"
     "A: auto voxel size\n"
     "\n"
     "Deformation (the model is bound to the cage after each generation or File > Load cage):\n"
@@ -414,7 +414,7 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   ImGui::SameLine();
   if (ImGui::Button("Reset to rest")) reset_to_rest(s);
   ImGui::SameLine();
-  ImGui::TextDisabled("%d edits", int(d.undo.size()));
+  ImGui::TextDisabled("%d edit%s", int(d.undo.size()), d.undo.size() == 1 ? "" : "s");
   if (ImGui::Button("Export model...")) ui.want_export_deformed = true;
   ImGui::SameLine();
   if (ImGui::Button("Export cage...")) ui.want_export_deformed_cage = true;
@@ -488,6 +488,8 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     ImGui::TextWrapped("%s", s.error.c_str());
     ImGui::PopStyleColor();
     if (ImGui::SmallButton("dismiss")) s.error.clear();
+  } else if (!s.notice.empty()) {
+    ImGui::TextWrapped("%s", s.notice.c_str());
   }
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s);
   if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
@@ -598,6 +600,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   };
   if (go && run().empty()) {
     s.error.clear();
+    s.notice = std::string("exported ") + ui.export_path;
     ImGui::CloseCurrentPopup();
   }
   if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1), "%s", s.error.c_str());

@@ -161,6 +161,7 @@ struct EditorState {
   LatestJob<std::shared_ptr<const CageResult>> generation;
   LatestJob<std::shared_ptr<const Preview>> preview_job;
   std::string error;           // last error, shown in the window; "" none
+  std::string notice;          // last completed file action ("exported PATH"), shown when no error
   bool generation_failed = false;  // the last generation ended in an error
 
   // View
