@@ -48,6 +48,16 @@ const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
 
 ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f : c.a); }
 
+// An error inside an auto-sized dialog, wrapped at the width of its path field (TextColored
+// does not wrap, and long messages ran off the dialog's edge).
+void dialog_error(const std::string& error) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.38f, 1));
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 480.0f);
+  ImGui::TextUnformatted(error.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
+}
+
 void swatch(const char* id, const glm::vec4& c) {
   ImGui::PushID("swatch");  // a swatch labelled like its checkbox must not share its ID
   ImGui::ColorButton(id, im(c), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
@@ -223,6 +233,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   }
   int res = 0;
   if (const VoxelGrid* g = EditorScene::shown_grid(s)) res = g->frame.interior_dims().maxCoeff();
+  else if (p.voxel_size > 0) res = int(std::ceil(s.model_extent / p.voxel_size - 1e-9));  // no grid yet
   ImGui::SetNextItemWidth(220);
   if (ImGui::InputInt("resolution", &res, 1, 5, ImGuiInputTextFlags_EnterReturnsTrue) && res >= 1) {
     try {
@@ -365,7 +376,11 @@ void deform_section(EditorState& s, PanelsUi& ui) {
       if (ImGui::SmallButton("Bind")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
     }
   }
-  if (!d.warning.empty()) ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s", d.warning.c_str());
+  if (!d.warning.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1));
+    ImGui::TextWrapped("%s", d.warning.c_str());
+    ImGui::PopStyleColor();
+  }
   if (!deform_bound(s)) {
     if (ImGui::Button("Load cage...")) ui.want_load_cage = true;
     return;
@@ -483,6 +498,8 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     ImGui::TextColored(s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1),
                        "cage ready: %d vertices, E_c %.3f", int(s.result->cage.V.rows()), s.result->evaluation.quality);
   }
+  if (deform_bound(s) && s.deform.source != "generated")
+    ImGui::Text("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));
   if (!s.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.38f, 1));
     ImGui::TextWrapped("%s", s.error.c_str());
@@ -554,7 +571,7 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
       ImGui::CloseCurrentPopup();
     }
   }
-  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1), "%s", s.error.c_str());
+  if (!s.error.empty()) dialog_error(s.error);
   ImGui::EndPopup();
 }
 
@@ -603,7 +620,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     s.notice = std::string("exported ") + ui.export_path;
     ImGui::CloseCurrentPopup();
   }
-  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1), "%s", s.error.c_str());
+  if (!s.error.empty()) dialog_error(s.error);
   ImGui::EndPopup();
 }
 
