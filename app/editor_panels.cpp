@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <strings.h>
 
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
@@ -597,19 +599,24 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(480);
   if (ImGui::InputText("##export", ui.export_path, sizeof ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
+  // The format follows a typed extension (the file's extension decides what is written).
+  const std::string typed = std::filesystem::path(ui.export_path).extension().string();
+  for (int f = 0; f < 4; ++f)
+    if (strcasecmp(typed.c_str(), kFormatExt[f]) == 0) ui.export_format = f;
   ImGui::SetNextItemWidth(100);
   if (ImGui::Combo("format", &ui.export_format, kFormats, 4)) {
     const std::string p = replace_extension(ui.export_path, kFormatExt[ui.export_format]);
     std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
   }
-  if (ImGui::Button("Export")) go = true;
-  ImGui::SameLine();
-  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
   if (deform_bound(s)) {
     const char* targets[] = {"generated cage", "deformed model", "deformed cage"};
+    ImGui::SameLine();
     ImGui::SetNextItemWidth(160);
     ImGui::Combo("what", &ui.export_target, targets, 3);
   }
+  if (ImGui::Button("Export")) go = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
   const auto run = [&]() {
     if (ui.export_target == 1) return export_deformed_model(s, ui.export_path);
     if (ui.export_target == 2) return export_deformed_cage(s, ui.export_path);
