@@ -404,10 +404,11 @@ OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
   return copy;
 }
 
-// PLY, before OpenMesh reads it. The header must be well formed: "ply", a format line, then
-// comment, obj_info, element (name, count) and property (type and name, or list, two types and
-// name) lines with known types, and end_header; OpenMesh 9 loops forever on some malformed
-// headers (found by the fuzzer: an unknown keyword and no end; an unknown property type). ASCII
+// PLY, before OpenMesh reads it. The header must be well formed: "ply", a format line (version
+// 1.0), then comment, obj_info, element (name, count) and property (type and name, or list, two
+// types and name) lines with known types, and end_header; OpenMesh 9 loops forever on some
+// malformed headers (found by the fuzzer: an unknown keyword and no end; an unknown property
+// type). ASCII
 // PLY has one line per element, so a file with fewer data lines than its header declares
 // elements is truncated (OpenMesh reads what is there and reports success: a cut file gave an
 // open model). Binary data is left to OpenMesh.
@@ -445,6 +446,8 @@ void check_ply_structure(const std::string& path, const std::string& shown) {
     char* end = nullptr;
     if (w[0] == "format" && w.size() == 3 && number == 2 &&
         (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian")) {
+      if (w[2] != "1.0")
+        throw Error("cannot read '" + shown + "': PLY version " + w[2].substr(0, 12) + " is not supported (1.0 is)");
       ascii = w[1] == "ascii";
     } else if (w[0] == "element" && w.size() == 3) {
       const long n = std::strtol(w[2].c_str(), &end, 10);
