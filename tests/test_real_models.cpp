@@ -47,32 +47,19 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
 INSTANTIATE_TEST_SUITE_P(CgalData, RealModel,
                          ::testing::Values("cow", "dino", "armadillo", "hand", "elephant", "camel"));
 
-class PoseStability : public ::testing::TestWithParam<std::string> {};
+// A rotated copy, or one moved 1e4 times its size away, gets the same groups and parts. The
+// method runs in the model box's own frame and refinement breaks near ties of cost by index, so
+// most models also get the same cage, moved; not all: where rounding still decides an exact
+// test, the cages differ (the hand's by a few refused collapses, with the same vertex count).
+struct PoseCase {
+  std::string model;
+  bool same_cage;
+};
 
-TEST_P(PoseStability, RotatedAndTranslatedCopyGivesSameGroupsAndParts) {
-  const Mesh model = load_mesh(cgal_model(GetParam() + ".off"));
-  const double diag = bounding_diagonal(model.V);
-  GenerateOptions opt;
-  opt.resolution = 24;
-  const CageResult a = generate_cage(model, opt);
-  const CageResult b = generate_cage(transformed(model, rotation(0.9, -0.4, 2.1), Vec3(3, -2, 5) * diag), opt);
-  EXPECT_EQ(a.parts.inner_groups, b.parts.inner_groups);
-  EXPECT_EQ(a.parts.broad_parts, b.parts.broad_parts);
-  EXPECT_EQ(a.parts.narrow_parts, b.parts.narrow_parts);
-  EXPECT_NEAR(a.voxel_size, b.voxel_size, 1e-9 * diag);
-  EXPECT_TRUE(b.evaluation.checks.encloses) << b.evaluation.checks.failures();
-}
+class PoseStability : public ::testing::TestWithParam<PoseCase> {};
 
-INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability, ::testing::Values("cow", "hand", "armadillo"));
-
-// The method runs in the model box's own frame, and refinement breaks near ties of cost by
-// index: a rotated copy, or one moved 1e4 times its size away, gets the same cage, moved. (Not
-// for every model: where rounding still decides an exact test, the cages differ; the hand's by
-// a few refused collapses, with the same vertex count.)
-class RigidMotion : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(RigidMotion, RotatedOrMovedCopyGetsTheSameCageMoved) {
-  const Mesh model = load_mesh(cgal_model(GetParam() + ".off"));
+TEST_P(PoseStability, RotatedOrMovedCopyGetsTheSamePartsAndCage) {
+  const Mesh model = load_mesh(cgal_model(GetParam().model + ".off"));
   const double diag = bounding_diagonal(model.V);
   GenerateOptions opt;
   opt.resolution = 24;
@@ -89,6 +76,7 @@ TEST_P(RigidMotion, RotatedOrMovedCopyGetsTheSameCageMoved) {
     EXPECT_EQ(a.parts.narrow_parts, b.parts.narrow_parts);
     EXPECT_NEAR(a.voxel_size, b.voxel_size, 1e-9 * diag);
     EXPECT_TRUE(b.evaluation.checks.encloses) << b.evaluation.checks.failures();
+    if (!GetParam().same_cage) continue;
     ASSERT_EQ(a.cage.V.rows(), b.cage.V.rows());
     EXPECT_EQ(a.cage.F.rows(), b.cage.F.rows());
     double worst = 0.0;  // each vertex of b at a moved vertex of a
@@ -103,4 +91,7 @@ TEST_P(RigidMotion, RotatedOrMovedCopyGetsTheSameCageMoved) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CgalData, RigidMotion, ::testing::Values("cow", "elephant", "armadillo"));
+INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability,
+                         ::testing::Values(PoseCase{"cow", true}, PoseCase{"elephant", true},
+                                           PoseCase{"armadillo", true}, PoseCase{"hand", false}),
+                         [](const auto& info) { return info.param.model; });
