@@ -184,7 +184,7 @@ void layers_section(EditorState& s) {
   const char* axes[] = {"off", "i", "j", "k"};
   int axis = s.slice.axis + 1;
   ImGui::SetNextItemWidth(70);
-  if (ImGui::Combo("slice (X)", &axis, axes, 4)) {
+  if (ImGui::Combo("slice axis (X)", &axis, axes, 4)) {
     s.slice.axis = axis - 1;
     if (grid && s.slice.axis >= 0) s.slice.lo = 0, s.slice.hi = grid->frame.dims[s.slice.axis] - 1;
   }
@@ -565,7 +565,9 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   if (open) {
     const std::string path = ui.open_path;
     if (!path.empty() && path.back() == '/') {
-      ui.browse_dir = absolute_path(path);
+      std::error_code ec;
+      if (std::filesystem::is_directory(path, ec)) ui.browse_dir = absolute_path(path), s.error.clear();
+      else s.error = "no folder '" + path + "'";
     } else if (ui.browse_purpose == 0 ? open_model(s, path)
                : ui.browse_purpose == 1 ? load_cage_file(s, path).empty()
                                         : load_deformed_cage(s, path).empty()) {
