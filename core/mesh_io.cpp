@@ -408,11 +408,11 @@ OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
 // 1.0), then comment, obj_info, element (name, count) and property (type and name, or list, two
 // types and name) lines with known types, and end_header; OpenMesh 9 loops forever on some
 // malformed headers (found by the fuzzer: an unknown keyword and no end; an unknown property
-// type). ASCII
-// PLY has one line per element, so a file with fewer data lines than its header declares
-// elements is truncated (OpenMesh reads what is there and reports success: a cut file gave an
-// open model). Binary data is left to OpenMesh.
-void check_ply_structure(const std::string& path, const std::string& shown) {
+// type). ASCII PLY has one line per element, so a file with fewer data lines than its header
+// declares elements is truncated (OpenMesh reads what is there and reports success: a cut file
+// gave an open model). Binary data is left to OpenMesh. Fills `coordinates` with x, y and z of
+// an ASCII file's first element when it is "vertex" (doubles; OpenMesh reads floats).
+void check_ply_structure(const std::string& path, const std::string& shown, std::vector<Vec3>& coordinates) {
   static const std::set<std::string> types = {"char",  "uchar", "short",  "ushort", "int",    "uint",
                                               "float", "double", "int8",  "uint8",  "int16",  "uint16",
                                               "int32", "uint32", "float32", "float64"};
@@ -424,8 +424,9 @@ void check_ply_structure(const std::string& path, const std::string& shown) {
     return Error("cannot read '" + shown + "': its PLY header is corrupt at line " + std::to_string(number) + " ('" +
                  shown_line + "')");
   };
-  long declared = 0, number = 0;
-  bool ascii = false, ended = false, in_element = false;
+  long declared = 0, number = 0, vertices = -1;  // vertices: the count of a first "vertex" element
+  int columns[3] = {-1, -1, -1}, column = 0;     // of x, y and z among its properties
+  bool ascii = false, ended = false, in_element = false, in_vertex = false, scalar_vertex = true;
   std::string line;
   while (std::getline(in, line)) {
     ++number;
@@ -452,11 +453,18 @@ void check_ply_structure(const std::string& path, const std::string& shown) {
     } else if (w[0] == "element" && w.size() == 3) {
       const long n = std::strtol(w[2].c_str(), &end, 10);
       if (end != w[2].c_str() + w[2].size() || n < 0) throw corrupt(number, line);
+      in_vertex = !in_element && w[1] == "vertex";
+      if (in_vertex) vertices = n;
       declared += n;
       in_element = true;
     } else if (w[0] == "property" && in_element &&
                ((w.size() == 3 && types.count(w[1])) ||
                 (w.size() == 5 && w[1] == "list" && types.count(w[2]) && types.count(w[3])))) {
+      if (in_vertex) {
+        if (w[1] == "list") scalar_vertex = false;
+        else if (w[2] == "x" || w[2] == "y" || w[2] == "z") columns[w[2][0] - 'x'] = column;
+        ++column;
+      }
     } else {
       throw corrupt(number, line);
     }
@@ -464,61 +472,45 @@ void check_ply_structure(const std::string& path, const std::string& shown) {
   if (!ended)
     throw Error("cannot read '" + shown + "': its PLY header has no end_header line (the file is truncated or corrupt)");
   if (!ascii) return;
+  const bool exact = vertices >= 0 && scalar_vertex && columns[0] >= 0 && columns[1] >= 0 && columns[2] >= 0;
   long lines = 0;
-  while (std::getline(in, line)) lines += line.find_first_not_of(" \t\r\v\f") != std::string::npos;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r\v\f") == std::string::npos) continue;
+    if (exact && lines < vertices) {
+      Vec3 xyz = Vec3::Zero();
+      const char* p = line.c_str();
+      for (int c = 0; c < column; ++c) {
+        char* stop = nullptr;
+        const double value = std::strtod(p, &stop);
+        for (int k = 0; k < 3; ++k)
+          if (columns[k] == c) xyz[k] = value;
+        p = stop;
+      }
+      coordinates.push_back(xyz);
+    }
+    ++lines;
+  }
   if (lines < declared)
     throw Error("cannot read '" + shown + "': the file is truncated (its header declares " + std::to_string(declared) +
                 " vertices and faces, it holds " + std::to_string(lines) + " lines of them)");
 }
 
-// The vertex coordinates of an ASCII OBJ ("v" lines) or ASCII PLY (x, y, z of a first "vertex"
-// element) file as doubles, in file order; empty where the file is of another kind.
-std::vector<Vec3> exact_obj_ply_coordinates(const std::string& path) {
+// The vertex coordinates of an OBJ file ("v" lines) as doubles, in file order; empty if a "v"
+// line does not start with three numbers.
+std::vector<Vec3> exact_obj_coordinates(const std::string& path) {
   std::vector<Vec3> out;
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  auto parse = [&](const char* p, const int* columns) {  // columns: of x, y and z
-    Vec3 xyz = Vec3::Zero();
-    for (int column = 0, k = 0; k < 3 && *p; ++column) {
-      char* end = nullptr;
-      const double value = std::strtod(p, &end);
-      if (end == p) return false;
-      for (int c = 0; c < 3; ++c)
-        if (columns[c] == column) xyz[c] = value, ++k;
-      p = end;
+  for (std::string line; std::getline(in, line);) {
+    if (line.size() <= 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    Vec3 xyz;
+    const char* p = line.c_str() + 2;
+    for (int k = 0; k < 3; ++k) {
+      char* stop = nullptr;
+      xyz[k] = std::strtod(p, &stop);
+      if (stop == p) return {};
+      p = stop;
     }
     out.push_back(xyz);
-    return true;
-  };
-  const std::string ext = lower_extension(path);
-  if (ext == ".obj") {
-    const int columns[3] = {0, 1, 2};
-    while (std::getline(in, line))
-      if (line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t') && !parse(line.c_str() + 2, columns))
-        return {};
-  } else if (ext == ".ply") {
-    long count = -1;
-    int columns[3] = {-1, -1, -1}, column = 0;
-    bool ascii = false, in_vertex = false, first_element = true;
-    while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
-      std::istringstream l(line);
-      std::string a, b, c;
-      l >> a >> b;
-      if (a == "format") ascii = b == "ascii";
-      if (a == "element") {
-        in_vertex = first_element && b == "vertex" && l >> count;
-        first_element = false;
-      }
-      if (a == "property" && in_vertex) {
-        if (b == "list") return {};
-        l >> c;
-        if (c == "x" || c == "y" || c == "z") columns[c[0] - 'x'] = column;
-        ++column;
-      }
-    }
-    if (!ascii || count < 0 || columns[0] < 0 || columns[1] < 0 || columns[2] < 0) return {};
-    for (long v = 0; v < count && std::getline(in, line);)
-      if (line.find_first_not_of(" \t\r\v\f") != std::string::npos && (++v, !parse(line.c_str(), columns))) return {};
   }
   return out;
 }
@@ -587,8 +579,8 @@ Mesh load_mesh(const std::string& path) {
   // from the origin by a visible part of its size. The file's own digits replace them below.
   std::vector<Vec3> exact;
   if (lower_extension(path) == ".off") check_off_structure(read_path, path, exact);
-  else exact = exact_obj_ply_coordinates(read_path);
-  if (lower_extension(path) == ".ply") check_ply_structure(read_path, path);
+  if (lower_extension(path) == ".ply") check_ply_structure(read_path, path, exact);
+  if (lower_extension(path) == ".obj") exact = exact_obj_coordinates(read_path);
   OMesh om;
   std::string messages;
   bool ok = false;
