@@ -359,15 +359,25 @@ struct ModelClearance::Impl {
     return true;
   }
 
-  // The closed, non-flat tetrahedron meets no triangle and holds no point.
-  bool tetrahedron_is_clear(const Vec3* tet) const {
+  // The closed, non-flat tetrahedron meets triangle i.
+  bool tetrahedron_meets(const TetSeparator& sep, const Tetrahedron& exact, uint32_t i) const {
+    return !sep.clearly_disjoint(filter[i]) && CGAL::do_intersect(exact, triangles[i]);
+  }
+
+  // The closed, non-flat tetrahedron meets no triangle and holds no point. A refusing
+  // triangle's index goes to *hit, if given.
+  bool tetrahedron_is_clear(const Vec3* tet, uint32_t* hit = nullptr) const {
     const TetSeparator sep(tet);
     const double pad = 1e-9 * sep.size();  // closed sets: keep touching candidates
     const Vec3 qlo = sep.lo().array() - pad, qhi = sep.hi().array() + pad;
     const Tetrahedron exact(P(tet[0]), P(tet[1]), P(tet[2]), P(tet[3]));
     const bool clear = for_each_near(
         qlo, qhi, [&](const Vec3& clo, const Vec3& chi) { return sep.box_clearly_outside(clo, chi); },
-        [&](uint32_t i) { return sep.clearly_disjoint(filter[i]) || !CGAL::do_intersect(exact, triangles[i]); });
+        [&](uint32_t i) {
+          if (!tetrahedron_meets(sep, exact, i)) return true;
+          if (hit) *hit = i;
+          return false;
+        });
     if (!clear) return false;
     for (size_t i = 0; i < points.size(); ++i)
       if (boxes_overlap(point_coords[i], point_coords[i], qlo, qhi) && !exact.has_on_unbounded_side(points[i]))
@@ -442,9 +452,8 @@ ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>
 
 ModelClearance::~ModelClearance() = default;
 
-bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
-  const Vec3 q[4] = {a, b, c, d};
-  if (CGAL::orientation(P(a), P(b), P(c), P(d)) != CGAL::COPLANAR) return impl_->tetrahedron_is_clear(q);
+bool ModelClearance::hull_clear(const Impl& m, const Vec3* q, uint32_t* hit) {
+  if (CGAL::orientation(P(q[0]), P(q[1]), P(q[2]), P(q[3])) != CGAL::COPLANAR) return m.tetrahedron_is_clear(q, hit);
   // Flat: the hull is covered by the non-degenerate triangles on three of the points, or, when
   // all four are collinear, by the segments between them.
   bool covered = false;
@@ -454,19 +463,34 @@ bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, 
       if (i != skip) t[n++] = q[i];
     if (Triangle(P(t[0]), P(t[1]), P(t[2])).is_degenerate()) continue;
     covered = true;
-    if (!impl_->triangle_is_clear(t)) return false;
+    if (!m.triangle_is_clear(t)) return false;
   }
   if (covered) return true;
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j)
-      if (q[i] != q[j] && !impl_->segment_is_clear(q[i], q[j])) return false;
+      if (q[i] != q[j] && !m.segment_is_clear(q[i], q[j])) return false;
   return true;
 }
 
-bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q,
-                                  const std::vector<std::array<Vec3, 2>>& fan) const {
-  for (const auto& ab : fan)
-    if (!hull_is_clear(p, q, ab[0], ab[1])) return false;
+bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
+  const Vec3 q[4] = {a, b, c, d};
+  return hull_clear(*impl_, q, nullptr);
+}
+
+bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan,
+                                  uint32_t* witness) const {
+  const Impl& m = *impl_;
+  if (witness && *witness < m.triangles.size())
+    for (const auto& ab : fan) {
+      const Vec3 tet[4] = {p, q, ab[0], ab[1]};
+      if (CGAL::orientation(P(p), P(q), P(ab[0]), P(ab[1])) == CGAL::COPLANAR) continue;
+      const Tetrahedron exact(P(p), P(q), P(ab[0]), P(ab[1]));
+      if (m.tetrahedron_meets(TetSeparator(tet), exact, *witness)) return false;
+    }
+  for (const auto& ab : fan) {
+    const Vec3 hull[4] = {p, q, ab[0], ab[1]};
+    if (!hull_clear(m, hull, witness)) return false;
+  }
   return true;
 }
 

@@ -1,6 +1,7 @@
 // Exact queries of "does this region meet the model?", used to keep refinement enclosing.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -24,11 +25,18 @@ class ModelClearance {
   bool hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const;
 
   // True when every hull (p, q, a_i, b_i) is clear, as hull_is_clear for each i: the region a
-  // fan of faces (p, a_i, b_i) sweeps when p moves to q.
-  bool fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan) const;
+  // fan of faces (p, a_i, b_i) sweeps when p moves to q. `witness`, if given, names a model
+  // triangle (an opaque id, kNoWitness for none) tested first against every hull; a refusal by
+  // a triangle stores its id there. Neighbouring queries are refused by the same triangle most
+  // of the time, so a refusal usually costs one test per hull instead of a search.
+  static constexpr uint32_t kNoWitness = 0xffffffffu;
+  bool fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan,
+                    uint32_t* witness = nullptr) const;
 
  private:
   struct Impl;
+  // hull_is_clear; when a solid hull is refused by a triangle, its id goes to *hit (if given).
+  static bool hull_clear(const Impl& m, const Vec3* q, uint32_t* hit);
   std::unique_ptr<Impl> impl_;
 };
 

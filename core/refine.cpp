@@ -57,8 +57,9 @@ struct Fan {
   std::vector<std::array<VH, 2>> moved;
 };
 
-Fan fan_of(const OMesh& m, VH v0, VH v1) {
-  Fan fan;
+// Fills `fan` (its storage reused: this runs for every candidate).
+void fan_of(const OMesh& m, VH v0, VH v1, Fan& fan) {
+  fan.moved.clear();
   for (auto h : m.voh_range(v0)) {
     if (!m.face_handle(h).is_valid()) continue;
     const VH a = m.to_vertex_handle(h);
@@ -66,7 +67,6 @@ Fan fan_of(const OMesh& m, VH v0, VH v1) {
     if (v1.is_valid() && (a == v1 || b == v1)) continue;  // vanishes
     fan.moved.push_back({a, b});
   }
-  return fan;
 }
 
 bool topology_allows(OMesh& m, HH v0v1) {
@@ -213,6 +213,7 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
   OMesh m = to_openmesh(closed_mesh);
   const double diag = bounding_diagonal(closed_mesh.V);
   const double min_area2 = std::pow(1e-12 * diag * diag, 2);
+  Fan fan;
   auto on_planes = [&](HH h) {
     const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
     const Vec3 p0 = pos(m, v0), p1 = pos(m, v1);
@@ -226,7 +227,8 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
       if (len == 0.0) return false;
       if (std::abs(normal.dot(p1 - c[0])) > plane_tolerance * len) return false;
     }
-    return fan_keeps_orientation(m, fan_of(m, v0, v1), p0, p1, min_area2);
+    fan_of(m, v0, v1, fan);
+    return fan_keeps_orientation(m, fan, p0, p1, min_area2);
   };
   // A vertex whose face normals span space (a corner of three or more planes) can never move
   // along all of its planes; the faces a vertex gains from collapses lie on planes through it,
@@ -405,7 +407,7 @@ class FaceGrid {
 class SafeCageEditor {
  public:
   SafeCageEditor(OMesh& m, const ModelClearance& model, double min_area2)
-      : m_(m), model_(model), min_area2_(min_area2), grid_(m) {
+      : m_(m), model_(model), min_area2_(min_area2), grid_(m), face_stamp_(m.n_faces(), 0), witness_(m.n_vertices(), ModelClearance::kNoWitness) {
     for (auto f : m_.faces()) grid_.insert(f.idx(), box_of(f));
   }
 
@@ -418,26 +420,32 @@ class SafeCageEditor {
     const Vec3 p0 = pos(m_, v);
     VH w;  // the vertex v merges into, if any
     if (vanishing.is_valid()) w = m_.to_vertex_handle(vanishing);
-    const Fan fan = fan_of(m_, v, w);
+    Fan& fan = fan_;
+    fan_of(m_, v, w, fan);
     if (!fan_keeps_orientation(m_, fan, p0, target, min_area2_)) return false;
     // The model first: most refusals come from it (moves towards the model).
     const Vec3 far = p0 + probe * (target - p0);
     fan_points_.clear();
     for (const auto& [a, b] : fan.moved) fan_points_.push_back({pos(m_, a), pos(m_, b)});
-    if (!model_.fan_is_clear(p0, far, fan_points_)) return ++refused, false;
+    if (!model_.fan_is_clear(p0, far, fan_points_, &witness_[size_t(v.idx())])) return ++refused, false;
+    // The moved faces against each other (each pair once; all share the moved vertex), then
+    // against every other face near them (v's other faces vanish in the collapse).
     const int vid = w.is_valid() ? w.idx() : v.idx();
-    faces_of_v_.clear();
-    for (auto f : m_.vf_range(v)) faces_of_v_.push_back(f.idx());
-    for (const auto& [a, b] : fan.moved) {
-      const Vec3 t[3] = {target, pos(m_, a), pos(m_, b)};
-      const int ti[3] = {vid, a.idx(), b.idx()};
-      const FaceGrid::Box tb{t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
-      // Faces around v move with it: test them at their new place.
-      for (int fi : faces_of_v_)
-        if (!face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti)) return ++refused, false;
+    moved_.clear();
+    for (const auto& [a, b] : fan.moved) moved_.push_back({{target, pos(m_, a), pos(m_, b)}, {vid, a.idx(), b.idx()}});
+    for (size_t i = 0; i < moved_.size(); ++i)
+      for (size_t j = i + 1; j < moved_.size(); ++j)
+        if (improper_contact(moved_[i].p, moved_[i].id, moved_[j].p, moved_[j].id)) return ++refused, false;
+    ++stamp_;
+    for (auto f : m_.vf_range(v)) face_stamp_[size_t(f.idx())] = stamp_;
+    for (const MovedFace& t : moved_) {
+      const FaceGrid::Box tb{t.p[0].cwiseMin(t.p[1]).cwiseMin(t.p[2]), t.p[0].cwiseMax(t.p[1]).cwiseMax(t.p[2])};
       const bool clear = grid_.for_each_near(tb, [&](int fi) {
-        if (std::find(faces_of_v_.begin(), faces_of_v_.end(), fi) != faces_of_v_.end()) return true;
-        return face_is_clear(OMesh::FaceHandle(fi), v, target, vid, t, ti);
+        if (face_stamp_[size_t(fi)] == stamp_) return true;
+        Vec3 u[3];
+        int ui[3], k = 0;
+        for (auto x : m_.fv_range(OMesh::FaceHandle(fi))) u[k] = pos(m_, x), ui[k++] = x.idx();
+        return !improper_contact(t.p, t.id, u, ui);
       });
       if (!clear) return ++refused, false;
     }
@@ -455,19 +463,6 @@ class SafeCageEditor {
   }
 
  private:
-  bool face_is_clear(OMesh::FaceHandle f, VH v, const Vec3& target, int vid, const Vec3* t, const int* ti) {
-    Vec3 u[3];
-    int ui[3], k = 0;
-    bool touches_v = false;
-    for (auto x : m_.fv_range(f)) {
-      touches_v |= (x == v);
-      u[k] = x == v ? target : pos(m_, x);
-      ui[k++] = x == v ? vid : x.idx();
-    }
-    if (touches_v && (ui[0] == ui[1] || ui[1] == ui[2] || ui[0] == ui[2])) return true;  // vanishes
-    return !improper_contact(t, ti, u, ui);
-  }
-
   FaceGrid::Box box_of(OMesh::FaceHandle f) const {
     Vec3 lo = Vec3::Constant(1e300), hi = -lo;
     for (auto x : m_.fv_range(f)) lo = lo.cwiseMin(pos(m_, x)), hi = hi.cwiseMax(pos(m_, x));
@@ -478,8 +473,16 @@ class SafeCageEditor {
   const ModelClearance& model_;
   double min_area2_;
   FaceGrid grid_;
-  std::vector<int> faces_of_v_;
+  struct MovedFace {
+    Vec3 p[3];
+    int id[3];
+  };
+  Fan fan_;                          // the moving vertex's fan
+  std::vector<MovedFace> moved_;     // the faces around the moving vertex, at their new place
+  std::vector<uint32_t> face_stamp_;  // == stamp_: a face around the moving vertex
+  uint32_t stamp_ = 0;
   std::vector<std::array<Vec3, 2>> fan_points_;
+  std::vector<uint32_t> witness_;  // per vertex: the model triangle that last refused moving it
 };
 
 }  // namespace
