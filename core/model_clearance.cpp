@@ -348,9 +348,9 @@ struct ModelClearance::Impl {
           if (skip(clo, chi)) continue;
           for (uint32_t j = start[c]; j < start[c + 1]; ++j) {
             const CellItem& item = items[j];
-            if (!item.overlaps(flo, fhi) ||
-                skip(Vec3(item.lo[0], item.lo[1], item.lo[2]), Vec3(item.hi[0], item.hi[1], item.hi[2])) ||
-                !seen.first(item.triangle))
+            // An item's box is its triangle's in every cell: one skip test per triangle.
+            if (!item.overlaps(flo, fhi) || !seen.first(item.triangle) ||
+                skip(Vec3(item.lo[0], item.lo[1], item.lo[2]), Vec3(item.hi[0], item.hi[1], item.hi[2])))
               continue;
             const FilterTriangle& t = filter[item.triangle];
             if (boxes_overlap(t.lo, t.hi, qlo, qhi) && !visit(item.triangle)) return false;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "core/cage_checks.hpp"
 #include "core/mesh_topology.hpp"
 #include "core/partial_cages.hpp"
@@ -109,4 +111,32 @@ TEST(ModelClearance, DetectsModelInsideAndOnTheSweptRegion) {
   EXPECT_TRUE(c.hull_is_clear({1, 1, 1}, {2, 1, 1}, {1, 2, 1}, {1, 1, 2}));
   // A flat quad through the ball's centre.
   EXPECT_FALSE(c.hull_is_clear({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));
+}
+
+TEST(ModelClearance, WitnessChangesNoAnswer) {
+  // Random fans around a ball's surface, queried as refinement does (one witness carried from
+  // query to query): each answer equals the answer without a witness.
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 3);
+  const ModelClearance c(ball);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto random_vec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  uint32_t witness = ModelClearance::kNoWitness;
+  int refused = 0, clear = 0, refused_with_witness_set = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p = random_vec().normalized() * (1.0 + 0.15 * (u(rng) + 1.0));
+    const Vec3 q = p + 0.3 * random_vec();
+    std::vector<std::array<Vec3, 2>> fan;
+    for (int k = 0; k < 5; ++k) fan.push_back({p + 0.3 * random_vec(), p + 0.3 * random_vec()});
+    const bool had_witness = witness != ModelClearance::kNoWitness;
+    const bool expected = c.fan_is_clear(p, q, fan);
+    ASSERT_EQ(c.fan_is_clear(p, q, fan, &witness), expected) << "query " << i;
+    (expected ? clear : refused)++;
+    refused_with_witness_set += !expected && had_witness;
+  }
+  // Both answers occur, and refusals were made with a witness from an earlier query.
+  EXPECT_GT(refused, 200);
+  EXPECT_GT(clear, 200);
+  EXPECT_GT(refused_with_witness_set, 100);
+  EXPECT_NE(witness, ModelClearance::kNoWitness);
 }
