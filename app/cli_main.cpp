@@ -69,7 +69,12 @@ int run_generate(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "-o" || a == "--output") out_path = value();
-    else if (a == "--voxel-size") opt.voxel_size = parse_number(a, value()), ++size_options;
+    else if (a == "--voxel-size") {
+      opt.voxel_size = parse_number(a, value());
+      if (!(opt.voxel_size > 0.0))  // 0 would mean "not given" (automatic) to generate_cage
+        throw Error("voxel size must be positive (got " + std::string(argv[i]) + ")");
+      ++size_options;
+    }
     else if (a == "--resolution") {
       const double r = parse_number(a, value());
       if (r != std::floor(r) || r < 1 || r > 1e6)
@@ -94,10 +99,11 @@ int run_generate(int argc, char** argv) {
   if (mesh_path.empty()) throw UsageError("generate needs a MESH");
   if (out_path.empty()) throw UsageError("generate needs -o CAGE");
   if (size_options > 1) throw UsageError("give at most one of --voxel-size, --resolution, --auto");
-  if (opt.voxel_size != 0.0 && !(opt.voxel_size > 0.0))
-    throw Error("voxel size must be positive (got " + std::to_string(opt.voxel_size) + ")");
   if (!is_supported_mesh_extension(out_path))
     throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  // Refused before the work, so that a bad report path leaves no cage behind either.
+  check_writable(out_path);
+  if (!report_path.empty()) check_writable(report_path);
 
   const double t0 = now_ms();
   Loaded model = load(mesh_path);
@@ -131,6 +137,7 @@ int run_evaluate(int argc, char** argv) {
     else throw UsageError("unexpected argument '" + a + "'");
   }
   if (cage_path.empty()) throw UsageError("evaluate needs MESH and CAGE");
+  if (!report_path.empty()) check_writable(report_path);
   Loaded model = load(mesh_path);
   Loaded cage = load(cage_path);
   if (cage.mesh.F.rows() == 0) throw Error("'" + cage_path + "' has no faces: a cage must be a closed triangle mesh");
@@ -166,6 +173,8 @@ int run_deform(int argc, char** argv) {
   if (out_path.empty()) throw UsageError("deform needs -o OUT");
   if (!is_supported_mesh_extension(out_path))
     throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  check_writable(out_path);
+  if (!report_path.empty()) check_writable(report_path);
   const Loaded model = load(paths[0]), cage = load(paths[1]), moved = load(paths[2]);
   if (moved.mesh.V.rows() != cage.mesh.V.rows() || moved.mesh.F.rows() != cage.mesh.F.rows() ||
       moved.mesh.F != cage.mesh.F)
@@ -206,6 +215,8 @@ int main(int argc, char** argv) {
       return argc < 2 ? 2 : 0;
     }
     const std::string cmd = argv[1];
+    for (int i = 2; i < argc; ++i)
+      if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) return std::fputs(kUsage, stdout), 0;
     if (cmd == "generate") return run_generate(argc - 2, argv + 2);
     if (cmd == "evaluate") return run_evaluate(argc - 2, argv + 2);
     if (cmd == "deform") return run_deform(argc - 2, argv + 2);

@@ -279,8 +279,10 @@ void check_off_structure(const std::string& path, const std::string& shown, std:
   const long nv = counts[0], nf = counts[1];
   for (long v = 0; v < nv; ++v) {
     if (li < lines.size() && ti >= lines[li].size()) ++li, ti = 0;  // a vertex starts a line
-    if (li >= lines.size()) return;                                  // truncated: reported after loading
-    if (ti == 0 && li + 1 == lines.size() && lines[li].size() < 3) return;  // truncated inside the last line
+    // The file ends in its vertices (OpenMesh would read zeros for the missing ones).
+    if (li >= lines.size() || (ti == 0 && li + 1 == lines.size() && lines[li].size() < 3))
+      throw Error("cannot read '" + shown + "': the file is truncated (its header declares " + std::to_string(nv) +
+                  " vertices, it holds " + std::to_string(v) + ")");
     if (ti != 0 || lines[li].size() < 3)
       throw corrupt("vertex " + std::to_string(v) + " is not a line of three or more numbers");
     Vec3 xyz;
@@ -677,6 +679,14 @@ void save_mesh(const Mesh& mesh, const std::string& path) {
   if (!is_supported_mesh_extension(path))
     throw Error("cannot write '" + path + "': unsupported format (use .obj, .off, .ply or .stl)");
   write_mesh_text(mesh, path);
+}
+
+void check_writable(const std::string& path) {
+  const std::string tmp = temporary_sibling(path);
+  if (!std::ofstream(tmp, std::ios::binary))
+    throw Error("cannot write '" + path + "': the folder does not exist or is not writable");
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

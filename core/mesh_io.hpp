@@ -25,5 +25,8 @@ bool is_supported_mesh_extension(const std::string& path);
 
 // Writes `text` to `path` atomically (temporary sibling + rename). Throws Error on failure.
 void write_file_atomically(const std::string& path, const std::string& text);
+// Throws the error write_file_atomically would give when `path`'s folder is missing or not
+// writable (by creating and removing a temporary sibling): lets a tool refuse before long work.
+void check_writable(const std::string& path);
 
 }  // namespace cagekit

@@ -44,6 +44,7 @@ std::vector<Case> corpus() {
   std::vector<Case> c;
   c.push_back({"truncated.off", good.substr(0, good.size() / 2), Expect::Error});
   c.push_back({"truncated_header.off", "OFF\n642 1280", Expect::Error});
+  c.push_back({"truncated_in_vertices.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n", Expect::Error});
   // Regression (fuzzer): a header declaring 8 million faces in a tiny file made OpenMesh reserve
   // them first (a 30 s stall under the sanitizers).
   c.push_back({"truncated_huge_face_count.off",

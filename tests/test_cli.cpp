@@ -68,7 +68,13 @@ TEST(Cli, BadInputGivesMessageAndNoOutput) {
   EXPECT_NE(err.find("no such file"), std::string::npos) << err;
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size -1", &err), 1);
   EXPECT_NE(err.find("positive"), std::string::npos) << err;
+  // 0 is not "automatic" when given.
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0", &err), 1);
+  EXPECT_NE(err.find("positive"), std::string::npos) << err;
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --resolution 0", &err), 2);
+  // A report that cannot be written is refused before the cage is written.
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0.1 --report /nonexistent-dir/r.json", &err), 1);
+  EXPECT_NE(err.find("cannot write '/nonexistent-dir/r.json'"), std::string::npos) << err;
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0.00001", &err), 1);
   EXPECT_NE(err.find("cap"), std::string::npos) << err;
   EXPECT_EQ(run("generate " + cow + " -o /nonexistent-dir/cage.obj --voxel-size 0.1", &err), 1);
@@ -76,6 +82,8 @@ TEST(Cli, BadInputGivesMessageAndNoOutput) {
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --union magic", &err), 2);
   EXPECT_EQ(run("frobnicate", &err), 2);
   EXPECT_FALSE(fs::exists(out));
+  // Help on a command is not an error.
+  EXPECT_EQ(run("generate --help", &err), 0);
 }
 
 TEST(Cli, DeformMovesTheModelWithTheCageAndKeepsItsFaces) {
