@@ -73,7 +73,8 @@ void request_generation(EditorState& s) {
     confirm_discard_edits(s, [&s]() { request_generation(s); });
     return;
   }
-  s.deform.params_committed = s.params;
+  s.deform.params_committed = s.requested_params = s.params;
+  s.notice.clear();  // a cancellation or export notice is about earlier work
   GenerateOptions opt;
   if (!s.params.auto_size) opt.voxel_size = s.params.voxel_size;
   opt.auto_size.mu0 = s.params.mu0;
@@ -131,6 +132,8 @@ void collect_jobs(EditorState& s) {
       s.error.clear();
       s.generation_failed = false;
       if (s.params.auto_size) s.params.voxel_size = s.result->voxel_size;
+      s.result_params = s.requested_params;
+      s.result_params.voxel_size = s.result->voxel_size;
       s.voxels_dirty = s.cage_dirty = true;
       s.model_dirty = true;  // narrow-part colours
       if (!s.result->evaluation.checks.all_pass() && s.result->evaluation.cage_vertices > 0)
@@ -144,6 +147,20 @@ void collect_jobs(EditorState& s) {
       s.error = "generation failed: " + o->error;
       s.generation_failed = true;
       s.awaiting_first_cage = false;
+    } else if (!s.generation.busy()) {
+      // Cancelled, and nothing newer runs: the controls go back to the cage on screen.
+      s.awaiting_first_cage = false;
+      s.preview_job.cancel();
+      s.preview.reset();
+      s.voxels_dirty = true;
+      if (s.result) {
+        s.params = s.result_params;
+        char text[96];
+        std::snprintf(text, sizeof text, "generation cancelled: the cage shown is for voxel size %.4g", s.result->voxel_size);
+        s.notice = text;
+      } else {
+        s.notice = "generation cancelled: no cage yet (change a setting to generate one)";
+      }
     }
   }
 }

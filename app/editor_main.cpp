@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -114,7 +115,6 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
 }
 void on_cursor(GLFWwindow*, double, double) { on_input(); }
 void on_scroll(GLFWwindow*, double, double) { on_input(); }
-void on_char(GLFWwindow*, unsigned int) { on_input(); }
 void on_refresh(GLFWwindow*) { on_input(); }
 
 // Key presses since the last frame. ImGui 1.86 keeps only key-down state per frame, so a press
@@ -124,9 +124,63 @@ struct KeyPress {
 };
 std::vector<KeyPress> g_key_presses;
 
-void on_key(GLFWwindow*, int key, int, int action, int mods) {
+// Key and character events for Dear ImGui, handed over in order, a frame apart where ImGui
+// 1.86 would lose them or take them out of order: it samples key state once a frame (a press and
+// release within one frame never reached text fields: Ctrl+A, End, Enter were lost to fast
+// typing and xdotool), and within a frame a text field takes characters before keys (typed text
+// went in before the Ctrl+A that came first). So a key other than a plain printable one changes
+// at most once a frame, and characters wait for the next frame after such a key press.
+struct InputEvent {
+  bool is_char;
+  int key, scancode, action, mods;  // key events
+  unsigned int codepoint;           // characters
+};
+std::deque<InputEvent> g_imgui_input;  // not yet handed to ImGui
+std::vector<int> g_keys_changed;      // such keys ImGui saw change since this frame began
+bool g_key_pressed_this_frame = false;
+
+bool is_modifier(int key) { return key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER; }
+
+void hand_input_to_imgui(GLFWwindow* w) {
+  while (!g_imgui_input.empty()) {
+    const InputEvent e = g_imgui_input.front();
+    if (e.is_char) {
+      if (g_key_pressed_this_frame) break;
+      g_imgui_input.pop_front();
+      ImGui_ImplGlfw_CharCallback(w, e.codepoint);
+      continue;
+    }
+    const bool plain_text = e.key >= GLFW_KEY_SPACE && e.key <= GLFW_KEY_GRAVE_ACCENT &&
+                            !(e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER));
+    if (!plain_text && e.action != GLFW_REPEAT) {
+      if (std::find(g_keys_changed.begin(), g_keys_changed.end(), e.key) != g_keys_changed.end()) break;
+      g_keys_changed.push_back(e.key);
+      if (e.action == GLFW_PRESS && !is_modifier(e.key)) g_key_pressed_this_frame = true;
+    }
+    g_imgui_input.pop_front();
+    ImGui_ImplGlfw_KeyCallback(w, e.key, e.scancode, e.action, e.mods);
+  }
+}
+
+// Installed after ImGui's backend, replacing its key and character callbacks (called from
+// hand_input_to_imgui).
+void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
+  g_imgui_input.push_back({false, key, scancode, action, mods, 0});
+  hand_input_to_imgui(w);
   on_input();
+}
+void on_char(GLFWwindow* w, unsigned int c) {
+  g_imgui_input.push_back({true, 0, 0, 0, 0, c});
+  hand_input_to_imgui(w);
+  on_input();
+}
+
+// At the start of a frame: ImGui has seen the last one, so waiting events may go.
+void begin_frame_input(GLFWwindow* w) {
+  g_keys_changed.clear();
+  g_key_pressed_this_frame = false;
+  hand_input_to_imgui(w);
 }
 
 // Mouse button events since the last frame, with the cursor where they happened: a click that
@@ -352,11 +406,9 @@ int main(int argc, char** argv) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
   glfwSetDropCallback(window, on_drop);
-  glfwSetKeyCallback(window, on_key);  // before ImGui's backend, which chains to it
   glfwSetMouseButtonCallback(window, on_mouse_button);
   glfwSetCursorPosCallback(window, on_cursor);
   glfwSetScrollCallback(window, on_scroll);  // ImGui's backend chains to these two
-  glfwSetCharCallback(window, on_char);
   glfwSetWindowRefreshCallback(window, on_refresh);
 
   IMGUI_CHECKVERSION();
@@ -365,6 +417,8 @@ int main(int argc, char** argv) {
   io.IniFilename = nullptr;  // fixed layout; nothing to remember between runs
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  glfwSetKeyCallback(window, on_key);  // after the backend: these hand events to it (see there)
+  glfwSetCharCallback(window, on_char);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   int status = 0;
@@ -427,7 +481,9 @@ int main(int argc, char** argv) {
     while (!s.quit) {
       // Redraw while something moves (a job, a drag, frames after input) or a test hook waits.
       const bool working = s.generation.busy() || s.preview_job.busy() || s.deform.bind_job.busy() ||
-                           deform_dragging(s) || hook || !opt.ui_state.empty() || !g_dropped.empty();
+                           deform_dragging(s) || hook || !opt.ui_state.empty() || !g_dropped.empty() ||
+                           !g_imgui_input.empty();
+      begin_frame_input(window);
       if (working || g_frames_to_draw > 0) {
         glfwPollEvents();
         g_frames_to_draw = std::max(0, g_frames_to_draw - 1);

@@ -208,8 +208,12 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   double v = p.voxel_size;
   const float slider_width = 220.0f;
   ImGui::SetNextItemWidth(slider_width);
+  // A translucent grab: the value's digits are drawn over it and were hard to read.
+  ImGui::PushStyleColor(ImGuiCol_SliderGrab, ImVec4(0.26f, 0.59f, 0.98f, 0.35f));
+  ImGui::PushStyleColor(ImGuiCol_SliderGrabActive, ImVec4(0.26f, 0.59f, 0.98f, 0.5f));
   const bool changed = ImGui::SliderScalar("voxel size", ImGuiDataType_Double, &v, &lo, &hi, "%.4g",
                                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
+  ImGui::PopStyleColor(2);
   if (ImGui::IsItemActivated()) ui.voxel_size_on_activation = p.voxel_size;
   {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -233,9 +237,12 @@ void cage_section(EditorState& s, PanelsUi& ui) {
       s.voxels_dirty = true;
     }
   }
+  // The shown grid's resolution when it has the slider's voxel size; otherwise (no grid yet, a
+  // drag ahead of its preview, a generation under way) the slider's.
   int res = 0;
-  if (const VoxelGrid* g = EditorScene::shown_grid(s)) res = g->frame.interior_dims().maxCoeff();
-  else if (p.voxel_size > 0) res = int(std::ceil(s.model_extent / p.voxel_size - 1e-9));  // no grid yet
+  const VoxelGrid* g = EditorScene::shown_grid(s);
+  if (g && std::abs(g->frame.voxel_size - p.voxel_size) <= 1e-9 * p.voxel_size) res = g->frame.interior_dims().maxCoeff();
+  else if (p.voxel_size > 0) res = int(std::ceil(s.model_extent / p.voxel_size + 0.01));  // as make_voxel_frame
   ImGui::SetNextItemWidth(220);
   if (ImGui::InputInt("resolution", &res, 1, 5, ImGuiInputTextFlags_EnterReturnsTrue) && res >= 1) {
     try {
@@ -305,24 +312,24 @@ void cage_section(EditorState& s, PanelsUi& ui) {
 
 void stats_section(const EditorState& s) {
   if (s.model)
-    ImGui::Text("model: %d vertices, %d faces", int(s.model->V.rows()), int(s.model->F.rows()));
-  ImGui::Text("frame: %.1f ms to draw (idle: waits for input)", s.stats.draw_ms);
+    ImGui::TextWrapped("model: %d vertices, %d faces", int(s.model->V.rows()), int(s.model->F.rows()));
+  ImGui::TextWrapped("frame: %.1f ms to draw (idle: waits for input)", s.stats.draw_ms);
   if (s.stats.frames_busy > 0)
-    ImGui::Text("frame while generating: avg %.1f, max %.1f ms", s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
-  if (s.stats.open_to_cage_ms >= 0) ImGui::Text("open -> cage on screen: %.0f ms", s.stats.open_to_cage_ms);
-  if (s.stats.preview_latency_ms >= 0) ImGui::Text("slider -> layers on screen: %.0f ms", s.stats.preview_latency_ms);
+    ImGui::TextWrapped("frame while generating: avg %.1f, max %.1f ms", s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
+  if (s.stats.open_to_cage_ms >= 0) ImGui::TextWrapped("open -> cage on screen: %.0f ms", s.stats.open_to_cage_ms);
+  if (s.stats.preview_latency_ms >= 0) ImGui::TextWrapped("slider -> layers on screen: %.0f ms", s.stats.preview_latency_ms);
   const CageResult* r = s.result.get();
   if (!r) return;
   const Eigen::Vector3i d = r->grid.frame.interior_dims();
   ImGui::Separator();
-  ImGui::Text("voxel size %.4g%s, grid %dx%dx%d", r->voxel_size, r->auto_sized ? " (auto)" : "", d.x(), d.y(), d.z());
-  ImGui::Text("voxels: %lld surface, %lld inner, %lld outer", static_cast<long long>(r->grid.count(VoxelClass::Surface)),
+  ImGui::TextWrapped("voxel size %.4g%s, grid %dx%dx%d", r->voxel_size, r->auto_sized ? " (auto)" : "", d.x(), d.y(), d.z());
+  ImGui::TextWrapped("voxels: %lld surface, %lld inner, %lld outer", static_cast<long long>(r->grid.count(VoxelClass::Surface)),
               static_cast<long long>(r->grid.count(VoxelClass::Inner)), static_cast<long long>(r->grid.count(VoxelClass::Outer)));
-  ImGui::Text("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
-  ImGui::Text("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
-  ImGui::Text("cage: %d vertices, %d faces, from the %s", int(r->cage.V.rows()), int(r->cage.F.rows()),
+  ImGui::TextWrapped("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
+  ImGui::TextWrapped("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
+  ImGui::TextWrapped("cage: %d vertices, %d faces, from the %s", int(r->cage.V.rows()), int(r->cage.F.rows()),
               r->cage_source.c_str());
-  ImGui::Text("union: %s", r->union_path.c_str());
+  ImGui::TextWrapped("union: %s", r->union_path.c_str());
   if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
   ImGui::TextWrapped("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
               r->refine_stats.close_merges, r->refine_stats.refused);
@@ -435,10 +442,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Export model...")) ui.want_export_deformed = true;
   ImGui::SameLine();
   if (ImGui::Button("Export cage...")) ui.want_export_deformed_cage = true;
-  ImGui::SameLine();
-  if (ImGui::Button("Load deformed...")) ui.want_load_deformed = true;
+  if (ImGui::Button("Load deformed cage...")) ui.want_load_deformed = true;
   if (d.stats.drag_frames > 0)
-    ImGui::Text("last drag: frame %.1f ms (max %.1f), update %.2f + upload %.2f ms", d.stats.drag_frame_avg,
+    ImGui::TextWrapped("last drag: frame %.1f ms (max %.1f), update %.2f + upload %.2f ms", d.stats.drag_frame_avg,
                 d.stats.drag_frame_max, d.stats.update_avg, d.stats.upload_avg);
 }
 
@@ -454,9 +460,11 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   // Keys count from the frame after the dialog opened: the Enter that submitted a path or a
   // voxel size (and so asked) must not also answer, throwing the edits away unseen.
   const bool keys = ImGui::GetFrameCount() > ui.discard_opened_frame;
-  const int edits = int(d.undo.size() + d.redo.size());
-  ImGui::Text("The cage has %d edit%s (undo and redo). Going on throws %s away.", edits, edits == 1 ? "" : "s",
-              edits == 1 ? "it" : "them");
+  const int edits = int(d.undo.size()), undone = int(d.redo.size());  // as the Deform panel counts
+  if (undone == 0)
+    ImGui::Text("The cage has %d edit%s. Going on throws %s away.", edits, edits == 1 ? "" : "s", edits == 1 ? "it" : "them");
+  else
+    ImGui::Text("The cage has %d edit%s and %d undone (redo). Going on throws them away.", edits, edits == 1 ? "" : "s", undone);
   ImGui::TextDisabled("(A new model or a new cage replaces the edited one; quitting ends them.) Export the");
   ImGui::TextDisabled("deformed model or cage first to keep the edits.");
   if (ImGui::Button("Discard edits (Enter)") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false))) {
@@ -489,7 +497,9 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   // Tab toggles deform mode: it must not also move the keyboard focus into a panel field.
   ImGui::PushAllowKeyboardFocus(false);
   ImGui::TextUnformatted(s.model ? file_name(s.model_path).c_str() : "no model (File > Open)");
-  // Progress and errors first: they are what the user waits for.
+  // Progress and errors first: they are what the user waits for. A fixed height (a long message
+  // scrolls), so that a message coming or going does not move the controls under the mouse.
+  ImGui::BeginChild("status", ImVec2(0, 3.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y));
   if (s.generation.busy()) {
     char overlay[96];
     std::snprintf(overlay, sizeof overlay, "%s %.0f%%", s.generation.stage().c_str(), 100.0 * s.generation.progress());
@@ -510,6 +520,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   } else if (!s.notice.empty()) {
     ImGui::TextWrapped("%s", s.notice.c_str());
   }
+  ImGui::EndChild();
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s);
   if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
   if (ImGui::CollapsingHeader("Deform", ImGuiTreeNodeFlags_DefaultOpen)) deform_section(s, ui);
@@ -542,6 +553,7 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   ImGui::SameLine();
   if (ImGui::Button("Open")) open = true;
   ImGui::TextDisabled("%s  (OBJ, OFF, PLY, STL)", ui.browse_dir.c_str());
+  if (!s.error.empty()) dialog_error(s.error);  // above the list: below it, it was cut off
   ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true);
   if (ImGui::Selectable("../")) {
     ui.browse_dir = parent_dir(ui.browse_dir + "/.");
@@ -575,7 +587,6 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
       ImGui::CloseCurrentPopup();
     }
   }
-  if (!s.error.empty()) dialog_error(s.error);
   ImGui::EndPopup();
 }
 
@@ -586,7 +597,9 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     const char* suffix[] = {"_cage", "_deformed", "_deformed_cage"};
     if (target == 0 ? s.result != nullptr : deform_bound(s)) {
       ui.export_target = target;
-      const std::string base = s.model_path.empty() ? std::string("cage") : replace_extension(s.model_path, "");
+      // The folder of the last export (else the model's), the model's name.
+      std::string base = s.model_path.empty() ? std::string("cage") : replace_extension(s.model_path, "");
+      if (!ui.export_dir.empty()) base = ui.export_dir + "/" + std::filesystem::path(base).filename().string();
       std::snprintf(ui.export_path, sizeof ui.export_path, "%s%s%s", base.c_str(), suffix[target], kFormatExt[ui.export_format]);
       ImGui::OpenPopup("###Export cage");
     } else {
@@ -619,6 +632,10 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Export")) go = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  if (go && std::filesystem::path(ui.export_path).extension().empty()) {  // no extension: the chosen format's
+    const std::string p = std::string(ui.export_path) + kFormatExt[ui.export_format];
+    std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
+  }
   const auto run = [&]() {
     if (ui.export_target == 1) return export_deformed_model(s, ui.export_path);
     if (ui.export_target == 2) return export_deformed_cage(s, ui.export_path);
@@ -627,6 +644,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (go && run().empty()) {
     s.error.clear();
     s.notice = std::string("exported ") + ui.export_path;
+    ui.export_dir = parent_dir(ui.export_path);
     ImGui::CloseCurrentPopup();
   }
   if (!s.error.empty()) dialog_error(s.error);

@@ -20,6 +20,7 @@ struct PanelsUi {
   // Export
   char export_path[1024] = "";
   int export_format = 0;  // obj off ply stl
+  std::string export_dir;  // the last export's folder: where the next one is suggested
   // Screenshot
   char shot_path[1024] = "cagekit-screenshot.png";
   bool shot_with_panels = false;

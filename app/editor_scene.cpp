@@ -172,7 +172,7 @@ void EditorScene::draw(const EditorState& s, float aspect) {
   }
   // Opaque first.
   const bool deformed = deform_bound(s) && !deformed_.empty();
-  if (l.model) {
+  if (l.model || l.narrow_parts) {  // narrow parts are the model coloured by part: shown with it
     const render::TriangleBatch& m = deformed ? deformed_ : model_;
     renderer_.draw_shaded(m);
     if (l.wireframe) renderer_.draw_wireframe(m, legend::kWire);

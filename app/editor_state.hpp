@@ -157,11 +157,13 @@ struct EditorState {
   // Generation
   CageParams params;
   std::shared_ptr<const CageResult> result;   // last successful generation
+  CageParams result_params;      // the parameters `result` was made with (its voxel size chosen)
+  CageParams requested_params;   // the parameters of the latest generation request
   std::shared_ptr<const Preview> preview;     // newer than result while dragging
   LatestJob<std::shared_ptr<const CageResult>> generation;
   LatestJob<std::shared_ptr<const Preview>> preview_job;
   std::string error;           // last error, shown in the window; "" none
-  std::string notice;          // last completed file action ("exported PATH"), shown when no error
+  std::string notice;          // last completed action ("exported PATH", "cancelled ..."), shown when no error
   bool generation_failed = false;  // the last generation ended in an error
 
   // View

@@ -1,5 +1,6 @@
 #include "auto_voxel_size.hpp"
 
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -11,8 +12,11 @@ namespace cagekit {
 AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const AutoSizeOptions& opt,
                                const std::function<bool(double)>& keep_going) {
   if (!(opt.mu0 > 0.0) || !(opt.mu1 >= opt.mu0))
-    throw Error("mu0 and mu1 must satisfy 0 < mu0 <= mu1 (got " + std::to_string(opt.mu0) + ", " +
-                std::to_string(opt.mu1) + ")");
+  {
+    char got[64];
+    std::snprintf(got, sizeof got, "got %g and %g", opt.mu0, opt.mu1);
+    throw Error(std::string("mu0 and mu1 must satisfy 0 < mu0 <= mu1 (") + got + ")");
+  }
   const double longest = 2.0 * box.half_extents.maxCoeff();
   const double box_volume = 8.0 * box.half_extents.prod();
   double fine = std::min(longest / 8.0, std::cbrt(box_volume / opt.finest_voxels)), coarse = longest / 3.0;

@@ -87,13 +87,22 @@ namespace {
 
 // Voxels, parts, partial cages, union and refinement at r.voxel_size (r.model_box set), with
 // progress from `from` to `to`; fills r's stages and adds to its stage timings (evaluation
-// excluded). All in box coordinates: `model` and r.model_box are in the box's own frame.
-// clearance() gives the model's clearance structure (built on another thread).
-void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::function<const ModelClearance&()>& clearance,
-                  const std::function<void(double, const char*)>& step, double from, double to, CageResult& r) {
+// excluded). All in box coordinates: `model` and r.model_box are in the box's own frame; the
+// union and refinement run in grid coordinates, where the voxel hull's corners are integers
+// (exact in every pose: in box coordinates, rounding made lattice points a little off their
+// lines and planes, differently in each pose, and exact predicates saw contacts in one pose and
+// not in another). The model's clearance structure, in grid coordinates too, builds on a second
+// thread meanwhile.
+void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::function<void(double, const char*)>& step,
+                  double from, double to, CageResult& r) {
   Stopwatch clock;
   auto at = [&](double t) { return from + t * (to - from); };
   const VoxelFrame frame = make_voxel_frame(r.model_box, r.voxel_size);
+  std::future<std::unique_ptr<ModelClearance>> clearance_future;
+  if (opt.refine)
+    clearance_future = std::async(std::launch::async, [&model, &frame] {
+      return std::make_unique<ModelClearance>(world_to_grid(frame, model));
+    });
   step(at(0.0), "voxelizing");
   r.grid = voxelize(model, frame);
   r.ms.voxelize += clock.lap();
@@ -123,23 +132,23 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
     return;
   }
   Mesh merged = merge_coplanar_faces(u.mesh, 1e-7, &r.refine_stats);
-  const double delta = opt.delta == 0.0 ? r.voxel_size : opt.delta;
-  Mesh local = grid_to_world(frame, merged);
+  const double delta = (opt.delta == 0.0 ? r.voxel_size : opt.delta) / r.voxel_size;  // in voxels
   if (delta > 0.0) {
-    const ModelClearance& model_clearance = clearance();
-    auto refine = [&](Mesh cage, RefineStats* stats) {
+    const std::unique_ptr<ModelClearance> clearance_ptr = clearance_future.get();
+    const ModelClearance& model_clearance = *clearance_ptr;
+    auto refine = [&](Mesh cage, RefineStats* stats) {  // grid coordinates
       cage = simplify_cage(cage, opt.simplify_distance * delta, model_clearance, stats);
-      cage = shrink_toward_model(cage, 0.5 * r.voxel_size, model_clearance, stats);
+      cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
       // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
       // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes
       // many. It leaves faces where the first shrink could not reach: tighten again, with a
       // finer step last.
       if (opt.resimplify_distance > 0.0) {
         cage = simplify_cage(cage, opt.resimplify_distance * delta, model_clearance, stats);
-        cage = shrink_toward_model(cage, 0.5 * r.voxel_size, model_clearance, stats);
-        cage = shrink_toward_model(cage, 0.25 * r.voxel_size, model_clearance, stats);
+        cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
+        cage = shrink_toward_model(cage, 0.25, model_clearance, stats);
       }
-      return cage;
+      return grid_to_world(frame, cage);
     };
     // A convex or nearly convex model: its inflated convex hull, refined the same way (on a
     // second thread), may make the better cage (a ball's voxel staircase costs vertices its
@@ -153,7 +162,7 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
     };
     std::future<std::optional<Candidate>> hull_future;
     if (opt.try_convex_hull && model.V.rows() <= 100000) {
-      const double union_volume = std::abs(signed_volume(local));
+      const double union_volume = std::abs(signed_volume(merged)) * std::pow(r.voxel_size, 3);
       hull_future = std::async(std::launch::async, [&, union_volume]() -> std::optional<Candidate> {
         constexpr Eigen::Index kMaxHullVertices = 400;
         // Grown about one voxel where the model is thinnest, so that collapses have room.
@@ -166,12 +175,12 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
         if (hull.V.rows() > kMaxHullVertices || std::abs(signed_volume(hull)) > 3.5 * union_volume)
           return std::nullopt;
         Candidate c;
-        c.cage = refine(hull, &c.stats);
+        c.cage = refine(world_to_grid(frame, hull), &c.stats);
         c.model = measure_model(model);  // E_c does not depend on the frame
         return c;
       });
     }
-    r.cage = refine(std::move(local), &r.refine_stats);
+    r.cage = refine(std::move(merged), &r.refine_stats);
     if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
       // The stats are those of the cage kept.
       if (better_cage(cage_quality(hull->cage, hull->model), int(hull->cage.V.rows()),
@@ -182,7 +191,7 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
       }
     }
   } else {
-    r.cage = std::move(local);
+    r.cage = grid_to_world(frame, merged);
   }
   r.ms.refine += clock.lap();
 }
@@ -203,16 +212,6 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   const Mesh model = world_to_box(world_box, world_model);
   r.model_box = own_frame(world_box);
 
-  // The model's clearance grid for refinement builds on a second thread while the voxels and
-  // the union are computed.
-  std::future<std::unique_ptr<ModelClearance>> clearance_future;
-  std::unique_ptr<ModelClearance> clearance_ptr;
-  if (opt.refine)
-    clearance_future = std::async(std::launch::async, [&model] { return std::make_unique<ModelClearance>(model); });
-  auto clearance = [&]() -> const ModelClearance& {
-    if (!clearance_ptr) clearance_ptr = clearance_future.get();
-    return *clearance_ptr;
-  };
   step(0.0, "choosing voxel size");
   if (opt.voxel_size != 0.0) {
     r.voxel_size = opt.voxel_size;
@@ -233,13 +232,13 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   // A failure at the finer size keeps the first cage.
   const double finest = r.auto_sized && !r.auto_size.converged && opt.refine ? r.auto_size.finest_candidate : 0.0;
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
-  cage_at_size(model, opt, clearance, step, 0.3, second ? 0.6 : 0.9, r);
+  cage_at_size(model, opt, step, 0.3, second ? 0.6 : 0.9, r);
   CageResult fine;
   if (second) {
     fine = r;
     fine.voxel_size = finest;
     try {
-      cage_at_size(model, opt, clearance, step, 0.6, 0.9, fine);
+      cage_at_size(model, opt, step, 0.6, 0.9, fine);
     } catch (const Error&) {
       fine.cage = Mesh();
     }

@@ -78,13 +78,16 @@ bool topology_allows(OMesh& m, HH v0v1) {
   return m.n_vertices() > 4;
 }
 
-// Faces of the fan keep their orientation and do not degenerate after v0 moves to p1.
+// Faces of the fan keep their orientation and do not degenerate after v0 moves to p1: each
+// turns by less than 90 degrees (by a margin: on the voxel lattice a face turning by exactly 90
+// degrees is common, and rounding, which differs with the model's pose, decided it).
 bool fan_keeps_orientation(const OMesh& m, const Fan& fan, const Vec3& p0, const Vec3& p1,
                            double min_area2) {
   for (const auto& [a, b] : fan.moved) {
     const Vec3 pa = pos(m, a), pb = pos(m, b);
     const Vec3 n_old = (pa - p0).cross(pb - p0), n_new = (pa - p1).cross(pb - p1);
-    if (n_new.squaredNorm() <= min_area2 || n_old.dot(n_new) <= 0.0) return false;
+    const double new2 = n_new.squaredNorm();
+    if (new2 <= min_area2 || n_old.dot(n_new) <= 1e-6 * std::sqrt(n_old.squaredNorm() * new2)) return false;
   }
   return true;
 }

@@ -53,7 +53,9 @@ double voxel_size_for_resolution(const OrientedBox& box, int resolution) {
                 std::to_string(resolution) + ")");
   const double longest = 2.0 * box.half_extents.maxCoeff();
   if (!(longest > 0.0)) throw Error("the model is a single point: it has no extent to voxelize");
-  return longest / resolution;
+  // Not longest / resolution: the interior strictly exceeds the box (make_voxel_frame), so that
+  // size gave resolution + 1 voxels. A voxel 2% of itself larger leaves room for the margin.
+  return longest / (resolution - 0.02);
 }
 
 int64_t VoxelGrid::count(VoxelClass c) const {

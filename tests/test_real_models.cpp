@@ -47,19 +47,13 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
 INSTANTIATE_TEST_SUITE_P(CgalData, RealModel,
                          ::testing::Values("cow", "dino", "armadillo", "hand", "elephant", "camel"));
 
-// A rotated copy, or one moved 1e4 times its size away, gets the same groups and parts. The
-// method runs in the model box's own frame and refinement breaks near ties of cost by index, so
-// most models also get the same cage, moved; not all: where rounding still decides an exact
-// test, the cages differ (the hand's by a few refused collapses, with the same vertex count).
-struct PoseCase {
-  std::string model;
-  bool same_cage;
-};
-
-class PoseStability : public ::testing::TestWithParam<PoseCase> {};
+// A rotated copy, or one moved 1e4 times its size away, gets the same groups and parts and the
+// same cage, moved: the method runs in the model box's own frame, refinement in grid
+// coordinates (lattice points exact in every pose) and breaks near ties of cost by index.
+class PoseStability : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PoseStability, RotatedOrMovedCopyGetsTheSamePartsAndCage) {
-  const Mesh model = load_mesh(cgal_model(GetParam().model + ".off"));
+  const Mesh model = load_mesh(cgal_model(GetParam() + ".off"));
   const double diag = bounding_diagonal(model.V);
   GenerateOptions opt;
   opt.resolution = 24;
@@ -76,7 +70,6 @@ TEST_P(PoseStability, RotatedOrMovedCopyGetsTheSamePartsAndCage) {
     EXPECT_EQ(a.parts.narrow_parts, b.parts.narrow_parts);
     EXPECT_NEAR(a.voxel_size, b.voxel_size, 1e-9 * diag);
     EXPECT_TRUE(b.evaluation.checks.encloses) << b.evaluation.checks.failures();
-    if (!GetParam().same_cage) continue;
     ASSERT_EQ(a.cage.V.rows(), b.cage.V.rows());
     EXPECT_EQ(a.cage.F.rows(), b.cage.F.rows());
     double worst = 0.0;  // each vertex of b at a moved vertex of a
@@ -91,7 +84,5 @@ TEST_P(PoseStability, RotatedOrMovedCopyGetsTheSamePartsAndCage) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability,
-                         ::testing::Values(PoseCase{"cow", true}, PoseCase{"elephant", true},
-                                           PoseCase{"armadillo", true}, PoseCase{"hand", false}),
-                         [](const auto& info) { return info.param.model; });
+INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability, ::testing::Values("cow", "elephant", "armadillo", "hand"),
+                         [](const auto& info) { return info.param; });

@@ -66,5 +66,7 @@ TEST(VoxelFrame, CapAndBadSizesAreErrors) {
     EXPECT_NE(std::string(e.what()).find("cap"), std::string::npos) << e.what();
   }
   EXPECT_THROW(voxel_size_for_resolution(box, 0), Error);
-  EXPECT_NEAR(voxel_size_for_resolution(box, 10), 2.0 * box.half_extents.maxCoeff() / 10, 1e-12);
+  // A resolution gives that many voxels along the longest axis, no more.
+  for (int n : {1, 2, 10, 24, 32, 100, 200})
+    EXPECT_EQ(make_voxel_frame(box, voxel_size_for_resolution(box, n)).interior_dims().maxCoeff(), n) << n;
 }
