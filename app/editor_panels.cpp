@@ -391,7 +391,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     ImGui::PopStyleColor();
   }
   if (!deform_bound(s)) {
+    ImGui::BeginDisabled(!s.model);  // a cage is bound to a model
     if (ImGui::Button("Load cage...")) ui.want_load_cage = true;
+    ImGui::EndDisabled();
     return;
   }
   if (ImGui::Checkbox("Deform mode (Tab)", &d.mode)) cancel_cage_transform(s);

@@ -68,11 +68,13 @@ wait_state status ready 40
 (( $(state previews) > PREVIEWS )) || fail "the slider drag produced no live preview"
 snap 3-after-drag
 
-echo "export the cage (Ctrl+E)"
+echo "export the cage (Ctrl+E), typed fast: key presses shorter than a frame count too"
 xdotool mousemove --window "$WIN" 800 400
-press ctrl+e
+xdotool key ctrl+e
 wait_state dialog export 10
-type_path "$CAGE"
+xdotool key ctrl+a
+xdotool type --delay 8 "$CAGE"
+xdotool key Return
 wait_file "$CAGE" 10
 wait_state dialog none 10
 
