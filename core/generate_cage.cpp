@@ -175,7 +175,11 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
         if (hull.V.rows() > kMaxHullVertices || std::abs(signed_volume(hull)) > 3.5 * union_volume)
           return std::nullopt;
         Candidate c;
-        c.cage = refine(world_to_grid(frame, hull), &c.stats);
+        // Snapped to 2^-16 voxel, far below the hull's growth: exact binary fractions, the
+        // same in every pose (box-to-grid rounding differs).
+        Mesh grid_hull = world_to_grid(frame, hull);
+        grid_hull.V = (grid_hull.V.array() * 65536.0).round() / 65536.0;
+        c.cage = refine(std::move(grid_hull), &c.stats);
         c.model = measure_model(model);  // E_c does not depend on the frame
         return c;
       });

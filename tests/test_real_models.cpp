@@ -84,5 +84,8 @@ TEST_P(PoseStability, RotatedOrMovedCopyGetsTheSamePartsAndCage) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability, ::testing::Values("cow", "elephant", "armadillo", "hand"),
+// dragknob, tripod and rotor get their cages from the convex hull (flat faces: which points are
+// hull vertices was decided by rounding before the hull's input was snapped).
+INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability,
+                         ::testing::Values("cow", "elephant", "armadillo", "hand", "dragknob", "tripod", "rotor"),
                          [](const auto& info) { return info.param; });
