@@ -70,14 +70,21 @@ bool has_selection(const DeformState& d) {
   return std::find(d.selected.begin(), d.selected.end(), char(1)) != d.selected.end();
 }
 
-// Cage positions for the tool at mouse `pos`, from d.start.
-Points tool_positions(const EditorState& s, glm::vec2 pos) {
-  const DeformState& d = s.deform;
-  const ViewportInfo& v = d.viewport;
-  Points p = d.start;
-  const Vec3 c = selection_centroid(d, d.start);
+// What the tool does at mouse `pos`: selected vertices x of d.start go to c + m (x - c) + t, c
+// their centroid; `angle` (radians) and `factor` are the rotation's and the scale's amounts.
+struct ToolMotion {
   Mat3 m = Mat3::Identity();
   Vec3 t = Vec3::Zero();
+  double angle = 0.0, factor = 1.0;
+};
+
+ToolMotion tool_motion(const EditorState& s, glm::vec2 pos) {
+  const DeformState& d = s.deform;
+  const ViewportInfo& v = d.viewport;
+  const Vec3 c = selection_centroid(d, d.start);
+  ToolMotion tm;
+  Mat3& m = tm.m;
+  Vec3& t = tm.t;
   if (d.tool == CageTool::Grab) {
     if (d.axis < 0) {
       t = v3(on_view_plane(v, pos, g3(c)) - on_view_plane(v, d.mouse_start, g3(c)));
@@ -97,7 +104,7 @@ Points tool_positions(const EditorState& s, glm::vec2 pos) {
     }
   } else {
     glm::vec2 cs;
-    if (!project_to_window(v, c, cs)) return p;
+    if (!project_to_window(v, c, cs)) return tm;
     const glm::vec2 a = d.mouse_start - cs, b = pos - cs;
     if (d.tool == CageTool::Rotate) {
       // Screen y points down: negate it for counter-clockwise-positive angles.
@@ -108,14 +115,25 @@ Points tool_positions(const EditorState& s, glm::vec2 pos) {
         if (glm::dot(g3(axis), toward_camera(v)) < 0) angle = -angle;
       }
       m = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+      tm.angle = angle;
     } else {
       const double f = std::max(glm::length(b), 1.0f) / std::max(glm::length(a), 1.0f);
       if (d.axis < 0) m *= f;
       else m(d.axis, d.axis) = f;
+      tm.factor = f;
     }
   }
+  return tm;
+}
+
+// Cage positions for the tool at mouse `pos`, from d.start.
+Points tool_positions(const EditorState& s, glm::vec2 pos) {
+  const DeformState& d = s.deform;
+  const ToolMotion tm = tool_motion(s, pos);
+  const Vec3 c = selection_centroid(d, d.start);
+  Points p = d.start;
   for (int i = 0; i < p.rows(); ++i)
-    if (d.selected[size_t(i)]) p.row(i) = (c + m * (d.start.row(i).transpose() - c) + t).transpose();
+    if (d.selected[size_t(i)]) p.row(i) = (c + tm.m * (d.start.row(i).transpose() - c) + tm.t).transpose();
   return p;
 }
 
@@ -290,7 +308,7 @@ bool deform_bound(const EditorState& s) { return s.deform.deformer && s.deform.r
 
 bool deform_edited(const EditorState& s) {
   const DeformState& d = s.deform;
-  return deform_bound(s) && (!d.undo.empty() || !d.redo.empty() || d.cage != d.rest->V);
+  return deform_bound(s) && d.cage != d.rest->V;  // undone or reset to rest: nothing to lose
 }
 
 int selected_count(const EditorState& s) {
@@ -522,6 +540,7 @@ void deform_mouse_button(EditorState& s, int button, bool press, int mods, glm::
       return;
     }
     if (mods & GLFW_MOD_ALT) return;  // Alt+left is the camera's
+    if (!s.layers.cage) return;         // hidden vertices are not picked (the hint says so)
     d.gesture = CageGesture::Pressed;
     d.press = pos;
     d.press_vertex = pick_cage_vertex(s, pos);
@@ -611,8 +630,13 @@ void deform_overlay(const EditorState& s) {
   char hint[256];
   if (d.tool != CageTool::None) {
     const char* axes[] = {" along X", " along Y", " along Z"};
-    std::snprintf(hint, sizeof hint, "%s%s   X/Y/Z axis, Enter or click confirms, Esc or right click cancels",
-                  names[int(d.tool)], d.axis >= 0 ? axes[d.axis] : "");
+    const ToolMotion tm = tool_motion(s, d.mouse);
+    char amount[96];
+    if (d.tool == CageTool::Grab) std::snprintf(amount, sizeof amount, "by (%.4g, %.4g, %.4g)", tm.t.x(), tm.t.y(), tm.t.z());
+    else if (d.tool == CageTool::Rotate) std::snprintf(amount, sizeof amount, "by %.1f degrees", tm.angle * 180.0 / M_PI);
+    else std::snprintf(amount, sizeof amount, "by %.3f", tm.factor);
+    std::snprintf(hint, sizeof hint, "%s%s %s   X/Y/Z axis, Enter or click confirms, Esc or right click cancels",
+                  names[int(d.tool)], d.axis >= 0 ? axes[d.axis] : "", amount);
     if (d.axis >= 0) {
       const Vec3 c = selection_centroid(d, d.start);
       const double r = 0.75 * s.model_extent;
@@ -624,6 +648,8 @@ void deform_overlay(const EditorState& s) {
       dl->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), col[d.axis], 1.5f);
       dl->PopClipRect();
     }
+  } else if (!s.layers.cage) {
+    std::snprintf(hint, sizeof hint, "Deform mode (Tab): the cage is hidden; show it (C) to pick its vertices");
   } else {
     std::snprintf(hint, sizeof hint, "Deform mode (Tab): %d of %d cage vertices selected   G/R/S transform, A all",
                   selected_count(s), int(d.cage.rows()));

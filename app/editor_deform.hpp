@@ -22,7 +22,7 @@ void clear_deform(EditorState& s);
 
 // A binding is ready (and no other is being computed): the model follows the cage, edits go.
 bool deform_bound(const EditorState& s);
-bool deform_edited(const EditorState& s); // there are edits that a regeneration would lose
+bool deform_edited(const EditorState& s); // the cage is off its rest positions: a regeneration would lose that
 int selected_count(const EditorState& s);
 int first_selected(const EditorState& s); // -1 if none
 

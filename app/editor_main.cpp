@@ -216,6 +216,9 @@ bool save_png(const std::string& path, int x, int y, int w, int h) {
 // Keys and mouse for the viewport; only when ImGui does not want them.
 void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
   ImGuiIO& io = ImGui::GetIO();
+  // G, R and S start from where the mouse is now (a key right after a move came with the
+  // previous frame's position, and the selection jumped by the move).
+  if (s.deform.mode && deform_bound(s) && !deform_dragging(s)) s.deform.mouse = glm::vec2(io.MousePos.x, io.MousePos.y);
   // Application shortcuts work even when a text field has focus.
   for (const KeyPress& k : g_key_presses) {
     const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;

@@ -47,6 +47,7 @@ namespace {
 
 const char* kFormats[] = {"OBJ", "OFF", "PLY", "STL"};
 const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
+const char* kExportSuffix[] = {"_cage", "_deformed", "_deformed_cage"};  // per export target
 
 ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f : c.a); }
 
@@ -412,11 +413,21 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     if (!typing)
       for (int k = 0; k < 3; ++k) d.type_in[k] = float(c[k]);
     ImGui::SetNextItemWidth(250);
-    const bool changed = ImGui::InputFloat3(nsel == 1 ? "position" : "centroid", d.type_in, "%.4f");
+    // Scientific: without it ImGui drops the 'e' ("1e3" became 130).
+    const bool changed = ImGui::InputFloat3(nsel == 1 ? "position" : "centroid", d.type_in, "%.4f",
+                                            ImGuiInputTextFlags_CharsScientific);
     typing = ImGui::IsItemActive();
     if (ImGui::IsItemActivated()) d.type_in_before = d.cage;
-    if (changed) {
-      const Vec3 t = Vec3(d.type_in[0], d.type_in[1], d.type_in[2]) - c;
+    const Vec3 typed(d.type_in[0], d.type_in[1], d.type_in[2]);
+    const double reach = 1000.0 * s.model_extent;  // beyond it the deformation is meaningless
+    const bool sane = typed.allFinite() && (typed - s.model_box.center).cwiseAbs().maxCoeff() <= reach;
+    if (changed && !sane) {
+      char text[128];
+      std::snprintf(text, sizeof text, "a position more than %.3g from the model's centre (1000 times its size) is not applied", reach);
+      s.error = text;
+    }
+    if (changed && sane) {
+      const Vec3 t = typed - c;
       Points p = d.cage;
       for (int i = 0; i < p.rows(); ++i)
         if (d.selected[size_t(i)]) p.row(i) += t.transpose();
@@ -445,9 +456,10 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   ImGui::SameLine();
   if (ImGui::Button("Export cage...")) ui.want_export_deformed_cage = true;
   if (ImGui::Button("Load deformed cage...")) ui.want_load_deformed = true;
-  if (d.stats.drag_frames > 0)
-    ImGui::TextWrapped("last drag: frame %.1f ms (max %.1f), update %.2f + upload %.2f ms", d.stats.drag_frame_avg,
-                d.stats.drag_frame_max, d.stats.update_avg, d.stats.upload_avg);
+  if (d.stats.drag_frames > 0) {
+    ImGui::Text("last drag: frame %.1f ms (max %.1f)", d.stats.drag_frame_avg, d.stats.drag_frame_max);
+    ImGui::Text("  update %.2f ms + upload %.2f ms", d.stats.update_avg, d.stats.upload_avg);
+  }
 }
 
 void discard_dialog(EditorState& s, PanelsUi& ui) {
@@ -462,11 +474,11 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   // Keys count from the frame after the dialog opened: the Enter that submitted a path or a
   // voxel size (and so asked) must not also answer, throwing the edits away unseen.
   const bool keys = ImGui::GetFrameCount() > ui.discard_opened_frame;
-  const int edits = int(d.undo.size()), undone = int(d.redo.size());  // as the Deform panel counts
-  if (undone == 0)
+  const int edits = int(d.undo.size());  // as the Deform panel counts
+  if (edits > 0)
     ImGui::Text("The cage has %d edit%s. Going on throws %s away.", edits, edits == 1 ? "" : "s", edits == 1 ? "it" : "them");
   else
-    ImGui::Text("The cage has %d edit%s and %d undone (redo). Going on throws them away.", edits, edits == 1 ? "" : "s", undone);
+    ImGui::Text("The cage is deformed (loaded so). Going on throws that away.");
   ImGui::TextDisabled("(A new model or a new cage replaces the edited one; quitting ends them.) Export the");
   ImGui::TextDisabled("deformed model or cage first to keep the edits.");
   if (ImGui::Button("Discard edits (Enter)") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false))) {
@@ -501,7 +513,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   ImGui::TextUnformatted(s.model ? file_name(s.model_path).c_str() : "no model (File > Open)");
   // Progress and errors first: they are what the user waits for. A fixed height (a long message
   // scrolls), so that a message coming or going does not move the controls under the mouse.
-  ImGui::BeginChild("status", ImVec2(0, 3.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y));
+  ImGui::BeginChild("status", ImVec2(0, 4.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y));
   if (s.generation.busy()) {
     char overlay[96];
     std::snprintf(overlay, sizeof overlay, "%s %.0f%%", s.generation.stage().c_str(), 100.0 * s.generation.progress());
@@ -513,7 +525,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
                        "cage ready: %d vertices, E_c %.3f", int(s.result->cage.V.rows()), s.result->evaluation.quality);
   }
   if (deform_bound(s) && s.deform.source != "generated")
-    ImGui::Text("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));
+    ImGui::TextWrapped("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));
   if (!s.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.38f, 1));
     ImGui::TextWrapped("%s", s.error.c_str());
@@ -539,8 +551,12 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   if (purpose == 1 && !s.model) purpose = -1, s.error = "open a model before loading a cage";
   if (purpose >= 0) {
     if (ui.browse_dir.empty()) ui.browse_dir = s.model_path.empty() ? absolute_path(".") : parent_dir(s.model_path);
-    std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
+    // A cage or deformed cage is most likely where the last export went.
+    const std::string& dir = purpose > 0 && !ui.export_dir.empty() ? ui.export_dir : ui.browse_dir;
+    std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", dir.c_str());
+    if (purpose > 0 && !ui.export_dir.empty()) ui.browse_dir = ui.export_dir;
     ui.browse_purpose = purpose;
+    ui.dialog_error.clear();
     ImGui::OpenPopup("###Open mesh");
   }
   ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
@@ -549,13 +565,13 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   if (!ImGui::BeginPopupModal(titles[std::clamp(ui.browse_purpose, 0, 2)], nullptr)) return;
   ui.dialog = ui.browse_purpose == 0 ? "open" : ui.browse_purpose == 1 ? "load_cage" : "load_deformed";
   bool open = false;
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  if (ImGui::IsWindowAppearing() || ui.refocus_path) ImGui::SetKeyboardFocusHere(), ui.refocus_path = false;
   ImGui::SetNextItemWidth(-70);
   if (ImGui::InputText("##path", ui.open_path, sizeof ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue)) open = true;
   ImGui::SameLine();
   if (ImGui::Button("Open")) open = true;
   ImGui::TextDisabled("%s  (OBJ, OFF, PLY, STL)", ui.browse_dir.c_str());
-  if (!s.error.empty()) dialog_error(s.error);  // above the list: below it, it was cut off
+  if (!ui.dialog_error.empty()) dialog_error(ui.dialog_error);  // above the list: below it, it was cut off
   ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true);
   if (ImGui::Selectable("../")) {
     ui.browse_dir = parent_dir(ui.browse_dir + "/.");
@@ -577,16 +593,23 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   ImGui::EndChild();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
   if (open) {
-    const std::string path = ui.open_path;
+    // The dialog's own failures stay in the dialog (the panel keeps what it showed before).
+    const std::string path = ui.open_path, error_before = s.error;
+    ui.dialog_error.clear();
     if (!path.empty() && path.back() == '/') {
       std::error_code ec;
-      if (std::filesystem::is_directory(path, ec)) ui.browse_dir = absolute_path(path), s.error.clear();
-      else s.error = "no folder '" + path + "'";
+      if (std::filesystem::is_directory(path, ec)) ui.browse_dir = absolute_path(path);
+      else ui.dialog_error = "no folder '" + path + "'";
+      ui.refocus_path = true;
     } else if (ui.browse_purpose == 0 ? open_model(s, path)
                : ui.browse_purpose == 1 ? load_cage_file(s, path).empty()
                                         : load_deformed_cage(s, path).empty()) {
       ui.browse_dir = parent_dir(path);
       ImGui::CloseCurrentPopup();
+    } else {
+      ui.dialog_error = s.error;
+      s.error = error_before;
+      ui.refocus_path = true;
     }
   }
   ImGui::EndPopup();
@@ -596,13 +619,14 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (ui.want_export || ui.want_export_deformed || ui.want_export_deformed_cage) {
     const int target = ui.want_export_deformed ? 1 : ui.want_export_deformed_cage ? 2 : 0;
     ui.want_export = ui.want_export_deformed = ui.want_export_deformed_cage = false;
-    const char* suffix[] = {"_cage", "_deformed", "_deformed_cage"};
     if (target == 0 ? s.result != nullptr : deform_bound(s)) {
       ui.export_target = target;
+      ui.dialog_error.clear();
+      ui.overwrite_confirmed.clear();
       // The folder of the last export (else the model's), the model's name.
       std::string base = s.model_path.empty() ? std::string("cage") : replace_extension(s.model_path, "");
       if (!ui.export_dir.empty()) base = ui.export_dir + "/" + std::filesystem::path(base).filename().string();
-      std::snprintf(ui.export_path, sizeof ui.export_path, "%s%s%s", base.c_str(), suffix[target], kFormatExt[ui.export_format]);
+      std::snprintf(ui.export_path, sizeof ui.export_path, "%s%s%s", base.c_str(), kExportSuffix[target], kFormatExt[ui.export_format]);
       ImGui::OpenPopup("###Export cage");
     } else {
       s.error = target == 0 ? "no cage to export yet" : "nothing deformed yet: the model is not bound to a cage";
@@ -613,7 +637,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (!ImGui::BeginPopupModal(titles[std::clamp(ui.export_target, 0, 2)], nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "export";
   bool go = false;
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  if (ImGui::IsWindowAppearing() || ui.refocus_path) ImGui::SetKeyboardFocusHere(), ui.refocus_path = false;
   ImGui::SetNextItemWidth(480);
   if (ImGui::InputText("##export", ui.export_path, sizeof ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
   // The format follows a typed extension (the file's extension decides what is written).
@@ -629,7 +653,18 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     const char* targets[] = {"generated cage", "deformed model", "deformed cage"};
     ImGui::SameLine();
     ImGui::SetNextItemWidth(160);
-    ImGui::Combo("what", &ui.export_target, targets, 3);
+    const int before = ui.export_target;
+    if (ImGui::Combo("what", &ui.export_target, targets, 3) && ui.export_target != before) {
+      // The suggested name follows: "cow_cage.obj" becomes "cow_deformed.obj".
+      const std::filesystem::path p(ui.export_path);
+      std::string stem = p.stem().string();
+      const std::string old_suffix = kExportSuffix[before];
+      if (stem.size() >= old_suffix.size() && stem.compare(stem.size() - old_suffix.size(), old_suffix.size(), old_suffix) == 0) {
+        stem = stem.substr(0, stem.size() - old_suffix.size()) + kExportSuffix[ui.export_target];
+        const std::string renamed = (p.parent_path() / (stem + p.extension().string())).string();
+        std::snprintf(ui.export_path, sizeof ui.export_path, "%s", renamed.c_str());
+      }
+    }
   }
   if (ImGui::Button("Export")) go = true;
   ImGui::SameLine();
@@ -638,18 +673,33 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     const std::string p = std::string(ui.export_path) + kFormatExt[ui.export_format];
     std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
   }
+  // An existing file is replaced only when asked twice for the same path.
+  std::error_code ec;
+  if (go && std::filesystem::exists(ui.export_path, ec) && ui.overwrite_confirmed != ui.export_path) {
+    ui.overwrite_confirmed = ui.export_path;
+    ui.dialog_error = std::string("'") + ui.export_path + "' exists: Export again (Enter) to replace it";
+    ui.refocus_path = true;
+    go = false;
+  }
   const auto run = [&]() {
     if (ui.export_target == 1) return export_deformed_model(s, ui.export_path);
     if (ui.export_target == 2) return export_deformed_cage(s, ui.export_path);
     return export_cage(s, ui.export_path);
   };
-  if (go && run().empty()) {
-    s.error.clear();
-    s.notice = std::string("exported ") + ui.export_path;
-    ui.export_dir = parent_dir(ui.export_path);
-    ImGui::CloseCurrentPopup();
+  if (go) {
+    const std::string error_before = s.error;
+    const std::string error = run();
+    if (error.empty()) {
+      s.notice = std::string("exported ") + ui.export_path;
+      ui.export_dir = parent_dir(ui.export_path);
+      ImGui::CloseCurrentPopup();
+    } else {
+      ui.dialog_error = error;
+      s.error = error_before;  // the dialog's own failure stays in the dialog
+      ui.refocus_path = true;
+    }
   }
-  if (!s.error.empty()) dialog_error(s.error);
+  if (!ui.dialog_error.empty()) dialog_error(ui.dialog_error);
   ImGui::EndPopup();
 }
 

@@ -21,6 +21,9 @@ struct PanelsUi {
   char export_path[1024] = "";
   int export_format = 0;  // obj off ply stl
   std::string export_dir;  // the last export's folder: where the next one is suggested
+  std::string dialog_error;         // a file dialog's own failure, shown in it
+  std::string overwrite_confirmed;  // export: the existing file the user was warned about
+  bool refocus_path = false;        // a file dialog's path field takes the keyboard again
   // Screenshot
   char shot_path[1024] = "cagekit-screenshot.png";
   bool shot_with_panels = false;
