@@ -10,6 +10,7 @@
 
 #include "app/editor_files.hpp"
 #include "core/mesh_io.hpp"
+#include "render/layer_data.hpp"
 
 namespace cagekit::editor {
 namespace {
@@ -655,6 +656,17 @@ void deform_overlay(const EditorState& s) {
                   selected_count(s), int(d.cage.rows()));
   }
   dl->AddText(corner, IM_COL32(255, 230, 150, 255), hint);
+  if (d.influence) {  // the weights view's colour scale, bottom left of the viewport
+    const float x0 = v.x0 + 10, y0 = v.y0 + v.h - 30, w = 160, h = 10;
+    for (int i = 0; i < 32; ++i) {
+      const glm::vec4 c = render::influence_color((float(i) + 0.5f) / 32.0f);
+      dl->AddRectFilled(ImVec2(x0 + w * float(i) / 32, y0), ImVec2(x0 + w * float(i + 1) / 32, y0 + h),
+                        ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)));
+    }
+    dl->AddText(ImVec2(x0, y0 + h + 2), IM_COL32(230, 230, 230, 255), "0");
+    dl->AddText(ImVec2(x0 + w + 6, y0 - 3), IM_COL32(230, 230, 230, 255),
+                first_selected(s) >= 0 ? "selection's weight (its largest = 1)" : "weights: select cage vertices");
+  }
 }
 
 void record_drag_frame(EditorState& s, double frame_ms, double upload_ms) {
