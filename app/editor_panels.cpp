@@ -551,10 +551,8 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   if (purpose == 1 && !s.model) purpose = -1, s.error = "open a model before loading a cage";
   if (purpose >= 0) {
     if (ui.browse_dir.empty()) ui.browse_dir = s.model_path.empty() ? absolute_path(".") : parent_dir(s.model_path);
-    // A cage or deformed cage is most likely where the last export went.
-    const std::string& dir = purpose > 0 && !ui.export_dir.empty() ? ui.export_dir : ui.browse_dir;
-    std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", dir.c_str());
-    if (purpose > 0 && !ui.export_dir.empty()) ui.browse_dir = ui.export_dir;
+    if (purpose > 0 && !ui.export_dir.empty()) ui.browse_dir = ui.export_dir;  // where a cage most likely went
+    std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
     ui.browse_purpose = purpose;
     ui.dialog_error.clear();
     ImGui::OpenPopup("###Open mesh");
