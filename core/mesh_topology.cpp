@@ -1,8 +1,7 @@
 #include "mesh_topology.hpp"
 
 #include <algorithm>
-#include <functional>
-#include <map>
+#include <array>
 #include <numeric>
 #include <vector>
 
@@ -12,18 +11,26 @@ TopologyReport check_topology(const Mesh& mesh) {
   TopologyReport r;
   const int nf = int(mesh.F.rows()), nv = int(mesh.V.rows());
   if (nf == 0) return r;
-  // Directed edges, sorted so that both directions of an undirected edge are adjacent.
+  // Directed edges grouped by undirected edge: bucketed by their lower vertex (a counting sort),
+  // each bucket sorted by the upper one. Linear in the mesh size but for the small buckets: a
+  // general sort took most of a second on a million faces.
   struct Half { int lo, hi, face; bool forward; };
-  std::vector<Half> halves;
-  halves.reserve(size_t(nf) * 3);
+  std::vector<int> bucket(size_t(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-      halves.push_back({std::min(a, b), std::max(a, b), f, a < b});
-    }
-  std::sort(halves.begin(), halves.end(), [](const Half& x, const Half& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
-  });
+    for (int k = 0; k < 3; ++k) ++bucket[size_t(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3))) + 1];
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  std::vector<Half> halves(size_t(nf) * 3);
+  {
+    std::vector<int> fill(bucket.begin(), bucket.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
+        halves[size_t(fill[size_t(std::min(a, b))]++)] = {std::min(a, b), std::max(a, b), f, a < b};
+      }
+  }
+  for (int v = 0; v < nv; ++v)
+    std::sort(halves.begin() + bucket[size_t(v)], halves.begin() + bucket[size_t(v) + 1],
+              [](const Half& x, const Half& y) { return x.hi < y.hi; });
   std::vector<int> parent(static_cast<size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
@@ -43,30 +50,46 @@ TopologyReport check_topology(const Mesh& mesh) {
     }
     i = j;
   }
-  // Vertex fans: the faces around a vertex must form one cycle (closed) or one path.
-  std::vector<std::vector<int>> faces_of(static_cast<size_t>(nv));
+  // Vertex fans: the faces around a vertex must form one cycle (closed) or one path, so its
+  // link (the edge opposite it in each face) must be connected. Faces per vertex in CSR form.
+  std::vector<int> first(size_t(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) faces_of[size_t(mesh.F(f, k))].push_back(f);
+    for (int k = 0; k < 3; ++k) ++first[size_t(mesh.F(f, k)) + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::vector<int> fan(static_cast<size_t>(first.back()));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) fan[size_t(fill[size_t(mesh.F(f, k))]++)] = f;
+  }
+  std::vector<std::array<int, 2>> link;
+  std::vector<int> ids, link_parent;
   for (int v = 0; v < nv; ++v) {
-    const auto& fs = faces_of[size_t(v)];
-    if (fs.empty()) continue;
-    // Link edges (the opposite edge of each face); the link must be connected.
-    std::map<int, int> link_parent;
-    std::function<int(int)> lfind = [&](int x) {
-      auto it = link_parent.find(x);
-      if (it == link_parent.end()) { link_parent[x] = x; return x; }
-      if (it->second == x) return x;
-      return it->second = lfind(it->second);
-    };
-    for (int f : fs) {
+    link.clear();
+    for (int i = first[size_t(v)]; i < first[size_t(v) + 1]; ++i) {
+      const int f = fan[size_t(i)];
       int others[2], n = 0;
-      for (int k = 0; k < 3; ++k)
+      for (int k = 0; k < 3; ++k)  // v is a corner of f: at most two others
         if (mesh.F(f, k) != v) others[n++] = mesh.F(f, k);
-      if (n != 2) continue;
-      link_parent[lfind(others[0])] = lfind(others[1]);
+      if (n == 2) link.push_back({others[0], others[1]});
     }
-    int roots = 0;
-    for (auto& [x, p] : link_parent) roots += (lfind(x) == x);
+    if (link.empty()) continue;
+    ids.clear();
+    for (const auto& e : link) ids.push_back(e[0]), ids.push_back(e[1]);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    link_parent.resize(ids.size());
+    std::iota(link_parent.begin(), link_parent.end(), 0);
+    auto index = [&](int x) { return int(std::lower_bound(ids.begin(), ids.end(), x) - ids.begin()); };
+    auto lfind = [&](int x) {
+      while (link_parent[size_t(x)] != x) x = link_parent[size_t(x)] = link_parent[size_t(link_parent[size_t(x)])];
+      return x;
+    };
+    int roots = int(ids.size());
+    for (const auto& e : link) {
+      const int a = lfind(index(e[0])), b = lfind(index(e[1]));
+      if (a != b) link_parent[size_t(a)] = b, --roots;
+    }
     if (roots > 1) ++r.nonmanifold_vertices;
   }
   for (int f = 0; f < nf; ++f) r.components += (find(f) == f);
