@@ -1,5 +1,9 @@
 #include "cage_checks.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -116,19 +120,30 @@ CageChecks check_cage(const Mesh& cage, const Mesh& model) {
   c.self_intersecting = CGAL::Polygon_mesh_processing::does_self_intersect(sm);
 
   c.vertices_outside = count_points_not_inside(sm, model.V);
-  // Surfaces disjoint: no cage triangle meets a model triangle.
+  // Surfaces disjoint: no cage triangle meets a model triangle. The model's triangles in one
+  // tree per thread, each over a share of them (building one tree of a million triangles was
+  // most of the check's time).
   {
-    std::vector<Triangle> model_tris;
-    for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
-      Triangle t(P(model, model.F(f, 0)), P(model, model.F(f, 1)), P(model, model.F(f, 2)));
-      if (!t.is_degenerate()) model_tris.push_back(t);
-    }
+    const Eigen::Index nf = model.F.rows();
     bool meets = false;
-    if (!model_tris.empty()) {
-      TriangleTree tree(model_tris.begin(), model_tris.end());
-      for (Eigen::Index f = 0; f < cage.F.rows() && !meets; ++f) {
-        Triangle t(P(cage, cage.F(f, 0)), P(cage, cage.F(f, 1)), P(cage, cage.F(f, 2)));
-        if (!t.is_degenerate()) meets = tree.do_intersect(t);
+#pragma omp parallel reduction(|| : meets)
+    {
+#ifdef _OPENMP
+      const Eigen::Index threads = omp_get_num_threads(), me = omp_get_thread_num();
+#else
+      const Eigen::Index threads = 1, me = 0;
+#endif
+      std::vector<Triangle> model_tris;
+      for (Eigen::Index f = nf * me / threads; f < nf * (me + 1) / threads; ++f) {
+        Triangle t(P(model, model.F(f, 0)), P(model, model.F(f, 1)), P(model, model.F(f, 2)));
+        if (!t.is_degenerate()) model_tris.push_back(t);
+      }
+      if (!model_tris.empty()) {
+        TriangleTree tree(model_tris.begin(), model_tris.end());
+        for (Eigen::Index f = 0; f < cage.F.rows() && !meets; ++f) {
+          Triangle t(P(cage, cage.F(f, 0)), P(cage, cage.F(f, 1)), P(cage, cage.F(f, 2)));
+          if (!t.is_degenerate()) meets = tree.do_intersect(t);
+        }
       }
     }
     c.surfaces_intersect = meets;
