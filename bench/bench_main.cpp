@@ -74,7 +74,13 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--no-nef")) nef = false;
     else if (!std::strcmp(argv[i], "--no-big")) big = false;
     else if (!std::strcmp(argv[i], "--iterations")) g_iterations = true;
-    else paths.push_back(argv[i]);
+    else if (argv[i][0] == '-') {
+      std::fprintf(stderr, "usage: cagekit-bench [--no-nef] [--no-big] [--iterations] [MODEL ...]\n"
+                           "  default models: cow dino hand elephant camel bunny00 armadillo (CGAL data)\n"
+                           "  --no-nef: skip the Nef union; --no-big: skip the subdivided x16 models;\n"
+                           "  --iterations: print Algorithm 1's steps\n");
+      return std::strcmp(argv[i], "--help") && std::strcmp(argv[i], "-h") ? 2 : 0;
+    } else paths.push_back(argv[i]);
   }
   if (paths.empty())
     for (const char* n : {"cow", "dino", "hand", "elephant", "camel", "bunny00", "armadillo"})

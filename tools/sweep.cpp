@@ -72,18 +72,34 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (!keep_dir.empty()) fs::create_directories(keep_dir);
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(data))
-    if (e.is_regular_file() && is_supported_mesh_extension(e.path().string())) files.push_back(e.path());
+  try {
+    if (!keep_dir.empty()) fs::create_directories(keep_dir);
+    for (const auto& e : fs::directory_iterator(data))
+      if (e.is_regular_file() && is_supported_mesh_extension(e.path().string())) files.push_back(e.path());
+  } catch (const fs::filesystem_error& e) {
+    std::fprintf(stderr, "cagekit-sweep: %s\n", e.what());
+    return 1;
+  }
   std::sort(files.begin(), files.end());
+  // --only takes file names with or without their extension; one that names no file is an
+  // error (a misspelt name gave "0 of 0 rows pass" and exit 0).
+  for (std::string& n : only) {
+    const auto named = [&](const fs::path& f) { return f.filename().string() == n || f.stem().string() == n; };
+    const auto it = std::find_if(files.begin(), files.end(), named);
+    if (it == files.end()) {
+      std::fprintf(stderr, "cagekit-sweep: --only %s: no such mesh in %s\n", n.c_str(), data.c_str());
+      return 2;
+    }
+    n = it->filename().string();
+  }
   std::mutex results;  // guards rows, skipped, stability and stderr
   std::vector<Row> rows;
   std::vector<std::string> skipped;
   std::vector<std::pair<std::string, double>> stability;
   auto sweep_one = [&](const fs::path& p) {
     const std::string name = p.filename().string();
-    if (!only.empty() && std::find(only.begin(), only.end(), p.stem().string()) == only.end()) return;
+    if (!only.empty() && std::find(only.begin(), only.end(), p.filename().string()) == only.end()) return;
     Mesh m;
     try {
       m = load_mesh(p.string());
