@@ -295,3 +295,51 @@ TEST(SyntheticCages, DumbbellKeepsTheVoxelCage) {
   const CageResult r = cage_at(dumbbell(), 0.2);
   EXPECT_EQ(r.cage_source, "voxels");
 }
+
+TEST(MeshTopology, CountsBordersNonManifoldEdgesAndVertices) {
+  Mesh tet;  // outward oriented
+  tet.V.resize(4, 3);
+  tet.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  tet.F.resize(4, 3);
+  tet.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+  const TopologyReport t = check_topology(tet);
+  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+  EXPECT_EQ(t.components, 1);
+  EXPECT_GT(signed_volume(tet), 0.0);
+
+  Mesh flipped = tet;  // one face against its neighbours
+  std::swap(flipped.F(0, 1), flipped.F(0, 2));
+  const TopologyReport f = check_topology(flipped);
+  EXPECT_TRUE(f.closed && f.manifold);
+  EXPECT_FALSE(f.oriented);
+
+  Mesh open = tet;  // a face missing: its three edges are border edges
+  open.F.conservativeResize(3, 3);
+  const TopologyReport o = check_topology(open);
+  EXPECT_FALSE(o.closed);
+  EXPECT_EQ(o.border_edges, 3);
+  EXPECT_TRUE(o.manifold);
+
+  Mesh bowtie;  // two tetrahedra sharing only vertex 0: one non-manifold vertex
+  bowtie.V.resize(7, 3);
+  bowtie.V.topRows(4) = tet.V;
+  bowtie.V.bottomRows(3) = -tet.V.bottomRows(3);
+  bowtie.F.resize(8, 3);
+  bowtie.F.topRows(4) = tet.F;
+  bowtie.F.bottomRows(4) << 0, 4, 5, 0, 6, 4, 0, 5, 6, 4, 6, 5;
+  const TopologyReport b = check_topology(bowtie);
+  EXPECT_TRUE(b.closed);
+  EXPECT_EQ(b.nonmanifold_vertices, 1);
+  EXPECT_EQ(b.nonmanifold_edges, 0);
+  EXPECT_FALSE(b.manifold);
+  EXPECT_EQ(b.components, 2);
+
+  Mesh fin = tet;  // a third face on edge (1, 2): one non-manifold edge
+  fin.V.conservativeResize(5, 3);
+  fin.V.row(4) << 1, 1, -1;
+  fin.F.conservativeResize(5, 3);
+  fin.F.row(4) << 1, 2, 4;
+  const TopologyReport n = check_topology(fin);
+  EXPECT_EQ(n.nonmanifold_edges, 1);
+  EXPECT_FALSE(n.closed || n.manifold || n.oriented);
+}
