@@ -1,5 +1,6 @@
 #include "generate_cage.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -234,25 +235,48 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   // coarse grids whose few vertices cannot follow the model. The finest candidate step, when it
   // is over 10% finer, is carried through too, and the better cage is kept (better_cage).
   // A failure at the finer size keeps the first cage.
+  // The two sizes run at once (a single run leaves the second core idle most of the time):
+  // the finer on another thread, which reports progress only once the first is done (so that
+  // one thread at a time calls `progress`) and stops at its next stage when the first stops.
   const double finest = r.auto_sized && !r.auto_size.converged && opt.refine ? r.auto_size.finest_candidate : 0.0;
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
-  cage_at_size(model, opt, step, 0.3, second ? 0.6 : 0.9, r);
   CageResult fine;
+  std::future<void> fine_run;
+  std::atomic<bool> first_done{false}, stop_fine{false};
   if (second) {
     fine = r;
     fine.voxel_size = finest;
-    try {
-      cage_at_size(model, opt, step, 0.6, 0.9, fine);
-    } catch (const Error&) {
-      fine.cage = Mesh();
-    }
+    fine_run = std::async(std::launch::async, [&] {
+      const auto fine_step = [&](double fraction, const char* stage) {
+        if (stop_fine) throw Cancelled();
+        if (first_done) step(fraction, stage);
+      };
+      try {
+        cage_at_size(model, opt, fine_step, 0.6, 0.9, fine);
+      } catch (const Error&) {  // a failure at the finer size keeps the first cage
+        fine.cage = Mesh();
+      }
+    });
   }
+  try {
+    cage_at_size(model, opt, step, 0.3, second ? 0.6 : 0.9, r);
+  } catch (...) {
+    stop_fine = true;  // fine_run's destructor waits for it
+    throw;
+  }
+  first_done = true;
+  if (second) fine_run.get();
   if (second && fine.cage.V.rows() > 0) {
     const ModelMeasure measured = measure_model(model);
     const double q_chosen = cage_quality(r.cage, measured), q_fine = cage_quality(fine.cage, measured);
     const std::vector<SizeFinalist> finalists = {{r.voxel_size, q_chosen, int(r.cage.V.rows())},
                                                  {finest, q_fine, int(fine.cage.V.rows())}};
-    const StageTimings both = fine.ms;  // fine started from r's timings: both runs
+    StageTimings both = r.ms;  // the stages of both runs (auto size once)
+    both.voxelize += fine.ms.voxelize;
+    both.decompose += fine.ms.decompose;
+    both.partial_cages += fine.ms.partial_cages;
+    both.union_ += fine.ms.union_;
+    both.refine += fine.ms.refine;
     if (better_cage(q_fine, int(fine.cage.V.rows()), q_chosen, int(r.cage.V.rows()))) r = std::move(fine);
     r.auto_finalists = finalists;
     r.ms = both;
