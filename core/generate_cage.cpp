@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <future>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "convex_hull_cage.hpp"
@@ -47,6 +48,23 @@ OrientedBox validated_model_box(const Mesh& model) {
 }
 
 namespace {
+
+// The model's volume moments for E_c comparisons, measured once per generation on first use
+// (from any thread): the hull candidate of each finalist size and the finalists' comparison
+// all need them, and measuring orients the whole model.
+class SharedMeasure {
+ public:
+  explicit SharedMeasure(const Mesh& model) : model_(model) {}
+  const ModelMeasure& get() {
+    std::call_once(once_, [this] { measure_ = measure_model(model_); });
+    return measure_;
+  }
+
+ private:
+  const Mesh& model_;
+  std::once_flag once_;
+  ModelMeasure measure_;
+};
 
 // The model box as its own frame: centre 0, axes the identity (box coordinates, partial_cages.hpp).
 OrientedBox own_frame(const OrientedBox& box) {
@@ -95,7 +113,7 @@ namespace {
 // not in another). The model's clearance structure, in grid coordinates too, builds on a second
 // thread meanwhile.
 void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::function<void(double, const char*)>& step,
-                  double from, double to, CageResult& r) {
+                  double from, double to, SharedMeasure& measure, CageResult& r) {
   Stopwatch clock;
   auto at = [&](double t) { return from + t * (to - from); };
   const VoxelFrame frame = make_voxel_frame(r.model_box, r.voxel_size);
@@ -159,7 +177,6 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
     struct Candidate {
       Mesh cage;
       RefineStats stats;
-      ModelMeasure model;  // for the comparison, measured on this thread too
     };
     std::future<std::optional<Candidate>> hull_future;
     if (opt.try_convex_hull && model.V.rows() <= 100000) {
@@ -181,15 +198,16 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
         Mesh grid_hull = world_to_grid(frame, hull);
         grid_hull.V = (grid_hull.V.array() * 65536.0).round() / 65536.0;
         c.cage = refine(std::move(grid_hull), &c.stats);
-        c.model = measure_model(model);  // E_c does not depend on the frame
+        (void)measure.get();  // measured on this thread, while the voxel cage is refined
         return c;
       });
     }
     r.cage = refine(std::move(merged), &r.refine_stats);
     if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
       // The stats are those of the cage kept.
-      if (better_cage(cage_quality(hull->cage, hull->model), int(hull->cage.V.rows()),
-                      cage_quality(r.cage, hull->model), int(r.cage.V.rows()))) {
+      const ModelMeasure& measured = measure.get();  // E_c does not depend on the frame
+      if (better_cage(cage_quality(hull->cage, measured), int(hull->cage.V.rows()),
+                      cage_quality(r.cage, measured), int(r.cage.V.rows()))) {
         r.cage = std::move(hull->cage);
         r.refine_stats = hull->stats;
         r.cage_source = "convex hull";
@@ -240,6 +258,7 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   // one thread at a time calls `progress`) and stops at its next stage when the first stops.
   const double finest = r.auto_sized && !r.auto_size.converged && opt.refine ? r.auto_size.finest_candidate : 0.0;
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
+  SharedMeasure measure(model);
   CageResult fine;
   std::future<void> fine_run;
   std::atomic<bool> first_done{false}, stop_fine{false};
@@ -252,14 +271,14 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
         if (first_done) step(fraction, stage);
       };
       try {
-        cage_at_size(model, opt, fine_step, 0.6, 0.9, fine);
+        cage_at_size(model, opt, fine_step, 0.6, 0.9, measure, fine);
       } catch (const Error&) {  // a failure at the finer size keeps the first cage
         fine.cage = Mesh();
       }
     });
   }
   try {
-    cage_at_size(model, opt, step, 0.3, second ? 0.6 : 0.9, r);
+    cage_at_size(model, opt, step, 0.3, second ? 0.6 : 0.9, measure, r);
   } catch (...) {
     stop_fine = true;  // fine_run's destructor waits for it
     throw;
@@ -267,7 +286,7 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   first_done = true;
   if (second) fine_run.get();
   if (second && fine.cage.V.rows() > 0) {
-    const ModelMeasure measured = measure_model(model);
+    const ModelMeasure& measured = measure.get();
     const double q_chosen = cage_quality(r.cage, measured), q_fine = cage_quality(fine.cage, measured);
     const std::vector<SizeFinalist> finalists = {{r.voxel_size, q_chosen, int(r.cage.V.rows())},
                                                  {finest, q_fine, int(fine.cage.V.rows())}};

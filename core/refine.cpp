@@ -423,8 +423,8 @@ class SafeCageEditor {
     const Vec3 p0 = pos(m_, v);
     VH w;  // the vertex v merges into, if any
     if (vanishing.is_valid()) w = m_.to_vertex_handle(vanishing);
-    Fan& fan = fan_;
-    fan_of(m_, v, w, fan);
+    const Fan& fan = fan_;
+    fan_of(m_, v, w, fan_);
     if (!fan_keeps_orientation(m_, fan, p0, target, min_area2_)) return false;
     // The model first: most refusals come from it (moves towards the model).
     const Vec3 far = p0 + probe * (target - p0);
