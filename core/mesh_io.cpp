@@ -90,9 +90,19 @@ inline bool is_separator(char c) {
   return c == '\n' || c == ' ' || c == '\t' || c == '\r' || c == '/' || c == '\0';
 }
 
-void check_ascii_numbers(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+// The whole file as bytes (empty when it cannot be read). One read: the checks below scan the
+// text in memory (reading a 60 MB OFF file token by token through streams took 1.5 s).
+std::string read_file(const std::string& path) {
+  std::string text;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return text;
+  char buffer[1 << 16];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+  std::fclose(f);
+  return text;
+}
+
+void check_ascii_numbers(const std::string& path, const std::string& text) {
   if (text.find('\0', 0) < std::min<size_t>(text.size(), 512)) return;  // binary: checked after loading
   long line = 1;
   for (size_t i = 0; i < text.size();) {
@@ -102,14 +112,15 @@ void check_ascii_numbers(const std::string& path) {
       ++i;
       continue;
     }
-    size_t end = i;
-    while (end < text.size() && !is_separator(text[end])) ++end;
     // Only tokens that can be NaN, infinity or a huge number need a closer look.
+    size_t end = i;
+    bool maybe_special = false;
+    for (; end < text.size() && !is_separator(text[end]); ++end) {
+      const char t = text[end];
+      maybe_special |= t == 'n' || t == 'N' || t == 'e' || t == 'E';
+    }
     const char* tok = text.c_str() + i;
-    const bool maybe_special = std::memchr(tok, 'n', end - i) || std::memchr(tok, 'N', end - i) ||
-                               std::memchr(tok, 'e', end - i) || std::memchr(tok, 'E', end - i) ||
-                               end - i > 24;
-    if (maybe_special) {
+    if (maybe_special || end - i > 24) {
       std::string t(tok, end - i);
       std::string lower = t;
       std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
@@ -235,24 +246,66 @@ long declared_vertex_count(const std::string& path) {
 // (OpenMesh would repeat the last face it read). Comments (from '#' to the end of a line) are
 // ignored. Binary OFF is left to OpenMesh.
 // Fills `coordinates` with the vertices' first three numbers as doubles (4OFF excepted).
-void check_off_structure(const std::string& path, const std::string& shown, std::vector<Vec3>& coordinates) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<std::vector<std::string>> lines;  // tokens per non-empty line, comments removed
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream l(line.substr(0, line.find('#')));
-    std::vector<std::string> tokens;
-    for (std::string t; l >> t;) tokens.push_back(t);
-    if (!tokens.empty()) lines.push_back(std::move(tokens));
+// White space as std::isspace has it in the C locale (and streams in the classic locale).
+inline bool is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
+// The non-empty lines of a text as whitespace-separated tokens, comments (from '#' to the end of
+// a line) removed, read one line at a time with one line of look-ahead.
+class TokenLines {
+ public:
+  explicit TokenLines(const std::string& text) : text_(text) { has_ = read(current_); }
+  bool has() const { return has_; }  // a current line
+  const std::vector<std::string_view>& tokens() const { return current_; }
+  void advance() {
+    if (peeked_) {
+      std::swap(current_, next_);
+      has_ = has_next_;
+      peeked_ = false;
+    } else {
+      has_ = read(current_);
+    }
   }
+  bool is_last() {  // the current line is the last one
+    if (!peeked_) has_next_ = read(next_), peeked_ = true;
+    return !has_next_;
+  }
+
+ private:
+  bool read(std::vector<std::string_view>& out) {
+    while (at_ < text_.size()) {
+      const size_t eol = std::min(text_.find('\n', at_), text_.size());
+      const void* hash = std::memchr(text_.data() + at_, '#', eol - at_);
+      const size_t end = hash ? size_t(static_cast<const char*>(hash) - text_.data()) : eol;
+      out.clear();
+      for (size_t i = at_; i < end;) {
+        while (i < end && is_space(text_[i])) ++i;
+        const size_t start = i;
+        while (i < end && !is_space(text_[i])) ++i;
+        if (i > start) out.emplace_back(text_.data() + start, i - start);
+      }
+      at_ = eol + 1;
+      if (!out.empty()) return true;
+    }
+    return false;
+  }
+  const std::string& text_;
+  size_t at_ = 0;
+  std::vector<std::string_view> current_, next_;
+  bool has_ = false, peeked_ = false, has_next_ = false;
+};
+
+void check_off_structure(const std::string& text, const std::string& shown, std::vector<Vec3>& coordinates) {
+  TokenLines lines(text);
   // The keyword first (OpenMesh, like us, ignores what follows it on its line, e.g. a stray
   // control character); variants put letters before it (COFF, NOFF, STOFF, 4OFF, nOFF).
-  if (lines.empty()) return;
-  const std::string& keyword = lines[0][0];
+  if (!lines.has()) return;
+  const std::string keyword(lines.tokens()[0]);
   const size_t at = keyword.find("OFF");
   if (at == std::string::npos || at > 2) return;
   if (keyword.find('n') < at) return;  // nOFF: a dimension before the counts; left to OpenMesh
-  if (lines[0].size() > 1 && lines[0][1] == "BINARY") return;
-  auto shown_token = [](std::string t) {  // as it can be printed in a one-line message
+  if (lines.tokens().size() > 1 && lines.tokens()[1] == "BINARY") return;
+  auto shown_token = [](std::string_view v) {  // as it can be printed in a one-line message
+    std::string t(v);
     for (char& c : t)
       if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
     return t.size() > 24 ? t.substr(0, 24) + "..." : t;
@@ -260,41 +313,43 @@ void check_off_structure(const std::string& path, const std::string& shown, std:
   auto corrupt = [&](const std::string& what) {
     return Error("cannot read '" + shown + "': " + what + " (the file is corrupt)");
   };
-  auto integer = [](const std::string& t, long& v) {
+  // Tokens end at white space, a '#' or the end of the text (a NUL-terminated string), so the
+  // C parsers stop at their end at the latest.
+  auto integer = [](std::string_view t, long& v) {
     char* end = nullptr;
-    v = std::strtol(t.c_str(), &end, 10);
-    return end != t.c_str() && end == t.c_str() + t.size();  // all of it (a NUL inside is not)
+    v = std::strtol(t.data(), &end, 10);
+    return end != t.data() && end == t.data() + t.size();  // all of it (a NUL inside is not)
   };
-  size_t li = 0, ti = 1;  // next token: lines[li][ti]
-  auto next = [&](std::string& t) {
-    while (li < lines.size() && ti >= lines[li].size()) ++li, ti = 0;
-    if (li >= lines.size()) return false;
-    t = lines[li][ti++];
+  size_t ti = 1;  // next token: lines.tokens()[ti]
+  auto next = [&](std::string_view& t) {
+    while (lines.has() && ti >= lines.tokens().size()) lines.advance(), ti = 0;
+    if (!lines.has()) return false;
+    t = lines.tokens()[ti++];
     return true;
   };
-  std::string t;
+  std::string_view t;
   long counts[3] = {0, 0, 0};
   for (long& c : counts)
     if (!next(t) || !integer(t, c) || c < 0) throw corrupt("the header's vertex, face and edge counts are not three counts");
   const long nv = counts[0], nf = counts[1];
   for (long v = 0; v < nv; ++v) {
-    if (li < lines.size() && ti >= lines[li].size()) ++li, ti = 0;  // a vertex starts a line
+    if (lines.has() && ti >= lines.tokens().size()) lines.advance(), ti = 0;  // a vertex starts a line
     // The file ends in its vertices (OpenMesh would read zeros for the missing ones).
-    if (li >= lines.size() || (ti == 0 && li + 1 == lines.size() && lines[li].size() < 3))
+    if (!lines.has() || (ti == 0 && lines.tokens().size() < 3 && lines.is_last()))
       throw Error("cannot read '" + shown + "': the file is truncated (its header declares " + std::to_string(nv) +
                   " vertices, it holds " + std::to_string(v) + ")");
-    if (ti != 0 || lines[li].size() < 3)
+    if (ti != 0 || lines.tokens().size() < 3)
       throw corrupt("vertex " + std::to_string(v) + " is not a line of three or more numbers");
     Vec3 xyz;
     for (size_t k = 0; k < 3; ++k) {
-      const std::string& c = lines[li][k];
+      const std::string_view c = lines.tokens()[k];
       char* end = nullptr;
-      xyz[int(k)] = std::strtod(c.c_str(), &end);
-      if (end == c.c_str() || end != c.c_str() + c.size())
+      xyz[int(k)] = std::strtod(c.data(), &end);
+      if (end == c.data() || end != c.data() + c.size())
         throw corrupt("vertex " + std::to_string(v) + " has '" + shown_token(c) + "' for a coordinate");
     }
     if (keyword.find('4') >= at) coordinates.push_back(xyz);  // 4OFF is homogeneous: OpenMesh's reading stands
-    ++li, ti = 0;  // the rest of the line is skipped
+    lines.advance(), ti = 0;  // the rest of the line is skipped
   }
   auto truncated = [&](long f) {
     return Error("cannot read '" + shown + "': the file is truncated (its header declares " + std::to_string(nf) +
@@ -327,16 +382,20 @@ struct OffCopy {
                                    // one stream of tokens (a vertex count, then its indices)
 };
 
-OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
+OffCopy cleaned_off(const std::string& text, bool cut_face_values) {
   OffCopy copy;
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream clean;
+  std::string clean;
+  clean.reserve(text.size() + 16);
   bool first = true, counts_read = false, stream_ok = true;
   long vertex_lines = 0;   // once the counts are read: vertex lines still to come, then faces
   long face_count = 0;     // declared
   long stream_faces = 0;   // faces read so far as a stream of tokens
   long stream_need = 0;    // indices the stream's current face still needs
-  for (std::string line; std::getline(in, line);) {
+  std::string line;
+  for (size_t at = 0; at < text.size();) {  // the lines as std::getline splits them
+    const size_t eol = std::min(text.find('\n', at), text.size());
+    line.assign(text, at, eol - at);
+    at = eol + 1;
     const size_t hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash), copy.rewritten = true;
     if (line.find_first_not_of(" \t\r\v\f") == std::string::npos) continue;
@@ -394,15 +453,15 @@ OffCopy cleaned_off(const std::string& path, bool cut_face_values) {
       l >> keyword;
       std::getline(l, rest);
       if (rest.find_first_not_of(" \t\r\v\f") != std::string::npos) {
-        clean << keyword << '\n' << rest << '\n';
+        clean.append(keyword).append(1, '\n').append(rest).append(1, '\n');
         copy.rewritten = true;
         continue;
       }
     }
-    clean << line << '\n';
+    clean.append(line).append(1, '\n');
   }
   copy.faces_form_stream = stream_ok && stream_need == 0 && stream_faces == face_count;
-  copy.text = clean.str();
+  copy.text = std::move(clean);
   return copy;
 }
 
@@ -537,12 +596,14 @@ Mesh load_mesh(const std::string& path) {
     if (probe.peek() == std::ifstream::traits_type::eof())
       throw Error("cannot open '" + path + "': the file is empty");
   }
-  check_ascii_numbers(path);
+  const std::string text = read_file(path);
+  check_ascii_numbers(path, text);
 
   // OpenMesh wants the OFF keyword first and alone on its line, no comments (files from CGAL
   // tools have '#' lines), and nothing after a face's indices (it reads face colours as the next
   // face): such files are read from a cleaned temporary copy, without the colours.
   std::string read_path = path, stripped;
+  OffCopy copy;  // an OFF file's text as OpenMesh reads it, if rewritten
   struct RemoveOnExit {  // the comment-free copy goes however loading ends
     const std::string& file;
     ~RemoveOnExit() {
@@ -551,10 +612,10 @@ Mesh load_mesh(const std::string& path) {
     }
   } remove_stripped{stripped};
   if (lower_extension(path) == ".off") {
-    OffCopy copy = cleaned_off(path, true);
+    copy = cleaned_off(text, true);
     // Values after face indices that are really the next faces (several faces on one line):
     // the file reads right as a stream of faces, uncut.
-    if (copy.cut_values && copy.faces_form_stream) copy = cleaned_off(path, false);
+    if (copy.cut_values && copy.faces_form_stream) copy = cleaned_off(text, false);
     if (copy.rewritten) {
       stripped = temporary_sibling(
           (std::filesystem::temp_directory_path() / std::filesystem::path(path).filename()).string());
@@ -580,7 +641,7 @@ Mesh load_mesh(const std::string& path) {
   // OpenMesh 9 reads ASCII coordinates as float: 7 digits, which moves the vertices of a model far
   // from the origin by a visible part of its size. The file's own digits replace them below.
   std::vector<Vec3> exact;
-  if (lower_extension(path) == ".off") check_off_structure(read_path, path, exact);
+  if (lower_extension(path) == ".off") check_off_structure(copy.rewritten ? copy.text : text, path, exact);
   if (lower_extension(path) == ".ply") check_ply_structure(read_path, path, exact);
   if (lower_extension(path) == ".obj") exact = exact_obj_coordinates(read_path);
   OMesh om;
