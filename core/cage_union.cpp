@@ -35,9 +35,17 @@ Mesh to_double(const ExactMesh& sm) {
   m.V.resize(Eigen::Index(sm.number_of_vertices()), 3);
   std::vector<int> id(sm.num_vertices(), -1);
   int n = 0;
+  // A coordinate's approximation is an interval, narrowed when a predicate needed the exact
+  // value; which ones did depends on the order CGAL visited things in, which depends on memory
+  // addresses. Its midpoint varied in the last bits from call to call (so did the cage): the
+  // exact value is rounded instead, where the interval is not a single double already.
+  auto coordinate = [](const K::FT& x) {
+    const auto& range = x.approx();
+    return range.inf() == range.sup() ? range.inf() : CGAL::to_double(x.exact());
+  };
   for (auto v : sm.vertices()) {
     const auto& p = sm.point(v);
-    m.V.row(n) << CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z());
+    m.V.row(n) << coordinate(p.x()), coordinate(p.y()), coordinate(p.z());
     id[v.idx()] = n++;
   }
   std::vector<std::array<int, 3>> tris;

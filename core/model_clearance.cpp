@@ -235,29 +235,28 @@ uint64_t spread_bits(uint64_t x) {
   return x;
 }
 
-// Reorders triangles along a Morton curve through their centroids, so that triangles close in
-// space are close in memory (queries touch a few cache lines instead of many).
-void sort_along_curve(std::vector<Triangle>& triangles) {
-  if (triangles.size() < 2) return;
-  std::vector<Vec3> centroid(triangles.size());
+// The order of the given faces along a Morton curve through their centroids, so that faces
+// close in space are close in memory (queries touch a few cache lines instead of many).
+std::vector<uint32_t> order_along_curve(const Mesh& model, const std::vector<uint32_t>& faces) {
+  std::vector<Vec3> centroid(faces.size());
   Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo;
-  for (size_t i = 0; i < triangles.size(); ++i) {
-    const Triangle& t = triangles[i];
-    centroid[i] = Vec3(t[0].x() + t[1].x() + t[2].x(), t[0].y() + t[1].y() + t[2].y(), t[0].z() + t[1].z() + t[2].z()) / 3.0;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const Eigen::Index f = faces[i];
+    const Vec3 a = vertex(model, model.F(f, 0)), b = vertex(model, model.F(f, 1)), c = vertex(model, model.F(f, 2));
+    centroid[i] = Vec3(a.x() + b.x() + c.x(), a.y() + b.y() + c.y(), a.z() + b.z() + c.z()) / 3.0;
     lo = lo.cwiseMin(centroid[i]), hi = hi.cwiseMax(centroid[i]);
   }
   const double scale = double(0x1fffff) / std::max((hi - lo).maxCoeff(), 1e-300);
-  std::vector<std::pair<uint64_t, uint32_t>> key(triangles.size());
-  for (size_t i = 0; i < triangles.size(); ++i) {
+  std::vector<std::pair<uint64_t, uint32_t>> key(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) {
     uint64_t code = 0;
     for (int k = 0; k < 3; ++k) code |= spread_bits(uint64_t((centroid[i][k] - lo[k]) * scale)) << k;
-    key[i] = {code, uint32_t(i)};
+    key[i] = {code, faces[i]};
   }
   std::sort(key.begin(), key.end());
-  std::vector<Triangle> sorted;
-  sorted.reserve(triangles.size());
-  for (const auto& k : key) sorted.push_back(triangles[k.second]);
-  triangles.swap(sorted);
+  std::vector<uint32_t> order(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) order[i] = key[i].second;
+  return order;
 }
 
 }  // namespace
@@ -266,8 +265,7 @@ void sort_along_curve(std::vector<Triangle>& triangles) {
 // every cell its box overlaps (cells in CSR form: cell c holds items[start[c] .. start[c+1])),
 // and its box is a superset of the triangle's (rounded outwards to floats).
 struct ModelClearance::Impl {
-  std::vector<Triangle> triangles;     // exact
-  std::vector<FilterTriangle> filter;  // the same triangles, for the floating-point filter
+  std::vector<FilterTriangle> filter;  // the non-degenerate triangles, with what the filter uses
   std::vector<Point> points;           // loose points (point clouds, degenerate triangles)
   std::vector<Vec3> point_coords;      // the same points
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // box of the triangles
@@ -298,24 +296,38 @@ struct ModelClearance::Impl {
     cell_pad = 1e-9 * (lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff() + h);
     const size_t cells = size_t(dims[0]) * dims[1] * dims[2];
     start.assign(cells + 1, 0);
-    auto for_cells = [&](const FilterTriangle& t, auto f) {
-      const int x0 = cell(t.lo.x(), 0), x1 = cell(t.hi.x(), 0), y0 = cell(t.lo.y(), 1),
-                y1 = cell(t.hi.y(), 1), z0 = cell(t.lo.z(), 2), z1 = cell(t.hi.z(), 2);
-      for (int z = z0; z <= z1; ++z)
-        for (int y = y0; y <= y1; ++y)
-          for (int x = x0; x <= x1; ++x) f(index(x, y, z));
+    // Each triangle's cell range, computed once (dims are at most 1025 along an axis).
+    std::vector<std::array<uint16_t, 6>> range(n);
+    for (size_t i = 0; i < n; ++i) {
+      const FilterTriangle& t = filter[i];
+      range[i] = {uint16_t(cell(t.lo.x(), 0)), uint16_t(cell(t.hi.x(), 0)), uint16_t(cell(t.lo.y(), 1)),
+                  uint16_t(cell(t.hi.y(), 1)), uint16_t(cell(t.lo.z(), 2)), uint16_t(cell(t.hi.z(), 2))};
+    }
+    auto for_cells = [&](size_t i, auto f) {
+      const std::array<uint16_t, 6>& r = range[i];
+      for (int z = r[4]; z <= r[5]; ++z)
+        for (int y = r[2]; y <= r[3]; ++y)
+          for (int x = r[0]; x <= r[1]; ++x) f(index(x, y, z));
     };
-    for (const FilterTriangle& t : filter) for_cells(t, [&](size_t c) { ++start[c + 1]; });
-    for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-    items.resize(start[cells]);
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    // Counts, then starts (start[c] the first item of cell c), advanced while filling to the
+    // next cell's start, then shifted back.
+    for (size_t i = 0; i < n; ++i) for_cells(i, [&](size_t c) { ++start[c]; });
+    uint32_t total = 0;
+    for (size_t c = 0; c < cells; ++c) {
+      const uint32_t k = start[c];
+      start[c] = total;
+      total += k;
+    }
+    items.resize(total);
     for (size_t i = 0; i < n; ++i) {
       const FilterTriangle& t = filter[i];
       const CellItem item{{float_down(t.lo.x()), float_down(t.lo.y()), float_down(t.lo.z())},
                           {float_up(t.hi.x()), float_up(t.hi.y()), float_up(t.hi.z())},
                           uint32_t(i)};
-      for_cells(t, [&](size_t c) { items[fill[c]++] = item; });
+      for_cells(i, [&](size_t c) { items[start[c]++] = item; });
     }
+    for (size_t c = cells; c > 0; --c) start[c] = start[c - 1];
+    start[0] = 0;
   }
 
   size_t index(int x, int y, int z) const { return (size_t(z) * dims[1] + y) * dims[0] + x; }
@@ -359,9 +371,14 @@ struct ModelClearance::Impl {
     return true;
   }
 
+  Triangle triangle(uint32_t i) const {  // exact
+    const Vec3* c = filter[i].corner;
+    return Triangle(P(c[0]), P(c[1]), P(c[2]));
+  }
+
   // The closed, non-flat tetrahedron meets triangle i.
   bool tetrahedron_meets(const TetSeparator& sep, const Tetrahedron& exact, uint32_t i) const {
-    return !sep.clearly_disjoint(filter[i]) && CGAL::do_intersect(exact, triangles[i]);
+    return !sep.clearly_disjoint(filter[i]) && CGAL::do_intersect(exact, triangle(i));
   }
 
   // The closed, non-flat tetrahedron meets no triangle and holds no point. A refusing
@@ -394,7 +411,7 @@ struct ModelClearance::Impl {
         tlo.array() - pad, thi.array() + pad, [](const Vec3&, const Vec3&) { return false; },
         [&](uint32_t i) {
           return triangles_clearly_disjoint(t, filter[i].corner, size + filter[i].size) ||
-                 !CGAL::do_intersect(exact, triangles[i]);
+                 !CGAL::do_intersect(exact, triangle(i));
         });
     if (!clear) return false;
     for (const Point& p : points)
@@ -409,7 +426,7 @@ struct ModelClearance::Impl {
     const Segment exact(P(a), P(b));
     const bool clear = for_each_near(
         slo.array() - pad, shi.array() + pad, [](const Vec3&, const Vec3&) { return false; },
-        [&](uint32_t i) { return !CGAL::do_intersect(exact, triangles[i]); });
+        [&](uint32_t i) { return !CGAL::do_intersect(exact, triangle(i)); });
     if (!clear) return false;
     for (const Point& p : points)
       if (exact.has_on(p)) return false;
@@ -419,25 +436,26 @@ struct ModelClearance::Impl {
 
 ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  std::vector<uint32_t> faces;
+  faces.reserve(size_t(model.F.rows()));
   for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
-    Triangle t(P(vertex(model, model.F(f, 0))), P(vertex(model, model.F(f, 1))),
-               P(vertex(model, model.F(f, 2))));
-    if (t.is_degenerate()) {
+    const Point a = P(vertex(model, model.F(f, 0))), b = P(vertex(model, model.F(f, 1))), c = P(vertex(model, model.F(f, 2)));
+    if (CGAL::collinear(a, b, c)) {
       // Kept as its corner points: a degenerate triangle lies in the model's other faces or
       // is a sliver whose points must still be avoided.
-      for (int k = 0; k < 3; ++k) m.points.push_back(t.vertex(k));
+      m.points.insert(m.points.end(), {a, b, c});
     } else {
-      m.triangles.push_back(t);
+      faces.push_back(uint32_t(f));
     }
   }
   for (int v : loose_vertices(model)) m.points.push_back(P(vertex(model, v)));
   for (const Point& p : m.points) m.point_coords.emplace_back(p.x(), p.y(), p.z());
-  sort_along_curve(m.triangles);
   double edges = 0.0;
-  m.filter.reserve(m.triangles.size());
-  for (const Triangle& t : m.triangles) {
-    FilterTriangle f;
-    for (int k = 0; k < 3; ++k) f.corner[k] = Vec3(t[k].x(), t[k].y(), t[k].z());
+  m.filter.resize(faces.size());
+  const std::vector<uint32_t> order = order_along_curve(model, faces);
+  for (size_t i = 0; i < order.size(); ++i) {
+    FilterTriangle& f = m.filter[i];
+    for (int k = 0; k < 3; ++k) f.corner[k] = vertex(model, model.F(order[i], k));
     const Vec3 e0 = f.corner[1] - f.corner[0], e1 = f.corner[2] - f.corner[0];
     f.lo = f.corner[0].cwiseMin(f.corner[1]).cwiseMin(f.corner[2]);
     f.hi = f.corner[0].cwiseMax(f.corner[1]).cwiseMax(f.corner[2]);
@@ -445,9 +463,8 @@ ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>
     f.normal = e0.cross(e1);
     f.normal_scale = e0.norm() * e1.norm();
     edges += e0.norm() + e1.norm() + (f.corner[2] - f.corner[1]).norm();
-    m.filter.push_back(f);
   }
-  m.build_grid(m.triangles.empty() ? 0.0 : edges / (3.0 * double(m.triangles.size())));
+  m.build_grid(m.filter.empty() ? 0.0 : edges / (3.0 * double(m.filter.size())));
 }
 
 ModelClearance::~ModelClearance() = default;
@@ -480,7 +497,7 @@ bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, 
 bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan,
                                   uint32_t* witness) const {
   const Impl& m = *impl_;
-  if (witness && *witness < m.triangles.size())
+  if (witness && *witness < m.filter.size())
     for (const auto& ab : fan) {
       const Vec3 tet[4] = {p, q, ab[0], ab[1]};
       if (CGAL::orientation(P(p), P(q), P(ab[0]), P(ab[1])) == CGAL::COPLANAR) continue;

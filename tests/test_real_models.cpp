@@ -89,3 +89,25 @@ TEST_P(PoseStability, RotatedOrMovedCopyGetsTheSamePartsAndCage) {
 INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability,
                          ::testing::Values("cow", "elephant", "armadillo", "hand", "dragknob", "tripod", "rotor"),
                          [](const auto& info) { return info.param; });
+
+// The same model and options give the same cage, bit for bit, however often they run in one
+// process (the editor regenerates): the union's coordinates came from CGAL's interval
+// approximations, narrowed or not depending on the order CGAL worked in, which follows memory
+// addresses; cow at resolution 24 gave 9 different cages in 20 runs.
+TEST(Determinism, RepeatedGenerationGivesTheSameCage) {
+  const Mesh model = load_mesh(cgal_model("cow.off"));
+  GenerateOptions opt;
+  opt.resolution = 24;
+  const CageResult first = generate_cage(model, opt);
+  std::vector<std::vector<char>> held;  // shifts later allocations to other addresses
+  for (int run = 0; run < 6; ++run) {
+    held.emplace_back(size_t(1000 + 7777 * run));
+    const CageResult again = generate_cage(model, opt);
+    ASSERT_EQ(again.initial_cage.V.rows(), first.initial_cage.V.rows());
+    EXPECT_TRUE(again.initial_cage.V == first.initial_cage.V) << "run " << run;
+    EXPECT_TRUE(again.initial_cage.F == first.initial_cage.F) << "run " << run;
+    ASSERT_EQ(again.cage.V.rows(), first.cage.V.rows()) << "run " << run;
+    EXPECT_TRUE(again.cage.V == first.cage.V) << "run " << run;
+    EXPECT_TRUE(again.cage.F == first.cage.F) << "run " << run;
+  }
+}
