@@ -1,6 +1,7 @@
 // cagekit-bench: the paper's Table 1 on this machine. Not a test: it prints figures.
-// Per model: auto-sized run (voxel size chosen by Algorithm 1), then a fixed-size run at that
-// size (the timings in the table), then the Nef union of the same partial cages.
+// Per model: auto-sized run (voxel size chosen by Algorithm 1), then fixed-size runs at that
+// size (the fastest of 5, of 2 for models over 200000 faces: the timings in the table), then the
+// Nef union of the same partial cages.
 // Usage: cagekit-bench [--no-nef] [--no-big] [--iterations] [MODEL.off ...]
 #include <chrono>
 #include <cstdio>
@@ -36,11 +37,18 @@ void row(const Model& m, bool nef) {
         std::printf("|   s %.4g f %.3f narrow %d inner %lld broad %.2f volume %.4g\n", it.voxel_size, it.f,
                     it.narrow_parts, (long long)it.inner_voxels, it.broad_fraction, it.partial_volume);
 
+    // The fixed-size run repeated (timings vary by 10-40% from run to run here): the fastest.
     GenerateOptions fixed;
     fixed.voxel_size = a.voxel_size;
-    const double t1 = now_ms();
-    const CageResult r = generate_cage(m.mesh, fixed);
-    const double fixed_ms = now_ms() - t1;
+    CageResult r;
+    double fixed_ms = 0.0;
+    const int runs = m.mesh.F.rows() > 200000 ? 2 : 5;
+    for (int run = 0; run < runs; ++run) {
+      const double t1 = now_ms();
+      CageResult c = generate_cage(m.mesh, fixed);
+      const double ms = now_ms() - t1;
+      if (run == 0 || ms - c.ms.evaluate < fixed_ms - r.ms.evaluate) r = std::move(c), fixed_ms = ms;
+    }
 
     double nef_ms = -1;
     if (nef) {
