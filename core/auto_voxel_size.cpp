@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "decompose.hpp"
@@ -96,11 +97,33 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   double least_seen = inf;
   for (const auto& step : result.iterations) least_seen = std::min(least_seen, step.partial_volume);
   bool probe_fine = false;
+  // The step after s, when f(s) > mu1 (nearly always: a narrow part is under about three voxels
+  // thick), is sqrt(fine * s): it is evaluated on a second thread meanwhile, and used if it is
+  // the next step (the same size, so the same result; the search is the same, only faster).
+  std::future<AutoSizeIteration> ahead;
+  double ahead_size = 0.0;
+  auto evaluate_step = [&](double s) {
+    if (ahead.valid()) {
+      const bool hit = s == ahead_size;
+      try {
+        AutoSizeIteration guessed = ahead.get();
+        if (hit) return guessed;
+      } catch (const Error&) {  // evaluated again below, where the error surfaces as usual
+      }
+    }
+    return evaluate(s);
+  };
   for (; it < opt.max_iterations; ++it) {
     if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
     const double s = probe_fine ? fine : std::sqrt(fine * coarse);
     probe_fine = false;
-    const AutoSizeIteration step = evaluate(s);
+    const double guess = std::sqrt(fine * s);
+    std::future<AutoSizeIteration> next;
+    if (it + 1 < opt.max_iterations && s >= 1.01 * fine)
+      next = std::async(std::launch::async, [&evaluate, guess] { return evaluate(guess); });
+    const AutoSizeIteration step = evaluate_step(s);
+    ahead = std::move(next);
+    ahead_size = guess;
     result.iterations.push_back(step);
     least_seen = std::min(least_seen, step.partial_volume);
     if (distance(step.f) == 0.0 && step.partial_volume <= (1.0 + opt.volume_tolerance) * least_seen) {
