@@ -257,7 +257,7 @@ Mesh merge_coplanar_faces(const Mesh& closed_mesh, double plane_tolerance, Refin
   }
   // Shortest first; an edge whose collapse would change the surface waits for its neighbourhood to change.
   const int n = queue_collapse(
-      m, std::numeric_limits<double>::infinity(), 1e-9 * diag,
+      m, std::numeric_limits<double>::max(), 1e-9 * diag,  // finite: corners (infinite cost) stay out
       [&](HH h) {
         return corner[size_t(m.from_vertex_handle(h).idx())] ? std::numeric_limits<double>::infinity()
                                                               : edge_length(m, h);
