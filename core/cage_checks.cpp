@@ -107,6 +107,10 @@ std::string CageChecks::failures() const {
   return s;
 }
 
+bool self_intersects(const Mesh& closed_mesh) {
+  return CGAL::Polygon_mesh_processing::does_self_intersect(to_surface_mesh(closed_mesh));
+}
+
 CageChecks check_cage(const Mesh& cage, const Mesh& model) {
   CageChecks c;
   const TopologyReport topo = check_topology(cage);

@@ -26,6 +26,10 @@ struct CageChecks {
 // cage that cannot be examined fails the checks it could not pass.
 CageChecks check_cage(const Mesh& cage, const Mesh& model);
 
+// The closed triangle mesh meets itself anywhere but in shared corners and edges
+// (PMP::does_self_intersect, as the check above).
+bool self_intersects(const Mesh& closed_mesh);
+
 // The model with its faces oriented consistently and outward, component by component (CGAL
 // orient_polygon_soup and orient_to_bound_a_volume), for volumes and moments of files whose faces
 // point every which way. A model that already is consistently oriented, or that CGAL cannot

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 
+#include "cage_checks.hpp"
 #include "convex_hull_cage.hpp"
 #include "mesh_topology.hpp"
 #include "model_clearance.hpp"
@@ -197,6 +198,9 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
         // same in every pose (box-to-grid rounding differs).
         Mesh grid_hull = world_to_grid(frame, hull);
         grid_hull.V = (grid_hull.V.array() * 65536.0).round() / 65536.0;
+        // Refinement keeps a cage free of self-intersections, if it starts so: the snap can fold
+        // a sliver face of a flat facet over its neighbour.
+        if (self_intersects(grid_hull)) return std::nullopt;
         c.cage = refine(std::move(grid_hull), &c.stats);
         (void)measure.get();  // measured on this thread, while the voxel cage is refined
         return c;

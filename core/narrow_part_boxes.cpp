@@ -20,10 +20,18 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
   const int K = int(voxel_ids.size());
   std::vector<std::pair<int, int>> hits;  // (narrow voxel, triangle or -1 - loose vertex)
   auto narrow = [&](int i, int j, int k) { return local[size_t(frame.index(i, j, k))] >= 0; };
-  for (Eigen::Index f = 0; f < model.F.rows(); ++f)
-    for_each_overlapped_voxel(
-        frame, vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)), vertex(model, model.F(f, 2)),
-        [&](int i, int j, int k) { hits.push_back({local[size_t(frame.index(i, j, k))], int(f)}); }, narrow);
+  const Eigen::Index nf = model.F.rows();
+#pragma omp parallel
+  {
+    std::vector<std::pair<int, int>> mine;  // this thread's; the order does not matter (sorted below)
+#pragma omp for schedule(dynamic, 4096) nowait
+    for (Eigen::Index f = 0; f < nf; ++f)
+      for_each_overlapped_voxel(
+          frame, vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)), vertex(model, model.F(f, 2)),
+          [&](int i, int j, int k) { mine.push_back({local[size_t(frame.index(i, j, k))], int(f)}); }, narrow);
+#pragma omp critical(cagekit_narrow_hits)
+    hits.insert(hits.end(), mine.begin(), mine.end());
+  }
   for (int v : loose_vertices(model)) {
     const Vec3 p = vertex(model, v);
     for_each_overlapped_voxel(

@@ -161,7 +161,8 @@ class CandidateHeap {
 // their old ones go stale (a version per vertex; an entry holds its from-vertex's version).
 // Halfedges into the ring from outside keep their fans and targets, so their entries stay.
 // A refused edge is tried again only when its neighbourhood changes. cost(h) may depend only on
-// both endpoints' data and v0's fan. accept(h) decides a candidate, topology_allows included.
+// both endpoints' positions and data that a collapse changes only at the vertex it collapses
+// onto. accept(h) decides a candidate, topology_allows included.
 // before(v0, v1) runs just before the collapse, after(v0, v1) just after it. Costs are rounded
 // to multiples of tie_step, so that costs equal but for rounding (a voxel staircase is full of
 // them, and a moved model rounds differently) tie exactly and go in halfedge order.
@@ -169,9 +170,14 @@ template <class Cost, class Accept, class Before, class After>
 int queue_collapse(OMesh& m, double max_cost, double tie_step, Cost cost, Accept accept, Before before, After after) {
   std::vector<uint32_t> version(m.n_vertices(), 0);
   CandidateHeap heap(m.n_halfedges());
+  // Costs kept per halfedge: a collapse onto v1 changes only those of halfedges at v1 (their
+  // endpoints' data); the ring's other halfedges are pushed again with the cost they had.
+  std::vector<double> known_cost(m.n_halfedges());
+  std::vector<uint8_t> cost_known(m.n_halfedges(), 0);
   auto push = [&](HH h) {
     if (m.status(m.edge_handle(h)).deleted()) return;
-    double c = cost(h);
+    if (!cost_known[size_t(h.idx())]) known_cost[size_t(h.idx())] = cost(h), cost_known[size_t(h.idx())] = 1;
+    double c = known_cost[size_t(h.idx())];
     if (!(c <= max_cost)) return;
     c = std::round(c / tie_step) * tie_step;
     const int from = m.from_vertex_handle(h).idx(), to = m.to_vertex_handle(h).idx();
@@ -192,6 +198,7 @@ int queue_collapse(OMesh& m, double max_cost, double tie_step, Cost cost, Accept
     m.collapse(h);
     after(v0, v1);
     ++collapses;
+    for (auto g : m.voh_range(v1)) cost_known[size_t(g.idx())] = cost_known[size_t(m.opposite_halfedge_handle(g).idx())] = 0;
     ring.assign(1, v1);
     for (auto u : m.vv_range(v1)) ring.push_back(u);
     halfedges.clear();

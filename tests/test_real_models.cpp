@@ -1,8 +1,11 @@
 // Real models of libcgal-demo: every cage must pass every check.
 #include <gtest/gtest.h>
 
+#include "core/convex_hull_cage.hpp"
 #include "core/generate_cage.hpp"
 #include "core/mesh_io.hpp"
+#include "core/mesh_topology.hpp"
+#include "core/partial_cages.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;
@@ -110,4 +113,29 @@ TEST(Determinism, RepeatedGenerationGivesTheSameCage) {
     EXPECT_TRUE(again.cage.V == first.cage.V) << "run " << run;
     EXPECT_TRUE(again.cage.F == first.cage.F) << "run " << run;
   }
+}
+
+// The convex-hull candidate: convex_hull_3 triangulated flat facets in an order following memory
+// addresses (joint's hull: 2 triangulations in 20 calls); they are fanned canonically now.
+TEST(Determinism, ConvexHullHasTheSameFacesEveryCall) {
+  const Mesh world = load_mesh(cgal_model("joint.off"));
+  const Mesh model = world_to_box(validated_model_box(world), world);  // as generate_cage has it
+  const Mesh first = inflated_convex_hull(model, 0.1);
+  std::vector<std::vector<char>> held;
+  for (int run = 0; run < 20; ++run) {
+    held.emplace_back(size_t(1000 + 3331 * run));
+    const Mesh again = inflated_convex_hull(model, 0.1);
+    ASSERT_TRUE(again.V == first.V) << "run " << run;
+    ASSERT_TRUE(again.F == first.F) << "run " << run;
+  }
+  // Still a closed hull of the points: every face has every vertex on or behind its plane.
+  for (Eigen::Index f = 0; f < first.F.rows(); ++f) {
+    const Vec3 a = vertex(first, first.F(f, 0)), b = vertex(first, first.F(f, 1)), c = vertex(first, first.F(f, 2));
+    const Vec3 n = (b - a).cross(c - a);
+    ASSERT_GT(n.norm(), 0.0);
+    for (Eigen::Index v = 0; v < first.V.rows(); ++v) EXPECT_LE(n.normalized().dot(vertex(first, int(v)) - a), 1e-9);
+  }
+  const TopologyReport topo = check_topology(first);
+  EXPECT_TRUE(topo.closed && topo.manifold && topo.oriented);
+  EXPECT_EQ(first.F.rows(), 2 * first.V.rows() - 4);  // a closed triangulated sphere
 }
