@@ -295,6 +295,20 @@ bool improper_contact(const Vec3* t, const int* ti, const Vec3* u, const int* ui
   if (n == 0) return triangles_intersect(t[0], t[1], t[2], u[0], u[1], u[2]);
   if (n == 1) {
     const int i = shared_t[0], j = shared_u[0];
+    // The far corners of one strictly on one side of the other's plane (by a margin far above
+    // rounding, as the filters of model_clearance.hpp): they meet only in the shared corner.
+    // Most pairs of a fan and its neighbours are decided here.
+    const Vec3& s = t[i];
+    auto one_side = [&s](const Vec3* plane, int k, const Vec3* other, int m) {
+      const Vec3 e0 = plane[(k + 1) % 3] - s, e1 = plane[(k + 2) % 3] - s;
+      const Vec3 a = other[(m + 1) % 3] - s, b = other[(m + 2) % 3] - s;
+      const Vec3 normal = e0.cross(e1);
+      const double margin =
+          1e-9 * std::sqrt(e0.squaredNorm() * e1.squaredNorm() * std::max(a.squaredNorm(), b.squaredNorm()));
+      const double da = normal.dot(a), db = normal.dot(b);
+      return (da > margin && db > margin) || (da < -margin && db < -margin);
+    };
+    if (one_side(u, j, t, i) || one_side(t, i, u, j)) return false;
     return segment_meets_triangle(t[(i + 1) % 3], t[(i + 2) % 3], u[0], u[1], u[2]) ||
            segment_meets_triangle(u[(j + 1) % 3], u[(j + 2) % 3], t[0], t[1], t[2]);
   }
