@@ -47,7 +47,9 @@ Mesh fan_flat_facets(const Mesh& hull) {
   std::map<int, std::vector<int>> facets;  // root -> faces
   for (int f = 0; f < nf; ++f) facets[root(f)].push_back(f);
   std::vector<std::array<int, 3>> faces;
-  for (const auto& [r, members] : facets) {
+  for (const auto& facet : facets) {
+    const int r = facet.first;
+    const std::vector<int>& members = facet.second;  // (a structured binding: lambdas may not capture it)
     auto keep = [&] {
       for (int f : members) faces.push_back({hull.F(f, 0), hull.F(f, 1), hull.F(f, 2)});
     };
