@@ -365,6 +365,7 @@ void set_cage_positions(EditorState& s, const Points& cage, bool full) {
 
 void push_undo(EditorState& s, const Points& before) {
   DeformState& d = s.deform;
+  s.notice.clear();  // an export or cancellation notice is about the cage before this edit
   d.undo.push_back(before);
   if (d.undo.size() > kUndoLimit) d.undo.erase(d.undo.begin());
   d.redo.clear();
@@ -442,6 +443,7 @@ std::string load_deformed_cage(EditorState& s, const std::string& path) {
   end_tool(s, false);
   push_undo(s, d.cage);
   set_cage_positions(s, m.V, true);
+  s.notice = "loaded deformed cage " + name;
   return "";
 }
 

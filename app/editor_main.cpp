@@ -113,7 +113,15 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
   on_input();
 }
-void on_cursor(GLFWwindow*, double, double) { on_input(); }
+// The cursor as the events left it (X11's glfwGetCursorPos asks the server for where it is now:
+// a press followed at once by a move was taken where the move ended, and a fast drag on a cage
+// vertex missed it).
+glm::dvec2 g_cursor(0.0);
+bool g_cursor_seen = false;
+void on_cursor(GLFWwindow*, double x, double y) {
+  g_cursor = glm::dvec2(x, y), g_cursor_seen = true;
+  on_input();
+}
 void on_scroll(GLFWwindow*, double, double) { on_input(); }
 void on_refresh(GLFWwindow*) { on_input(); }
 
@@ -192,9 +200,8 @@ struct MouseEvent {
 std::vector<MouseEvent> g_mouse_events;
 
 void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
-  double x = 0, y = 0;
-  glfwGetCursorPos(w, &x, &y);
-  g_mouse_events.push_back({button, action, mods, glm::vec2(float(x), float(y))});
+  if (!g_cursor_seen) glfwGetCursorPos(w, &g_cursor.x, &g_cursor.y);
+  g_mouse_events.push_back({button, action, mods, glm::vec2(g_cursor)});
   on_input();
 }
 

@@ -185,10 +185,13 @@ void layers_section(EditorState& s) {
   const char* axes[] = {"off", "i", "j", "k"};
   int axis = s.slice.axis + 1;
   ImGui::SetNextItemWidth(70);
-  if (ImGui::Combo("slice axis (X)", &axis, axes, 4)) {
+  if (ImGui::Combo("slice grid axis", &axis, axes, 4)) {
     s.slice.axis = axis - 1;
     if (grid && s.slice.axis >= 0) s.slice.lo = 0, s.slice.hi = grid->frame.dims[s.slice.axis] - 1;
   }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("i, j, k: the voxel grid's axes, the model's principal axes (longest first),\n"
+                      "not world x, y, z. Key X cycles them; [ and ] move the upper bound.");
   if (grid && s.slice.axis >= 0) {
     const int n = grid->frame.dims[s.slice.axis] - 1;
     ImGui::SameLine();
@@ -426,6 +429,7 @@ void deform_section(EditorState& s, PanelsUi& ui) {
       std::snprintf(text, sizeof text, "a position more than %.3g from the model's centre (1000 times its size) is not applied", reach);
       s.error = text;
     }
+    if (typing && !sane) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "too far: not applied");  // by the field
     if (changed && sane) {
       const Vec3 t = typed - c;
       Points p = d.cage;
@@ -437,7 +441,8 @@ void deform_section(EditorState& s, PanelsUi& ui) {
       push_undo(s, d.type_in_before);
       set_cage_positions(s, d.cage, true);
     }
-    ImGui::Text("%d of %d vertices selected (vertex %d)", nsel, int(d.cage.rows()), first_selected(s));
+    if (nsel == 1) ImGui::Text("vertex %d selected (of %d)", first_selected(s), int(d.cage.rows()));
+    else ImGui::Text("%d of %d vertices selected", nsel, int(d.cage.rows()));
   } else {
     ImGui::TextDisabled("click a cage vertex to select it (deform mode)");
   }
@@ -451,7 +456,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   ImGui::SameLine();
   if (ImGui::Button("Reset to rest")) reset_to_rest(s);
   ImGui::SameLine();
-  ImGui::TextDisabled("%d edit%s", int(d.undo.size()), d.undo.size() == 1 ? "" : "s");
+  // Undo steps (a reset to rest is one too, and can be undone); "at rest" when nothing is moved.
+  ImGui::TextDisabled("%d undo step%s%s", int(d.undo.size()), d.undo.size() == 1 ? "" : "s",
+                      deform_edited(s) ? "" : ", at rest");
   if (ImGui::Button("Export model...")) ui.want_export_deformed = true;
   ImGui::SameLine();
   if (ImGui::Button("Export cage...")) ui.want_export_deformed_cage = true;
@@ -550,8 +557,12 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   if (purpose == 2 && !deform_bound(s)) purpose = -1, s.error = "no bound cage yet to apply a deformed cage to";
   if (purpose == 1 && !s.model) purpose = -1, s.error = "open a model before loading a cage";
   if (purpose >= 0) {
-    if (ui.browse_dir.empty()) ui.browse_dir = s.model_path.empty() ? absolute_path(".") : parent_dir(s.model_path);
-    if (purpose > 0 && !ui.export_dir.empty()) ui.browse_dir = ui.export_dir;  // where a cage most likely went
+    // A model: the open model's folder; a cage: the last export's folder (where a cage most
+    // likely went), else the model's.
+    const std::string model_dir = s.model_path.empty() ? std::string() : parent_dir(s.model_path);
+    if (purpose > 0 && !ui.export_dir.empty()) ui.browse_dir = ui.export_dir;
+    else if (!model_dir.empty()) ui.browse_dir = model_dir;
+    else if (ui.browse_dir.empty()) ui.browse_dir = absolute_path(".");
     std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
     ui.browse_purpose = purpose;
     ui.dialog_error.clear();
@@ -671,10 +682,16 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     const std::string p = std::string(ui.export_path) + kFormatExt[ui.export_format];
     std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
   }
-  // An existing file is replaced only when asked twice for the same path.
+  // An existing file is replaced only when asked twice for the same path and the same content
+  // (a warning given for the generated cage does not hold once "what" says deformed cage).
+  const std::string confirm_key = std::string(ui.export_path) + '\n' + std::to_string(ui.export_target);
+  if (!ui.overwrite_confirmed.empty() && ui.overwrite_confirmed != confirm_key) {
+    ui.overwrite_confirmed.clear();
+    ui.dialog_error.clear();  // the warning about the other path or content
+  }
   std::error_code ec;
-  if (go && std::filesystem::exists(ui.export_path, ec) && ui.overwrite_confirmed != ui.export_path) {
-    ui.overwrite_confirmed = ui.export_path;
+  if (go && std::filesystem::exists(ui.export_path, ec) && ui.overwrite_confirmed != confirm_key) {
+    ui.overwrite_confirmed = confirm_key;
     ui.dialog_error = std::string("'") + ui.export_path + "' exists: Export again (Enter) to replace it";
     ui.refocus_path = true;
     go = false;

@@ -22,7 +22,7 @@ struct PanelsUi {
   int export_format = 0;  // obj off ply stl
   std::string export_dir;  // the last export's folder: where the next one is suggested
   std::string dialog_error;         // a file dialog's own failure, shown in it
-  std::string overwrite_confirmed;  // export: the existing file the user was warned about
+  std::string overwrite_confirmed;  // export: the existing file (path, newline, target) warned about
   bool refocus_path = false;        // a file dialog's path field takes the keyboard again
   // Screenshot
   char shot_path[1024] = "cagekit-screenshot.png";

@@ -64,9 +64,10 @@ DX=70 DY=-35
 echo "drag cage vertex $V from ($X, $Y) by ($DX, $DY) pixels"
 xdotool mousemove --window "$WIN" "$X" "$Y"
 sleep 0.15
-xdotool mousedown 1
-sleep 0.15
-for i in 1 2 3 4 5 6 7; do
+# No pause after the press: a move right after it once came with the press (X11's cursor query
+# answers where the pointer is now), which missed the vertex and started a box selection.
+xdotool mousedown 1 mousemove --window "$WIN" $(( X + DX / 7 )) $(( Y + DY / 7 ))
+for i in 2 3 4 5 6 7; do
   xdotool mousemove --window "$WIN" $(( X + DX * i / 7 )) $(( Y + DY * i / 7 )); sleep 0.1
 done
 sleep 0.2
