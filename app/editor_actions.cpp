@@ -60,6 +60,12 @@ bool open_model(EditorState& s, const std::string& path) {
   return true;
 }
 
+void show_groups_inside(EditorState& s, bool on) {
+  if (!on || !s.layers.model) return;
+  s.layers.model = false;
+  s.notice = "model hidden: the groups lie inside it (M shows it again)";
+}
+
 void frame_model(EditorState& s) {
   if (!s.model) return;
   const Vec3 c = s.model_box.center;

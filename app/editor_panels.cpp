@@ -157,9 +157,9 @@ void layers_section(EditorState& s) {
   voxels |= ImGui::Checkbox("outer", &l.voxels_outer);
   ImGui::Unindent(22);
   palette_swatches("groups", 6, 0);
-  ImGui::Checkbox("Inner groups (G)", &l.inner_groups);
+  if (ImGui::Checkbox("Inner groups (G)", &l.inner_groups)) show_groups_inside(s, l.inner_groups);
   palette_swatches("broad", 6, 7);
-  ImGui::Checkbox("Dilated groups (B)", &l.broad_groups);
+  if (ImGui::Checkbox("Dilated groups (B)", &l.broad_groups)) show_groups_inside(s, l.broad_groups);
   palette_swatches("narrow", 6, 0);
   model_colors |= ImGui::Checkbox("Narrow parts (N)", &l.narrow_parts);
   palette_swatches("obbs", 6, 0);
