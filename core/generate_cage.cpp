@@ -198,10 +198,12 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
         // same in every pose (box-to-grid rounding differs).
         Mesh grid_hull = world_to_grid(frame, hull);
         grid_hull.V = (grid_hull.V.array() * 65536.0).round() / 65536.0;
-        // Refinement keeps a cage free of self-intersections, if it starts so: the snap can fold
-        // a sliver face of a flat facet over its neighbour.
-        if (self_intersects(grid_hull)) return std::nullopt;
         c.cage = refine(std::move(grid_hull), &c.stats);
+        // Refinement keeps a cage free of self-intersections if it starts so, and the snap can
+        // fold a sliver face (a nearly flat facet's) over its neighbour; refinement often removes
+        // such a fold (mpi), not always (corner, far pose): a refined hull that meets itself is no
+        // candidate.
+        if (self_intersects(c.cage)) return std::nullopt;
         (void)measure.get();  // measured on this thread, while the voxel cage is refined
         return c;
       });
