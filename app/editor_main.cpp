@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>  // ClosePopupToLevel: Esc closes an open menu
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
@@ -250,6 +251,9 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
       if ((k.key == GLFW_KEY_Z && shift) || k.key == GLFW_KEY_Y) redo_edit(s);
       if (k.key == GLFW_KEY_R) reset_to_rest(s);
     }
+    // Esc closes an open menu or combo list (ImGui 1.86 does so only with keyboard navigation
+    // on, which would take the arrow keys); the dialogs handle Esc themselves.
+    if (popup && k.key == GLFW_KEY_ESCAPE && ui.dialog.empty()) ImGui::ClosePopupToLevel(0, true);
     if (io.WantCaptureKeyboard || ctrl || popup) continue;
     if (k.key == GLFW_KEY_TAB) {
       cancel_cage_transform(s);
@@ -426,6 +430,7 @@ int main(int argc, char** argv) {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // fixed layout; nothing to remember between runs
   ImGui::StyleColorsDark();
+  ImGui::GetStyle().Colors[ImGuiCol_PopupBg].w = 1.0f;  // menus: the panel's text showed through
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   glfwSetKeyCallback(window, on_key);  // after the backend: these hand events to it (see there)
   glfwSetCharCallback(window, on_char);

@@ -219,6 +219,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
                                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
   ImGui::PopStyleColor(2);
   if (ImGui::IsItemActivated()) ui.voxel_size_on_activation = p.voxel_size;
+  const bool sliding = ImGui::IsItemActive();  // released, a moved slider means a fixed size
   {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     ui.slider_x0 = a.x;
@@ -262,7 +263,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     request_generation(s);
   }
   ImGui::SameLine();
-  ImGui::TextDisabled(p.auto_size ? "Algorithm 1 picks the size" : "fixed size");
+  ImGui::TextDisabled(sliding ? "fixed size, on release" : p.auto_size ? "Algorithm 1 picks the size" : "fixed size");
   ImGui::SetNextItemWidth(100);
   ImGui::DragFloat("mu0", &p.mu0, 0.01f, 0.05f, p.mu1, "%.2f");
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
@@ -308,9 +309,22 @@ void cage_section(EditorState& s, PanelsUi& ui) {
       }
       ImGui::TreePop();
     }
-    for (const SizeFinalist& f : s.result->auto_finalists)
-      ImGui::TextDisabled("%s %.4g: %d vertices, E_c %.3f", f.voxel_size == s.result->voxel_size ? "kept" : "tried",
-                          f.voxel_size, f.cage_vertices, f.quality);
+  } else {
+    ImGui::TextDisabled(s.result ? "Algorithm 1: not run (fixed voxel size)" : "Algorithm 1: no cage yet");
+  }
+  // The finalists, the kept one first, on two lines that are there (empty) without them: the
+  // sections below stay in place from model to model.
+  std::vector<const SizeFinalist*> finalists;
+  if (s.result && s.result->auto_sized)
+    for (int kept = 1; kept >= 0; --kept)
+      for (const SizeFinalist& f : s.result->auto_finalists)
+        if ((f.voxel_size == s.result->voxel_size) == bool(kept)) finalists.push_back(&f);
+  for (size_t i = 0; i < 2; ++i) {
+    if (i < finalists.size())
+      ImGui::TextDisabled("%s %.4g: %d vertices, E_c %.3f", i == 0 ? "kept" : "tried", finalists[i]->voxel_size,
+                          finalists[i]->cage_vertices, finalists[i]->quality);
+    else
+      ImGui::TextDisabled(i == 0 && s.result && s.result->auto_sized ? "one size carried through" : " ");
   }
 }
 
