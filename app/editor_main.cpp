@@ -499,7 +499,15 @@ int main(int argc, char** argv) {
                            deform_dragging(s) || hook || !opt.ui_state.empty() || !g_dropped.empty() ||
                            !g_imgui_input.empty();
       begin_frame_input(window);
-      if (working || g_frames_to_draw > 0) {
+      // Only a background job's progress to show: frames wait twice their drawing time (at most
+      // 0.25 s), or until input. A software renderer took 560 ms a frame for a 1.2M-triangle
+      // model, one of the two cores the generation had.
+      const bool progress_only = (s.generation.busy() || s.preview_job.busy() || s.deform.bind_job.busy()) &&
+                                 g_frames_to_draw == 0 && !deform_dragging(s) && g_dropped.empty() &&
+                                 g_imgui_input.empty();
+      if (progress_only) {
+        glfwWaitEventsTimeout(std::clamp(2e-3 * s.stats.draw_ms, 1e-3, 0.25));
+      } else if (working || g_frames_to_draw > 0) {
         glfwPollEvents();
         g_frames_to_draw = std::max(0, g_frames_to_draw - 1);
       } else {
