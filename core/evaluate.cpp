@@ -10,7 +10,7 @@ namespace cagekit {
 
 namespace {
 
-Evaluation measure(const Mesh& cage, const ModelMeasure& model) {
+Evaluation quality_terms(const Mesh& cage, const ModelMeasure& model) {
   Evaluation e;
   e.model_vertices = model.vertices;
   e.cage_vertices = int(cage.V.rows());
@@ -35,12 +35,13 @@ ModelMeasure measure_model(const Mesh& model) {
 }
 
 Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
-  Evaluation e = measure(cage, measure_model(model));
+  Evaluation e = quality_terms(cage, measure_model(model));
   e.checks = check_cage(cage, model);
   return e;
 }
 
-double cage_quality(const Mesh& cage, const ModelMeasure& model) { return measure(cage, model).quality; }
+Evaluation evaluate_quality(const Mesh& cage, const ModelMeasure& model) { return quality_terms(cage, model); }
+double cage_quality(const Mesh& cage, const ModelMeasure& model) { return quality_terms(cage, model).quality; }
 double cage_quality(const Mesh& cage, const Mesh& model) { return cage_quality(cage, measure_model(model)); }
 
 bool better_cage(double q_a, int n_a, double q_b, int n_b) {

@@ -27,6 +27,9 @@ struct ModelMeasure {
 };
 ModelMeasure measure_model(const Mesh& model);
 
+// E_c and its terms (Evaluation without the checks), the cage in the measured model's frame.
+Evaluation evaluate_quality(const Mesh& cage, const ModelMeasure& model);
+
 // E_c alone (Evaluation::quality, without the checks), to compare candidate cages.
 double cage_quality(const Mesh& cage, const ModelMeasure& model);
 double cage_quality(const Mesh& cage, const Mesh& model);

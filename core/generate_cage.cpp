@@ -310,12 +310,16 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   r.model_box = world_box;
   frame_to_world(world_box, r.grid, r.parts);
   r.initial_cage = box_to_world(world_box, r.initial_cage);
-  r.cage = box_to_world(world_box, r.cage);
+  const Mesh box_cage = std::move(r.cage);
+  r.cage = box_to_world(world_box, box_cage);
 
   if (opt.evaluate) {
     step(0.9, "checking the cage");
     Stopwatch check;
-    r.evaluation = evaluate_cage(r.cage, world_model);
+    // E_c in the box frame, from the model's measure if a comparison took it already (orienting
+    // a 1.2M-triangle model for its moments takes 0.3 s); the checks on what is returned.
+    r.evaluation = evaluate_quality(box_cage, measure.get());
+    r.evaluation.checks = check_cage(r.cage, world_model);
     r.ms.evaluate = check.lap();
   }
   r.ms.total = total.lap();

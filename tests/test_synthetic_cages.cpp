@@ -285,7 +285,9 @@ TEST(SyntheticCages, BallTakesTheConvexHullCage) {
   EXPECT_EQ(hull.cage_source, "convex hull");
   EXPECT_EQ(voxels.cage_source, "voxels");
   EXPECT_GT(hull.evaluation.quality, voxels.evaluation.quality);
-  EXPECT_DOUBLE_EQ(hull.evaluation.quality, cage_quality(hull.cage, ball));
+  // The report's E_c is the returned cage's (computed in the model box's frame, so equal to
+  // rounding: about 1e-15).
+  EXPECT_NEAR(hull.evaluation.quality, cage_quality(hull.cage, ball), 1e-12);
   expect_encloses(hull);
   expect_encloses(voxels);
 }
