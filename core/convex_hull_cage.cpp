@@ -49,7 +49,7 @@ Mesh fan_flat_facets(const Mesh& hull) {
   std::vector<std::array<int, 3>> faces;
   for (const auto& facet : facets) {
     const int r = facet.first;
-    const std::vector<int>& members = facet.second;  // (a structured binding: lambdas may not capture it)
+    const std::vector<int>& members = facet.second;  // not a structured binding: keep() captures it
     auto keep = [&] {
       for (int f : members) faces.push_back({hull.F(f, 0), hull.F(f, 1), hull.F(f, 2)});
     };
