@@ -103,15 +103,13 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   std::future<AutoSizeIteration> ahead;
   double ahead_size = 0.0;
   auto evaluate_step = [&](double s) {
-    if (ahead.valid()) {
-      const bool hit = s == ahead_size;
+    if (ahead.valid() && s == ahead_size) {
       try {
-        AutoSizeIteration guessed = ahead.get();
-        if (hit) return guessed;
+        return ahead.get();
       } catch (const Error&) {  // evaluated again below, where the error surfaces as usual
       }
     }
-    return evaluate(s);
+    return evaluate(s);  // a wrong guess still running finishes meanwhile
   };
   for (; it < opt.max_iterations; ++it) {
     if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
