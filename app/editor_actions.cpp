@@ -60,10 +60,17 @@ bool open_model(EditorState& s, const std::string& path) {
   return true;
 }
 
-void show_groups_inside(EditorState& s, bool on) {
-  if (!on || !s.layers.model) return;
-  s.layers.model = false;
-  s.notice = "model hidden: the groups lie inside it (M shows it again)";
+void groups_layer_changed(EditorState& s) {
+  const bool groups = s.layers.inner_groups || s.layers.broad_groups;
+  if (groups && s.layers.model) {
+    s.layers.model = false;
+    s.model_hidden_for_groups = true;
+    s.notice = "model hidden: the groups lie inside it (M shows it again)";
+  } else if (!groups && s.model_hidden_for_groups) {
+    s.layers.model = true;
+    s.model_hidden_for_groups = false;
+    s.notice.clear();
+  }
 }
 
 void frame_model(EditorState& s) {

@@ -32,9 +32,10 @@ std::string export_cage(EditorState& s, const std::string& path);
 //        cage-faces cage-edges cage-vertices. Returns "" or the unknown name.
 std::string apply_layer_list(LayerToggles& layers, const std::string& list);
 
-// Inner and dilated groups lie inside the model: turning one of them on (`on`) hides the opaque
-// model, with a notice saying so (M shows it again).
-void show_groups_inside(EditorState& s, bool on);
+// After the inner or dilated groups layer changed. The groups lie inside the model: turning
+// one on hides the opaque model, with a notice (M shows it again); turning both off shows the
+// model again if this hid it.
+void groups_layer_changed(EditorState& s);
 
 // Frames the model (or nothing) in the camera.
 void frame_model(EditorState& s);

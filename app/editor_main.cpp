@@ -270,8 +270,8 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
       case GLFW_KEY_M: l.model = !l.model; break;
       case GLFW_KEY_W: l.wireframe = !l.wireframe; break;
       case GLFW_KEY_V: l.voxels = !l.voxels, s.voxels_dirty = true; break;
-      case GLFW_KEY_G: l.inner_groups = !l.inner_groups, show_groups_inside(s, l.inner_groups); break;
-      case GLFW_KEY_B: l.broad_groups = !l.broad_groups, show_groups_inside(s, l.broad_groups); break;
+      case GLFW_KEY_G: l.inner_groups = !l.inner_groups, groups_layer_changed(s); break;
+      case GLFW_KEY_B: l.broad_groups = !l.broad_groups, groups_layer_changed(s); break;
       case GLFW_KEY_N: l.narrow_parts = !l.narrow_parts; s.model_dirty = true; break;
       case GLFW_KEY_O: l.obbs = !l.obbs; break;
       case GLFW_KEY_I: l.initial_cage = !l.initial_cage; break;

@@ -157,9 +157,9 @@ void layers_section(EditorState& s) {
   voxels |= ImGui::Checkbox("outer", &l.voxels_outer);
   ImGui::Unindent(22);
   palette_swatches("groups", 6, 0);
-  if (ImGui::Checkbox("Inner groups (G)", &l.inner_groups)) show_groups_inside(s, l.inner_groups);
+  if (ImGui::Checkbox("Inner groups (G)", &l.inner_groups)) groups_layer_changed(s);
   palette_swatches("broad", 6, 7);
-  if (ImGui::Checkbox("Dilated groups (B)", &l.broad_groups)) show_groups_inside(s, l.broad_groups);
+  if (ImGui::Checkbox("Dilated groups (B)", &l.broad_groups)) groups_layer_changed(s);
   palette_swatches("narrow", 6, 0);
   model_colors |= ImGui::Checkbox("Narrow parts (N)", &l.narrow_parts);
   palette_swatches("obbs", 6, 0);
@@ -471,8 +471,7 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Reset to rest")) reset_to_rest(s);
   ImGui::SameLine();
   // Undo steps (a reset to rest is one too, and can be undone); "at rest" when nothing is moved.
-  ImGui::TextDisabled("%d undo step%s%s", int(d.undo.size()), d.undo.size() == 1 ? "" : "s",
-                      deform_edited(s) ? "" : ", at rest");
+  ImGui::TextDisabled("%d undo%s%s", int(d.undo.size()), d.undo.size() == 1 ? "" : "s", deform_edited(s) ? "" : ", at rest");
   if (ImGui::Button("Export model...")) ui.want_export_deformed = true;
   ImGui::SameLine();
   if (ImGui::Button("Export cage...")) ui.want_export_deformed_cage = true;
@@ -671,13 +670,15 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (ImGui::Combo("format", &ui.export_format, kFormats, 4)) {
     const std::string p = replace_extension(ui.export_path, kFormatExt[ui.export_format]);
     std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
+    ui.refocus_path = true;  // Enter exports, as before the combo took the keyboard
   }
   if (deform_bound(s)) {
     const char* targets[] = {"generated cage", "deformed model", "deformed cage"};
     ImGui::SameLine();
     ImGui::SetNextItemWidth(160);
     const int before = ui.export_target;
-    if (ImGui::Combo("what", &ui.export_target, targets, 3) && ui.export_target != before) {
+    if (ImGui::Combo("what", &ui.export_target, targets, 3)) ui.refocus_path = true;
+    if (ui.export_target != before) {
       // The suggested name follows: "cow_cage.obj" becomes "cow_deformed.obj".
       const std::filesystem::path p(ui.export_path);
       std::string stem = p.stem().string();

@@ -163,6 +163,7 @@ struct EditorState {
   LatestJob<std::shared_ptr<const CageResult>> generation;
   LatestJob<std::shared_ptr<const Preview>> preview_job;
   std::string error;           // last error, shown in the window; "" none
+  bool model_hidden_for_groups = false;  // groups_layer_changed hid the model layer
   std::string notice;          // last completed action ("exported PATH", "cancelled ..."), shown when no error
   bool generation_failed = false;  // the last generation ended in an error
 
