@@ -230,6 +230,8 @@ void clear_deform(EditorState& s) {
   d.warning.clear();
   d.bind_failed = false;
   d.cage.resize(0, 3);
+  d.exported_cage.resize(0, 3);
+  d.exported_to.clear();
   d.applied.resize(0, 3);
   d.model.resize(0, 3);
   d.selected.clear();
@@ -457,6 +459,7 @@ std::string export_deformed_model(EditorState& s, const std::string& path) {
   } catch (const std::exception& e) {
     return s.error = e.what();
   }
+  s.deform.exported_cage = s.deform.cage, s.deform.exported_to = path;
   return "";
 }
 
@@ -470,6 +473,7 @@ std::string export_deformed_cage(EditorState& s, const std::string& path) {
   } catch (const std::exception& e) {
     return s.error = e.what();
   }
+  s.deform.exported_cage = s.deform.cage, s.deform.exported_to = path;
   return "";
 }
 

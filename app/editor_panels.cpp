@@ -499,8 +499,11 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
     ImGui::Text("The cage has %d edit%s. Going on throws %s away.", edits, edits == 1 ? "" : "s", edits == 1 ? "it" : "them");
   else
     ImGui::Text("The cage is deformed (loaded so). Going on throws that away.");
-  ImGui::TextDisabled("(A new model or a new cage replaces the edited one; quitting ends them.) Export the");
-  ImGui::TextDisabled("deformed model or cage first to keep the edits.");
+  ImGui::TextDisabled("(A new model or a new cage replaces the edited one; quitting ends them.)");
+  if (!d.exported_to.empty() && d.exported_cage.rows() == d.cage.rows() && d.exported_cage == d.cage)
+    ImGui::TextDisabled("This deformation is exported: %s", d.exported_to.c_str());
+  else
+    ImGui::TextDisabled("Export the deformed model or cage first to keep the edits.");
   if (ImGui::Button("Discard edits (Enter)") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false))) {
     auto action = std::move(d.pending_discard);
     d.pending_discard = nullptr;

@@ -111,6 +111,8 @@ struct DeformState {
   std::string warning;                           // the cage does not enclose the model, ...
 
   Points cage;                 // current cage positions (#cage x 3)
+  Points exported_cage;        // the cage positions of the last export of the deformed model or
+  std::string exported_to;     // cage, and its path (the discard prompt says they are kept)
   Eigen::MatrixXf applied;     // cage positions the model currently reflects (#cage x 3)
   Eigen::MatrixXf model;       // deformed model positions (#model x 3)
   std::vector<char> selected;  // per cage vertex
