@@ -8,9 +8,7 @@
 
 namespace cagekit {
 
-namespace {
-
-Evaluation quality_terms(const Mesh& cage, const ModelMeasure& model) {
+Evaluation evaluate_quality(const Mesh& cage, const ModelMeasure& model) {
   Evaluation e;
   e.model_vertices = model.vertices;
   e.cage_vertices = int(cage.V.rows());
@@ -27,21 +25,18 @@ Evaluation quality_terms(const Mesh& cage, const ModelMeasure& model) {
   return e;
 }
 
-}  // namespace
-
 ModelMeasure measure_model(const Mesh& model) {
   // Faces of some files point every which way.
   return {int(model.V.rows()), volume_moments(outward_oriented(model))};
 }
 
 Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
-  Evaluation e = quality_terms(cage, measure_model(model));
+  Evaluation e = evaluate_quality(cage, measure_model(model));
   e.checks = check_cage(cage, model);
   return e;
 }
 
-Evaluation evaluate_quality(const Mesh& cage, const ModelMeasure& model) { return quality_terms(cage, model); }
-double cage_quality(const Mesh& cage, const ModelMeasure& model) { return quality_terms(cage, model).quality; }
+double cage_quality(const Mesh& cage, const ModelMeasure& model) { return evaluate_quality(cage, model).quality; }
 double cage_quality(const Mesh& cage, const Mesh& model) { return cage_quality(cage, measure_model(model)); }
 
 bool better_cage(double q_a, int n_a, double q_b, int n_b) {
