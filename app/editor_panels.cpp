@@ -593,6 +593,20 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   if (ImGui::IsWindowAppearing() || ui.refocus_path) ImGui::SetKeyboardFocusHere(), ui.refocus_path = false;
   ImGui::SetNextItemWidth(-70);
   if (ImGui::InputText("##path", ui.open_path, sizeof ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue)) open = true;
+  // The list follows the typed path: its folder part (once it names a folder) and, after the
+  // last '/', the start of a name (only the entries beginning with it are listed).
+  const std::string typed = ui.open_path;
+  const size_t slash = typed.rfind('/');
+  const std::string name_start = slash == std::string::npos ? typed : typed.substr(slash + 1);
+  if (slash != std::string::npos) {
+    const std::string typed_dir = parent_dir(typed.substr(0, slash + 1));  // "/a/b/" -> "/a/b"
+    std::error_code ec;
+    if (typed_dir != ui.browse_dir && std::filesystem::is_directory(typed_dir, ec)) ui.browse_dir = typed_dir;
+  }
+  if (ImGui::IsWindowAppearing() || ui.listing_dir != ui.browse_dir) {
+    ui.listing = list_mesh_dir(ui.browse_dir);
+    ui.listing_dir = ui.browse_dir;
+  }
   ImGui::SameLine();
   if (ImGui::Button("Open")) open = true;
   ImGui::TextDisabled("%s  (OBJ, OFF, PLY, STL)", ui.browse_dir.c_str());
@@ -602,7 +616,11 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
     ui.browse_dir = parent_dir(ui.browse_dir + "/.");
     std::snprintf(ui.open_path, sizeof ui.open_path, "%s/", ui.browse_dir.c_str());
   }
-  for (const DirEntry& e : list_mesh_dir(ui.browse_dir)) {
+  int listed = 0;
+  std::string only_match;  // the one entry listed, as a path ("/" after a folder)
+  for (const DirEntry& e : ui.listing) {
+    if (e.name.compare(0, name_start.size(), name_start) != 0) continue;
+    only_match = ++listed == 1 ? ui.browse_dir + "/" + e.name + (e.is_dir ? "/" : "") : std::string();
     const std::string label = e.is_dir ? e.name + "/" : e.name;
     if (ImGui::Selectable(label.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick | ImGuiSelectableFlags_DontClosePopups)) {
       const std::string full = ui.browse_dir + "/" + e.name;
@@ -615,15 +633,23 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
       }
     }
   }
+  if (listed == 0 && !ui.listing.empty()) ImGui::TextDisabled("no folder or mesh file here starts with '%s'", name_start.c_str());
   ImGui::EndChild();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
   if (open) {
     // The dialog's own failures stay in the dialog (the panel keeps what it showed before).
-    const std::string path = ui.open_path, error_before = s.error;
+    std::string path = ui.open_path;
+    const std::string error_before = s.error;
     ui.dialog_error.clear();
+    // The start of a name that only one entry has: that entry.
+    std::error_code missing;
+    if (!name_start.empty() && !only_match.empty() && !std::filesystem::exists(path, missing)) {
+      path = only_match;
+      std::snprintf(ui.open_path, sizeof ui.open_path, "%s", path.c_str());
+    }
     if (!path.empty() && path.back() == '/') {
       std::error_code ec;
-      if (std::filesystem::is_directory(path, ec)) ui.browse_dir = absolute_path(path);
+      if (std::filesystem::is_directory(path, ec)) ui.browse_dir = parent_dir(path);
       else ui.dialog_error = "no folder '" + path + "'";
       ui.refocus_path = true;
     } else if (ui.browse_purpose == 0 ? open_model(s, path)

@@ -2,7 +2,9 @@
 // parameters, statistics), file browser, export and screenshot dialogs, shortcuts.
 #pragma once
 #include <string>
+#include <vector>
 
+#include "app/editor_files.hpp"
 #include "app/editor_state.hpp"
 
 namespace cagekit::editor {
@@ -16,7 +18,9 @@ struct PanelsUi {
   int export_target = 0;  // 0 the generated cage, 1 the deformed model, 2 the deformed cage
   // File browser
   char open_path[1024] = "";
-  std::string browse_dir;
+  std::string browse_dir;          // the folder listed; follows the folder part of open_path
+  std::vector<DirEntry> listing;   // browse_dir's folders and mesh files, read when it changes
+  std::string listing_dir;         // the folder `listing` was read from
   // Export
   char export_path[1024] = "";
   int export_format = 0;  // obj off ply stl
