@@ -290,8 +290,8 @@ void collect_bind(EditorState& s) {
     d.stats.bind_cage_vertices = d.deformer->cage_vertices();
     d.warning = d.deformer->encloses()
                     ? ""
-                    : "the cage does not enclose every model vertex: bound anyway (mean value "
-                      "coordinates extend outside), the model may follow it less smoothly";
+                    : "cage does not enclose the model: bound anyway (mean value coordinates "
+                      "extend outside), the model may follow it less smoothly";
     d.params_committed = s.params;
     if (s.error.rfind("binding ", 0) == 0) s.error.clear();  // an earlier bind's failure
     d.model_dirty = d.colors_dirty = true;

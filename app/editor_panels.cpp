@@ -404,9 +404,10 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     }
   }
   if (!d.warning.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1));
-    ImGui::TextWrapped("%s", d.warning.c_str());
-    ImGui::PopStyleColor();
+    // One line, the rest in its tooltip: a wrapped warning pushed the Deform controls down.
+    const size_t colon = d.warning.find(':');
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s (?)", d.warning.substr(0, colon).c_str());
+    if (colon != std::string::npos && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.warning.c_str());
   }
   if (!deform_bound(s)) {
     ImGui::BeginDisabled(!s.model);  // a cage is bound to a model
