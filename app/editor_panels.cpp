@@ -61,6 +61,16 @@ void dialog_error(const std::string& error) {
   ImGui::PopStyleColor();
 }
 
+// A tooltip for the last item, wrapped at about 60 characters (SetTooltip does not wrap).
+void wrapped_tooltip(const std::string& text) {
+  if (!ImGui::IsItemHovered()) return;
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
 void swatch(const char* id, const glm::vec4& c) {
   ImGui::PushID("swatch");  // a swatch labelled like its checkbox must not share its ID
   ImGui::ColorButton(id, im(c), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
@@ -264,12 +274,31 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   }
   ImGui::SameLine();
   ImGui::TextDisabled(sliding ? "fixed size, on release" : p.auto_size ? "Algorithm 1 picks the size" : "fixed size");
+  // What mu does, and why it may do nothing: when f stayed outside [mu0, mu1] at every size
+  // tried, the search ended on the size whose partial cages held the least volume.
+  std::string mu_help = "Algorithm 1 stops at a voxel size whose f (mean over the narrow parts' boxes of "
+                        "their shortest edge / voxel size) lies in [mu0, mu1]";
+  if (s.result && s.result->auto_sized && !s.result->auto_size.converged && !s.result->auto_size.iterations.empty()) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& it : s.result->auto_size.iterations)
+      if (std::isfinite(it.f)) lo = std::min(lo, it.f), hi = std::max(hi, it.f);
+    char text[256];
+    if (lo <= hi)
+      std::snprintf(text, sizeof text, ". Here f was %.3g to %.3g at every size tried, never in range: the size kept is the "
+                    "one whose partial cages hold the least volume. A range reaching into %.3g-%.3g can let it stop there.",
+                    lo, hi, lo, hi);
+    else
+      std::snprintf(text, sizeof text, ". Here no size tried had a finite f (no inner voxels): mu has no effect.");
+    mu_help += text;
+  }
   ImGui::SetNextItemWidth(100);
   ImGui::DragFloat("mu0", &p.mu0, 0.01f, 0.05f, p.mu1, "%.2f");
+  wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(100);
   ImGui::DragFloat("mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f");
+  wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
   if (ImGui::Checkbox("delta = voxel size", &p.delta_is_voxel)) request_generation(s);
   if (!p.delta_is_voxel) {
@@ -285,8 +314,10 @@ void cage_section(EditorState& s, PanelsUi& ui) {
 
   if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
     const auto& as = s.result->auto_size;
-    if (ImGui::TreeNode("auto_iters", "Algorithm 1: %d iterations, %s", int(as.iterations.size()),
-                        as.converged ? "converged" : "best candidate")) {
+    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d iterations, %s", int(as.iterations.size()),
+                                      as.converged ? "converged" : "f never in range");
+    wrapped_tooltip(mu_help);
+    if (open) {
       if (ImGui::BeginTable("iters", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("s_v");
         ImGui::TableSetupColumn("f");
@@ -407,7 +438,7 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     // One line, the rest in its tooltip: a wrapped warning pushed the Deform controls down.
     const size_t colon = d.warning.find(':');
     ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s (?)", d.warning.substr(0, colon).c_str());
-    if (colon != std::string::npos && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.warning.c_str());
+    if (colon != std::string::npos) wrapped_tooltip(d.warning);
   }
   if (!deform_bound(s)) {
     ImGui::BeginDisabled(!s.model);  // a cage is bound to a model
