@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <strings.h>
+#include <unistd.h>
 
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
@@ -706,9 +707,14 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
       ui.export_target = target;
       ui.dialog_error.clear();
       ui.overwrite_confirmed.clear();
-      // The folder of the last export (else the model's), the model's name.
+      // The folder of the last export, else the model's when it is writable (a data folder may
+      // not be), else the working folder; the model's name.
       std::string base = s.model_path.empty() ? std::string("cage") : replace_extension(s.model_path, "");
-      if (!ui.export_dir.empty()) base = ui.export_dir + "/" + std::filesystem::path(base).filename().string();
+      std::string dir = ui.export_dir;
+      std::error_code ec;
+      if (dir.empty() && !s.model_path.empty() && access(parent_dir(s.model_path).c_str(), W_OK) != 0)
+        dir = std::filesystem::current_path(ec).string();
+      if (!dir.empty()) base = dir + "/" + std::filesystem::path(base).filename().string();
       std::snprintf(ui.export_path, sizeof ui.export_path, "%s%s%s", base.c_str(), kExportSuffix[target], kFormatExt[ui.export_format]);
       ImGui::OpenPopup("###Export cage");
     } else {
