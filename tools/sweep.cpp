@@ -2,7 +2,9 @@
 // data/meshes) in four poses (as given, a random rotation, a non-uniform scale, a translation far
 // away) and print a table with every check, failures first, then pose stability.
 // Usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR] [--jobs N]
-// (--keep-failures writes the posed input of every failed row, to reproduce it.)
+//                      [--seed N]
+// (--keep-failures writes the posed input of every failed row, to reproduce it; --seed N draws
+// other rotations and translations, 0 being those of the ctest run.)
 // Exit status: 0 when every row passes every check, 1 otherwise.
 #include <algorithm>
 #include <atomic>
@@ -59,16 +61,18 @@ int main(int argc, char** argv) {
   std::string data = CAGEKIT_DATA_DIR, out_path, keep_dir;
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::string> only;
+  unsigned seed = 0;  // varies the random rotation and translation (0: the table in the README)
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
     else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out_path = argv[++i];
     else if (!std::strcmp(argv[i], "--keep-failures") && i + 1 < argc) keep_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--jobs") && i + 1 < argc) jobs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = unsigned(std::strtoul(argv[++i], nullptr, 10));
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       std::stringstream ss(argv[++i]);
       for (std::string n; std::getline(ss, n, ',');) only.push_back(n);
     } else {
-      std::fprintf(stderr, "usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR] [--jobs N]\n");
+      std::fprintf(stderr, "usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR] [--jobs N] [--seed N]\n");
       return 2;
     }
   }
@@ -121,7 +125,7 @@ int main(int argc, char** argv) {
       r.pose = pose;
       r.model_vertices = int(m.V.rows());
       const auto t0 = std::chrono::steady_clock::now();
-      const Mesh input = posed(m, pose, unsigned(std::hash<std::string>()(name)));
+      const Mesh input = posed(m, pose, unsigned(std::hash<std::string>()(name)) ^ (seed * 2654435761u));
       try {
         const CageResult c = generate_cage(input, GenerateOptions{});
         r.cage_vertices = int(c.cage.V.rows());
