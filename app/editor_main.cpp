@@ -148,10 +148,12 @@ std::deque<InputEvent> g_imgui_input;  // not yet handed to ImGui
 std::vector<int> g_keys_changed;      // such keys ImGui saw change since this frame began
 bool g_key_pressed_this_frame = false;
 
+bool g_hold_input = false;  // a path field is about to take the keyboard: input waits for it
+
 bool is_modifier(int key) { return key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER; }
 
 void hand_input_to_imgui(GLFWwindow* w) {
-  while (!g_imgui_input.empty()) {
+  while (!g_hold_input && !g_imgui_input.empty()) {
     const InputEvent e = g_imgui_input.front();
     if (e.is_char) {
       if (g_key_pressed_this_frame) break;
@@ -163,6 +165,9 @@ void hand_input_to_imgui(GLFWwindow* w) {
                             !(e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER));
     if (!plain_text && e.action != GLFW_REPEAT) {
       if (std::find(g_keys_changed.begin(), g_keys_changed.end(), e.key) != g_keys_changed.end()) break;
+      // A modifier let go right after a key (Ctrl up before A up, as fast typing and xdotool
+      // do) waits a frame: ImGui must see the key with its modifier down.
+      if (e.action == GLFW_RELEASE && is_modifier(e.key) && g_key_pressed_this_frame) break;
       g_keys_changed.push_back(e.key);
       if (e.action == GLFW_PRESS && !is_modifier(e.key)) g_key_pressed_this_frame = true;
     }
@@ -535,6 +540,8 @@ int main(int argc, char** argv) {
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       draw_panels(s, ui);
+      g_hold_input = ui.path_focus_frames > 0;
+      ui.path_focus_frames = std::max(0, ui.path_focus_frames - 1);
 
       int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);

@@ -62,6 +62,17 @@ void dialog_error(const std::string& error) {
   ImGui::PopStyleColor();
 }
 
+// Gives the next item (a path field) the keyboard; input waits until it has it (see PanelsUi).
+void focus_path_field(PanelsUi& ui) {
+  ImGui::SetKeyboardFocusHere();
+  ui.refocus_path = false;
+  ui.path_focus_frames = 4;
+}
+// After the path field: it has the keyboard, input may go on.
+void path_field_drawn(PanelsUi& ui) {
+  if (ImGui::IsItemActive()) ui.path_focus_frames = 0;
+}
+
 // A tooltip for the last item, wrapped at about 60 characters (SetTooltip does not wrap).
 void wrapped_tooltip(const std::string& text) {
   if (!ImGui::IsItemHovered()) return;
@@ -623,9 +634,10 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   if (!ImGui::BeginPopupModal(titles[std::clamp(ui.browse_purpose, 0, 2)], nullptr)) return;
   ui.dialog = ui.browse_purpose == 0 ? "open" : ui.browse_purpose == 1 ? "load_cage" : "load_deformed";
   bool open = false;
-  if (ImGui::IsWindowAppearing() || ui.refocus_path) ImGui::SetKeyboardFocusHere(), ui.refocus_path = false;
+  if (ImGui::IsWindowAppearing() || ui.refocus_path) focus_path_field(ui);
   ImGui::SetNextItemWidth(-70);
   if (ImGui::InputText("##path", ui.open_path, sizeof ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue)) open = true;
+  path_field_drawn(ui);
   // The list follows the typed path: its folder part (once it names a folder) and, after the
   // last '/', the start of a name (only the entries beginning with it are listed).
   const std::string typed = ui.open_path;
@@ -726,9 +738,10 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (!ImGui::BeginPopupModal(titles[std::clamp(ui.export_target, 0, 2)], nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "export";
   bool go = false;
-  if (ImGui::IsWindowAppearing() || ui.refocus_path) ImGui::SetKeyboardFocusHere(), ui.refocus_path = false;
+  if (ImGui::IsWindowAppearing() || ui.refocus_path) focus_path_field(ui);
   ImGui::SetNextItemWidth(480);
   if (ImGui::InputText("##export", ui.export_path, sizeof ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
+  path_field_drawn(ui);
   // The format follows a typed extension (the file's extension decides what is written).
   const std::string typed = std::filesystem::path(ui.export_path).extension().string();
   for (int f = 0; f < 4; ++f)
@@ -808,9 +821,10 @@ void screenshot_dialog(PanelsUi& ui) {
   if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "screenshot";
   bool go = false;
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  if (ImGui::IsWindowAppearing()) focus_path_field(ui);
   ImGui::SetNextItemWidth(480);
   if (ImGui::InputText("##shot", ui.shot_path, sizeof ui.shot_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
+  path_field_drawn(ui);
   ImGui::Checkbox("include the panels", &ui.shot_with_panels);
   if (ImGui::Button("Save PNG")) go = true;
   ImGui::SameLine();

@@ -28,6 +28,10 @@ struct PanelsUi {
   std::string dialog_error;         // a file dialog's own failure, shown in it
   std::string overwrite_confirmed;  // export: the existing file (path, newline, target) warned about
   bool refocus_path = false;        // a file dialog's path field takes the keyboard again
+  // > 0: a path field was given the keyboard and is not active yet (ImGui activates it a frame
+  // later): key and character input waits, at most this many more frames, so that a Ctrl+A or
+  // text typed as the dialog opens goes to the field.
+  int path_focus_frames = 0;
   // Screenshot
   char shot_path[1024] = "cagekit-screenshot.png";
   bool shot_with_panels = false;

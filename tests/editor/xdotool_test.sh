@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Drives the real editor with X input events under Xvfb and Mesa's software OpenGL:
 # open a model by path (Ctrl+O), wait for the cage, toggle layers by key, drag the voxel-size
-# slider, export the cage (Ctrl+E), save a screenshot (F12), quit (Ctrl+Q). Then checks that the
+# slider, export the cage (Ctrl+E, twice), save a screenshot (F12), quit (Ctrl+Q). Then checks that the
 # exported cage passes `cagekit-cli evaluate` and that the screenshot is not one flat colour.
 # The editor's --ui-state file tells where the slider is and when a dialog or the cage is ready.
 # usage: xdotool_test.sh EDITOR CLI MODEL [WORKDIR]
@@ -76,6 +76,17 @@ xdotool key ctrl+a
 xdotool type --delay 8 "$CAGE"
 xdotool key Return
 wait_file "$CAGE" 10
+wait_state dialog none 10
+
+echo "export again, Ctrl+A and the name typed at once after Ctrl+E (no wait for the dialog)"
+# Ctrl went up before A and the text went in after the suggestion; keys typed as the dialog
+# opened were lost.
+CAGE2="$WORK/cage-again.obj"
+rm -f "$CAGE2"
+xdotool key ctrl+e key ctrl+a
+xdotool type --delay 8 "$CAGE2"
+xdotool key Return
+wait_file "$CAGE2" 10
 wait_state dialog none 10
 
 echo "screenshot (F12)"
