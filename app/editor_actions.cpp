@@ -87,7 +87,8 @@ void request_generation(EditorState& s) {
     return;
   }
   s.deform.params_committed = s.requested_params = s.params;
-  s.notice.clear();  // a cancellation or export notice is about earlier work
+  s.notice.clear();  // a cancellation or export notice, or an error, is about earlier work
+  s.error.clear();
   GenerateOptions opt;
   if (!s.params.auto_size) opt.voxel_size = s.params.voxel_size;
   opt.auto_size.mu0 = s.params.mu0;
@@ -160,6 +161,7 @@ void collect_jobs(EditorState& s) {
       s.error = "generation failed: " + o->error;
       s.generation_failed = true;
       s.awaiting_first_cage = false;
+      if (s.result && !s.generation.busy()) s.params = s.result_params;  // the controls: the cage on screen
     } else if (!s.generation.busy()) {
       // Cancelled, and nothing newer runs: the controls go back to the cage on screen.
       s.awaiting_first_cage = false;

@@ -302,6 +302,9 @@ void collect_bind(EditorState& s) {
       d.bind_failed = true;
     }
     d.binding.reset();  // the previous binding, if any, is back
+    if (o->cancelled)
+      s.notice = deform_bound(s) ? "binding cancelled: the model stays bound to the cage before"
+                                 : "binding cancelled: the model is not bound (Bind in the Deform panel binds it)";
     d.model_dirty = d.colors_dirty = true;
     s.cage_dirty = true;
   }

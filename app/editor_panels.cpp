@@ -304,12 +304,12 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     mu_help += text;
   }
   ImGui::SetNextItemWidth(100);
-  ImGui::DragFloat("mu0", &p.mu0, 0.01f, 0.05f, p.mu1, "%.2f");
+  ImGui::DragFloat("mu0", &p.mu0, 0.01f, 0.05f, p.mu1, "%.2f", ImGuiSliderFlags_AlwaysClamp);  // typed too
   wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(100);
-  ImGui::DragFloat("mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f");
+  ImGui::DragFloat("mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
   if (ImGui::Checkbox("delta = voxel size", &p.delta_is_voxel)) request_generation(s);
@@ -483,6 +483,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     const double reach = 1000.0 * s.model_extent;  // beyond it the deformation is meaningless
     const bool sane = typed.allFinite() && (typed - s.model_box.center).cwiseAbs().maxCoeff() <= reach;
     if (changed && !sane) {
+      // What the partly typed number moved ("5" of "5e9") goes back: the value refused is the
+      // whole one.
+      if (d.type_in_before.rows() == d.cage.rows() && d.type_in_before != d.cage) set_cage_positions(s, d.type_in_before);
       char text[128];
       std::snprintf(text, sizeof text, "a position more than %.3g from the model's centre (1000 times its size) is not applied", reach);
       s.error = text;
@@ -589,15 +592,18 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     if (ImGui::Button("Cancel")) cancel_generation(s);
   } else if (s.result) {
     ImGui::TextColored(s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1),
-                       "cage ready: %d vertices, E_c %.3f", int(s.result->cage.V.rows()), s.result->evaluation.quality);
+                       "%s: %d vertices, E_c %.3f", deform_bound(s) && s.deform.source != "generated" ? "generated cage" : "cage ready",
+                       int(s.result->cage.V.rows()), s.result->evaluation.quality);
   }
   if (deform_bound(s) && s.deform.source != "generated")
     ImGui::TextWrapped("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));
   if (!s.error.empty()) {
+    // The button first: after a long message it was below the area's fold.
+    if (ImGui::SmallButton("dismiss")) s.error.clear();
+    ImGui::SameLine();
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.38f, 1));
     ImGui::TextWrapped("%s", s.error.c_str());
     ImGui::PopStyleColor();
-    if (ImGui::SmallButton("dismiss")) s.error.clear();
   } else if (!s.notice.empty()) {
     ImGui::TextWrapped("%s", s.notice.c_str());
   }
@@ -692,10 +698,12 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
       path = only_match;
       std::snprintf(ui.open_path, sizeof ui.open_path, "%s", path.c_str());
     }
+    std::error_code ec;
+    if (!path.empty() && path.back() != '/' && std::filesystem::is_directory(path, ec)) path += '/';  // a folder: go in
     if (!path.empty() && path.back() == '/') {
-      std::error_code ec;
       if (std::filesystem::is_directory(path, ec)) ui.browse_dir = parent_dir(path);
       else ui.dialog_error = "no folder '" + path + "'";
+      std::snprintf(ui.open_path, sizeof ui.open_path, "%s", path.c_str());
       ui.refocus_path = true;
     } else if (ui.browse_purpose == 0 ? open_model(s, path)
                : ui.browse_purpose == 1 ? load_cage_file(s, path).empty()
