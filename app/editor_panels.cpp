@@ -289,18 +289,18 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   // What mu does, and why it may do nothing: when f stayed outside [mu0, mu1] at every size
   // tried, the search ended on the size whose partial cages held the least volume.
   std::string mu_help = "Algorithm 1 stops at a voxel size whose f (mean over the narrow parts' boxes of "
-                        "their shortest edge / voxel size) lies in [mu0, mu1]";
+                        "their shortest edge / voxel size) lies in [mu0, mu1].";
   if (s.result && s.result->auto_sized && !s.result->auto_size.converged && !s.result->auto_size.iterations.empty()) {
     double lo = 1e300, hi = -1e300;
     for (const auto& it : s.result->auto_size.iterations)
       if (std::isfinite(it.f)) lo = std::min(lo, it.f), hi = std::max(hi, it.f);
     char text[256];
     if (lo <= hi)
-      std::snprintf(text, sizeof text, ". Here f was %.3g to %.3g at every size tried, never in range: the size kept is the "
+      std::snprintf(text, sizeof text, " Here f was %.3g to %.3g at every size tried, never in range: the size kept is the "
                     "one whose partial cages hold the least volume. A range reaching into %.3g-%.3g can let it stop there.",
                     lo, hi, lo, hi);
     else
-      std::snprintf(text, sizeof text, ". Here no size tried had a finite f (no inner voxels): mu has no effect.");
+      std::snprintf(text, sizeof text, " Here no size tried had a finite f (no inner voxels): mu has no effect.");
     mu_help += text;
   }
   ImGui::SetNextItemWidth(100);
@@ -693,12 +693,11 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
     const std::string error_before = s.error;
     ui.dialog_error.clear();
     // The start of a name that only one entry has: that entry.
-    std::error_code missing;
-    if (!name_start.empty() && !only_match.empty() && !std::filesystem::exists(path, missing)) {
+    std::error_code ec;
+    if (!name_start.empty() && !only_match.empty() && !std::filesystem::exists(path, ec)) {
       path = only_match;
       std::snprintf(ui.open_path, sizeof ui.open_path, "%s", path.c_str());
     }
-    std::error_code ec;
     if (!path.empty() && path.back() != '/' && std::filesystem::is_directory(path, ec)) path += '/';  // a folder: go in
     if (!path.empty() && path.back() == '/') {
       if (std::filesystem::is_directory(path, ec)) ui.browse_dir = parent_dir(path);
