@@ -253,6 +253,7 @@ void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::s
   // It has no edits (callers ask first); while the bind runs it is neither shown nor editable.
   d.binding = cage;
   d.binding_source = source;
+  s.notice.clear();  // about the cage bound before
   d.bind_failed = false;
   d.tool = CageTool::None;
   d.gesture = CageGesture::None;
@@ -370,7 +371,8 @@ void set_cage_positions(EditorState& s, const Points& cage, bool full) {
 
 void push_undo(EditorState& s, const Points& before) {
   DeformState& d = s.deform;
-  s.notice.clear();  // an export or cancellation notice is about the cage before this edit
+  s.notice.clear();  // an export, load or cancellation notice (or an error) is about the cage before this edit
+  s.error.clear();
   d.undo.push_back(before);
   if (d.undo.size() > kUndoLimit) d.undo.erase(d.undo.begin());
   d.redo.clear();
@@ -380,6 +382,7 @@ void undo_edit(EditorState& s) {
   DeformState& d = s.deform;
   end_tool(s, false);
   if (d.undo.empty()) return;
+  s.notice.clear();  // about the cage before
   d.redo.push_back(d.cage);
   const Points p = d.undo.back();
   d.undo.pop_back();
@@ -390,6 +393,7 @@ void redo_edit(EditorState& s) {
   DeformState& d = s.deform;
   end_tool(s, false);
   if (d.redo.empty()) return;
+  s.notice.clear();  // about the cage before
   d.undo.push_back(d.cage);
   const Points p = d.redo.back();
   d.redo.pop_back();
@@ -414,6 +418,11 @@ std::string load_cage_file(EditorState& s, const std::string& path) {
   }
   if (cage->F.rows() == 0) return s.error = file_name(path) + ": no faces; a cage is a closed triangle mesh";
   const std::string name = file_name(path);
+  try {  // before asking to discard edits: a cage that cannot be bound must not cost them
+    check_bindable_cage(*cage);
+  } catch (const std::exception& e) {
+    return s.error = name + ": " + e.what();
+  }
   confirm_discard_edits(s, [&s, cage, name]() { request_bind(s, cage, name); });
   return "";
 }
@@ -445,6 +454,15 @@ std::string load_deformed_cage(EditorState& s, const std::string& path) {
       return s.error = name + ": face " + std::to_string(f) +
                        " differs from the bound cage's (same counts, other connectivity)";
   }
+  // As the position field: a vertex 1000 model sizes from the centre makes no deformation.
+  const double reach = 1000.0 * s.model_extent;
+  for (int i = 0; i < m.V.rows(); ++i)
+    if (!m.V.row(i).allFinite() || (m.V.row(i).transpose() - s.model_box.center).cwiseAbs().maxCoeff() > reach) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%s: vertex %d lies more than %.3g from the model's centre (1000 times its size)",
+                    name.c_str(), i, reach);
+      return s.error = buf;
+    }
   end_tool(s, false);
   push_undo(s, d.cage);
   set_cage_positions(s, m.V, true);

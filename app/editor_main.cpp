@@ -23,6 +23,7 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
+#include "core/mesh_io.hpp"
 #include "app/editor_panels.hpp"
 #include "app/editor_scene.hpp"
 #include "app/editor_state.hpp"
@@ -213,9 +214,10 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
 
 void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "cagekit: GLFW %d: %s\n", code, text); }
 
-// Reads the framebuffer rectangle (origin bottom-left, pixels) and writes a PNG.
-bool save_png(const std::string& path, int x, int y, int w, int h) {
-  if (w <= 0 || h <= 0) return false;
+// Reads the framebuffer rectangle (origin bottom-left, pixels) and writes a PNG, atomically
+// (temporary sibling + rename). Returns "" or what went wrong.
+std::string save_png(const std::string& path, int x, int y, int w, int h) {
+  if (w <= 0 || h <= 0) return "cannot write " + path + ": the window has no pixels";
   std::vector<unsigned char> px(size_t(w) * size_t(h) * 3);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
@@ -223,7 +225,15 @@ bool save_png(const std::string& path, int x, int y, int w, int h) {
   std::vector<unsigned char> flipped(px.size());
   const size_t row = size_t(w) * 3;
   for (int r = 0; r < h; ++r) std::memcpy(&flipped[size_t(r) * row], &px[size_t(h - 1 - r) * row], row);
-  return stbi_write_png(path.c_str(), w, h, 3, flipped.data(), int(row)) != 0;
+  std::string png;
+  auto append = [](void* to, void* data, int size) { static_cast<std::string*>(to)->append(static_cast<const char*>(data), size_t(size)); };
+  if (!stbi_write_png_to_func(append, &png, w, h, 3, flipped.data(), int(row))) return "cannot encode the PNG";
+  try {
+    write_file_atomically(path, png);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // Keys and mouse for the viewport; only when ImGui does not want them.
@@ -245,7 +255,12 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     }
     if (k.key == GLFW_KEY_F12) ui.want_screenshot = true;
     const bool shift = (k.mods & GLFW_MOD_SHIFT) != 0;
-    const bool popup = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
+    // A dialog asked for by an earlier key of this batch opens next frame: the keys after it
+    // (typed at once, for its path field) are not viewport keys.
+    const bool dialog_asked = ui.want_open || ui.want_export || ui.want_export_deformed || ui.want_export_deformed_cage ||
+                              ui.want_load_cage || ui.want_load_deformed || ui.want_screenshot;
+    const bool open_popup = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
+    const bool popup = dialog_asked || open_popup;
     const bool alt = (k.mods & GLFW_MOD_ALT) != 0;
     if (ctrl && shift && k.key == GLFW_KEY_E) ui.want_export = false, ui.want_export_deformed = true;
     if (ctrl && alt && k.key == GLFW_KEY_E) ui.want_export = false, ui.want_export_deformed_cage = true;
@@ -258,7 +273,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     }
     // Esc closes an open menu or combo list (ImGui 1.86 does so only with keyboard navigation
     // on, which would take the arrow keys); the dialogs handle Esc themselves.
-    if (popup && k.key == GLFW_KEY_ESCAPE && ui.dialog.empty()) ImGui::ClosePopupToLevel(0, true);
+    if (open_popup && k.key == GLFW_KEY_ESCAPE && ui.dialog.empty()) ImGui::ClosePopupToLevel(0, true);
     if (io.WantCaptureKeyboard || ctrl || popup) continue;
     if (k.key == GLFW_KEY_TAB) {
       cancel_cage_transform(s);
@@ -598,14 +613,15 @@ int main(int argc, char** argv) {
       bool shot_panels = ui.screenshot_request_panels;
       ui.screenshot_request.clear();
       if (hook_now && !opt.screenshot.empty()) shot = opt.screenshot, shot_panels = opt.screenshot_panels;
-      if (!shot.empty() && !shot_panels) {
-        if (!save_png(shot, vx, 0, vw, vh)) s.error = "cannot write " + shot;
-        else if (opt.verbose) std::fprintf(stderr, "cagekit: screenshot %s\n", shot.c_str());
-      }
+      std::string shot_error;
+      if (!shot.empty() && !shot_panels) shot_error = save_png(shot, vx, 0, vw, vh);
       glViewport(0, 0, fb_w, fb_h);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      if (!shot.empty() && shot_panels) {
-        if (!save_png(shot, 0, 0, fb_w, fb_h)) s.error = "cannot write " + shot;
+      if (!shot.empty() && shot_panels) shot_error = save_png(shot, 0, 0, fb_w, fb_h);
+      if (!shot.empty()) {
+        if (!shot_error.empty()) s.error = shot_error;
+        else s.notice = "saved screenshot " + shot;
+        if (opt.verbose && shot_error.empty()) std::fprintf(stderr, "cagekit: screenshot %s\n", shot.c_str());
       }
       glfwSwapBuffers(window);
       s.stats.draw_ms = ms_since(draw_start);

@@ -12,6 +12,7 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
+#include "core/mesh_io.hpp"
 #include "app/editor_scene.hpp"
 #include "render/layer_data.hpp"
 
@@ -68,9 +69,18 @@ void focus_path_field(PanelsUi& ui) {
   ui.refocus_path = false;
   ui.path_focus_frames = 4;
 }
-// After the path field: it has the keyboard, input may go on.
-void path_field_drawn(PanelsUi& ui) {
-  if (ImGui::IsItemActive()) ui.path_focus_frames = 0;
+// A path field given the keyboard starts with the cursor at the end (ImGui kept the cursor of
+// its last edit: after entering a folder the next name went in before the added '/').
+int cursor_to_end_on_focus(ImGuiInputTextCallbackData* data) {
+  if (static_cast<const PanelsUi*>(data->UserData)->path_focus_frames > 0)
+    data->CursorPos = data->SelectionStart = data->SelectionEnd = data->BufTextLen;
+  return 0;
+}
+bool path_field(const char* id, char* buf, size_t size, PanelsUi& ui) {
+  const bool enter = ImGui::InputText(id, buf, size, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways,
+                                      cursor_to_end_on_focus, &ui);
+  if (ImGui::IsItemActive()) ui.path_focus_frames = 0;  // it has the keyboard: input may go on
+  return enter;
 }
 
 // A tooltip for the last item, wrapped at about 60 characters (SetTooltip does not wrap).
@@ -642,8 +652,7 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
   bool open = false;
   if (ImGui::IsWindowAppearing() || ui.refocus_path) focus_path_field(ui);
   ImGui::SetNextItemWidth(-70);
-  if (ImGui::InputText("##path", ui.open_path, sizeof ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue)) open = true;
-  path_field_drawn(ui);
+  if (path_field("##path", ui.open_path, sizeof ui.open_path, ui)) open = true;
   // The list follows the typed path: its folder part (once it names a folder) and, after the
   // last '/', the start of a name (only the entries beginning with it are listed).
   const std::string typed = ui.open_path;
@@ -747,8 +756,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   bool go = false;
   if (ImGui::IsWindowAppearing() || ui.refocus_path) focus_path_field(ui);
   ImGui::SetNextItemWidth(480);
-  if (ImGui::InputText("##export", ui.export_path, sizeof ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
-  path_field_drawn(ui);
+  if (path_field("##export", ui.export_path, sizeof ui.export_path, ui)) go = true;
   // The format follows a typed extension (the file's extension decides what is written).
   const std::string typed = std::filesystem::path(ui.export_path).extension().string();
   for (int f = 0; f < 4; ++f)
@@ -807,6 +815,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     const std::string error_before = s.error;
     const std::string error = run();
     if (error.empty()) {
+      s.error.clear();  // about earlier work
       s.notice = std::string("exported ") + ui.export_path;
       ui.export_dir = parent_dir(ui.export_path);
       ImGui::CloseCurrentPopup();
@@ -823,24 +832,47 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
 void screenshot_dialog(PanelsUi& ui) {
   if (ui.want_screenshot) {
     ui.want_screenshot = false;
+    const std::string absolute = absolute_path(ui.shot_path);  // where it goes, shown
+    std::snprintf(ui.shot_path, sizeof ui.shot_path, "%s", absolute.c_str());
+    ui.dialog_error.clear();
+    ui.overwrite_confirmed.clear();
     ImGui::OpenPopup("Save screenshot");
   }
   if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "screenshot";
   bool go = false;
-  if (ImGui::IsWindowAppearing()) focus_path_field(ui);
+  if (ImGui::IsWindowAppearing() || ui.refocus_path) focus_path_field(ui);
   ImGui::SetNextItemWidth(480);
-  if (ImGui::InputText("##shot", ui.shot_path, sizeof ui.shot_path, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
-  path_field_drawn(ui);
+  if (path_field("##shot", ui.shot_path, sizeof ui.shot_path, ui)) go = true;
   ImGui::Checkbox("include the panels", &ui.shot_with_panels);
   if (ImGui::Button("Save PNG")) go = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-  if (go) {
-    ui.screenshot_request = ui.shot_path;
-    ui.screenshot_request_panels = ui.shot_with_panels;
-    ImGui::CloseCurrentPopup();
+  if (go && std::filesystem::path(ui.shot_path).extension().empty()) {
+    const std::string p = std::string(ui.shot_path) + ".png";
+    std::snprintf(ui.shot_path, sizeof ui.shot_path, "%s", p.c_str());
   }
+  // As Export: an existing file is replaced only when asked twice; a bad folder is said here.
+  if (ui.overwrite_confirmed != ui.shot_path) ui.overwrite_confirmed.clear();
+  std::error_code ec;
+  if (go && std::filesystem::exists(ui.shot_path, ec) && ui.overwrite_confirmed != ui.shot_path) {
+    ui.overwrite_confirmed = ui.shot_path;
+    ui.dialog_error = std::string("'") + ui.shot_path + "' exists: Save again (Enter) to replace it";
+    ui.refocus_path = true;
+    go = false;
+  }
+  if (go) {
+    try {
+      check_writable(ui.shot_path);
+      ui.screenshot_request = ui.shot_path;
+      ui.screenshot_request_panels = ui.shot_with_panels;
+      ImGui::CloseCurrentPopup();
+    } catch (const std::exception& e) {
+      ui.dialog_error = e.what();
+      ui.refocus_path = true;
+    }
+  }
+  if (!ui.dialog_error.empty()) dialog_error(ui.dialog_error);
   ImGui::EndPopup();
 }
 

@@ -9,14 +9,18 @@
 #include "mvc_kernel.hpp"
 
 namespace cagekit {
-CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOptions& options)
-    : rest_cage_(cage) {
+void check_bindable_cage(const Mesh& cage) {
   const TopologyReport topo = check_topology(cage);
   if (cage.F.rows() == 0 || !topo.closed || !topo.oriented)
     throw Error("the cage is not a closed, consistently oriented triangle mesh (" +
                 std::to_string(topo.border_edges) + " border edges, " +
                 std::to_string(topo.nonmanifold_edges) + " non-manifold edges); a cage must be closed");
   if (!cage.V.allFinite()) throw Error("the cage has NaN or infinite coordinates");
+}
+
+CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOptions& options)
+    : rest_cage_(cage) {
+  check_bindable_cage(cage);
   const Eigen::Index np = model.rows(), nc = cage.V.rows();
   weights_.resize(np, nc);
   const detail::MvcCage soa(cage);

@@ -15,6 +15,10 @@ struct BindOptions {
   std::function<bool(double fraction)> progress;
 };
 
+// Throws Error (saying what is wrong) unless `cage` can be bound: a closed, consistently
+// oriented triangle mesh with finite coordinates. The constructor below checks it first.
+void check_bindable_cage(const Mesh& cage);
+
 class CageDeformer {
  public:
   // Computes the weights of every model point for every cage vertex, in parallel (OpenMP).
