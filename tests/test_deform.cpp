@@ -1,4 +1,5 @@
 // Mean value coordinates and the cage deformer: properties that cannot be faked.
+#include <limits>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -149,7 +150,16 @@ TEST(CageDeformer, OpenCageIsAnErrorAndAnOuterPointIsAWarning) {
   open.F.conservativeResize(open.F.rows() - 1, 3);
   Points p = Points::Zero(1, 3);
   EXPECT_THROW(CageDeformer(open, p), Error);
+  // The editor asks before dropping edits only for a cage that binds: the check alone says so.
+  EXPECT_THROW(check_bindable_cage(open), Error);
+  Mesh flipped = sphere({0, 0, 0}, 1.0, 1);
+  std::swap(flipped.F(0, 1), flipped.F(0, 2));  // one face against its neighbours
+  EXPECT_THROW(check_bindable_cage(flipped), Error);
+  Mesh nan_cage = sphere({0, 0, 0}, 1.0, 1);
+  nan_cage.V(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(check_bindable_cage(nan_cage), Error);
   const Mesh cage = sphere({0, 0, 0}, 1.0, 1);
+  EXPECT_NO_THROW(check_bindable_cage(cage));
   Points outer(2, 3);
   outer << 0.1, 0.0, 0.0, 3.0, 0.0, 0.0;
   const CageDeformer d(cage, outer);
