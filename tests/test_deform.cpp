@@ -1,7 +1,7 @@
 // Mean value coordinates and the cage deformer: properties that cannot be faked.
-#include <limits>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "core/cage_deformer.hpp"
