@@ -19,7 +19,7 @@ using namespace cagekit;
 const char* kUsage =
     "usage:\n"
     "  cagekit-cli generate MESH -o CAGE.(obj|off|ply|stl) [--voxel-size S | --resolution N | --auto]\n"
-    "                       [--mu0 A --mu1 B] [--delta D] [--union corefine|nef] [--no-refine]\n"
+    "                       [--mu0 A --mu1 B] [--delta D] [--max-vertices N] [--union corefine|nef] [--no-refine]\n"
     "                       [--report R.json]\n"
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
     "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--report R.json]\n"
@@ -85,6 +85,12 @@ int run_generate(int argc, char** argv) {
     else if (a == "--mu0") opt.auto_size.mu0 = parse_number(a, value());
     else if (a == "--mu1") opt.auto_size.mu1 = parse_number(a, value());
     else if (a == "--delta") opt.delta = parse_number(a, value());
+    else if (a == "--max-vertices") {
+      const double n = parse_number(a, value());
+      if (n != std::floor(n) || n < 4 || n > 1e9)
+        throw UsageError("--max-vertices needs a whole number of cage vertices, at least 4");
+      opt.max_cage_vertices = int(n);
+    }
     else if (a == "--no-refine") opt.refine = false;
     else if (a == "--union") {
       const std::string m = value();
@@ -121,6 +127,9 @@ int run_generate(int argc, char** argv) {
               result.parts.narrow_parts, result.union_path.c_str(),
               result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(), e.quality, total,
               e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
+  if (!result.vertex_budget_met)
+    std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: fewer would not "
+                 "enclose the model at this voxel size (try a coarser one)\n", e.cage_vertices, opt.max_cage_vertices);
   return e.checks.all_pass() ? 0 : 3;
 }
 

@@ -333,6 +333,20 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   const char* methods[] = {"corefine (fast)", "Nef (robust, slow)"};
   ImGui::SetNextItemWidth(180);
   if (ImGui::Combo("union", &p.union_method, methods, 2)) request_generation(s);
+  ImGui::SetNextItemWidth(100);
+  const bool budget_changed = ImGui::InputInt("max vertices", &p.max_vertices, 5, 20, ImGuiInputTextFlags_EnterReturnsTrue);
+  wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies): refinement goes on with coarser "
+                  "collapses until the cage has at most this many vertices, as far as it can still enclose the model.");
+  if (budget_changed) {
+    if (p.max_vertices != 0 && p.max_vertices < 4) p.max_vertices = p.max_vertices < 0 ? 0 : 4;  // a tetrahedron at least
+    request_generation(s);
+  }
+  if (s.result && !s.result->vertex_budget_met) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "missed (?)");
+    wrapped_tooltip("The cage has " + std::to_string(s.result->cage.V.rows()) + " vertices: fewer would not enclose "
+                    "the model at this voxel size. A coarser voxel size gives fewer.");
+  }
 
   if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
     const auto& as = s.result->auto_size;

@@ -44,6 +44,7 @@ struct CageParams {
   bool delta_is_voxel = true;  // delta = voxel size
   float delta = 0.0f;          // used when !delta_is_voxel (< 0: no close-vertex merge)
   int union_method = 0;        // 0 corefine, 1 nef
+  int max_vertices = 0;        // the cage's vertex budget, 0: none (GenerateOptions::max_cage_vertices)
 };
 
 // The voxel/group/OBB layers of a live preview (slider being dragged).

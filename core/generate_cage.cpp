@@ -168,6 +168,13 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
         cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
         cage = shrink_toward_model(cage, 0.25, model_clearance, stats);
       }
+      double distance = std::max(opt.simplify_distance, opt.resimplify_distance);
+      for (int pass = 0; pass < kBudgetPasses && opt.max_cage_vertices > 0 && cage.V.rows() > opt.max_cage_vertices; ++pass) {
+        distance *= 1.5;
+        cage = simplify_cage(cage, distance * delta, model_clearance, stats, opt.max_cage_vertices);
+        cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
+        cage = shrink_toward_model(cage, 0.25, model_clearance, stats);
+      }
       return grid_to_world(frame, cage);
     };
     // A convex or nearly convex model: its inflated convex hull, refined the same way (on a
@@ -312,6 +319,8 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   r.initial_cage = box_to_world(world_box, r.initial_cage);
   const Mesh box_cage = std::move(r.cage);
   r.cage = box_to_world(world_box, box_cage);
+  r.max_cage_vertices = std::max(0, opt.max_cage_vertices);
+  r.vertex_budget_met = r.max_cage_vertices == 0 || r.cage.V.rows() <= r.max_cage_vertices;
 
   if (opt.evaluate) {
     step(0.9, "checking the cage");

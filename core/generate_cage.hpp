@@ -14,6 +14,8 @@
 
 namespace cagekit {
 
+constexpr int kBudgetPasses = 10;  // see GenerateOptions::max_cage_vertices
+
 struct GenerateOptions {
   double voxel_size = 0.0;   // > 0: fixed voxel edge length (model units)
   int resolution = 0;        // > 0 (and no voxel_size): voxels along the longest box axis
@@ -23,6 +25,11 @@ struct GenerateOptions {
   double simplify_distance = 2.0;    // outward-error collapses stop at this many delta (see simplify_cage)
   double resimplify_distance = 3.0;  // the same after shrinking, on the shrunk cage's planes, then
                                      // two more shrinks (steps 0.5 and 0.25 voxel); 0: none
+  // > 0: a vertex budget. Refinement goes on with coarser collapses (the outward error allowed
+  // grown 1.5 times a pass, at most kBudgetPasses passes, each followed by two shrinks) until the
+  // cage has at most this many vertices; enclosure is kept whatever the budget, so a budget too
+  // small for the model is missed (CageResult::vertex_budget_met).
+  int max_cage_vertices = 0;
   UnionMethod union_method = UnionMethod::Corefine;
   bool refine = true;        // false: the cage is the union itself
   bool try_convex_hull = true;  // also refine the inflated convex hull; keep it if better (better_cage)
@@ -57,6 +64,8 @@ struct CageResult {
   std::string union_path;     // "corefine", "nef", or "a->b" after a fallback
   std::string union_fallback_reason;
   std::string cage_source = "voxels";  // "voxels" (the method) or "convex hull" (see options)
+  int max_cage_vertices = 0;           // the vertex budget asked for (0: none)
+  bool vertex_budget_met = true;       // the cage has at most that many vertices
   RefineStats refine_stats;
   Evaluation evaluation;      // E_c and checks of `cage` (when options.evaluate)
   StageTimings ms;

@@ -580,10 +580,11 @@ double outward_error(const PlaneList& a, const PlaneList& b, const Vec3& p) {
 }  // namespace
 
 Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& model,
-                   RefineStats* stats) {
+                   RefineStats* stats, int min_vertices) {
   OMesh m = to_openmesh(cage);
   SafeCageEditor editor(m, model, std::pow(1e-6 * max_distance * max_distance, 2));
   std::vector<PlaneList> planes = vertex_planes(m);
+  Eigen::Index vertices = cage.V.rows();
   const int n = queue_collapse(
       m, max_distance * max_distance, 1e-9 * max_distance * max_distance,
       [&](HH h) {
@@ -591,11 +592,13 @@ Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& 
         return outward_error(planes[size_t(v0.idx())], planes[size_t(v1.idx())], pos(m, v1));
       },
       [&](HH h) {
-        return topology_allows(m, h) && editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h);
+        return vertices > min_vertices && topology_allows(m, h) &&
+               editor.allows(m.from_vertex_handle(h), pos(m, m.to_vertex_handle(h)), h);
       },
       [&](VH v0, VH) { editor.before_change(v0); },
       [&](VH v0, VH v1) {
         editor.after_change(v1);
+        --vertices;
         for (const Plane& pl : planes[size_t(v0.idx())]) add_plane(planes[size_t(v1.idx())], pl);
       });
   if (stats) {

@@ -34,8 +34,9 @@ Mesh merge_close_vertices(const Mesh& cage, double delta, const ModelClearance& 
 // collapse), those it lies inside of weighted 0.3, compared with max_distance^2. Moving inwards
 // costs less: it tightens the cage, and the acceptance rule of merge_close_vertices (which
 // keeps enclosure) decides how far it may go.
+// It stops early once the cage has `min_vertices` vertices (0: no such stop).
 Mesh simplify_cage(const Mesh& cage, double max_distance, const ModelClearance& model,
-                   RefineStats* stats = nullptr);
+                   RefineStats* stats = nullptr, int min_vertices = 0);
 
 // Moves each vertex inwards along its normal by `step` (or half, or a quarter; a vertex whose
 // quarter step is refused stays), four rounds, a vertex retried only if it or a neighbour moved,

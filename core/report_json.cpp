@@ -114,6 +114,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
   j.integer("voxels_added_for_manifold", r.partial.voxels_added_for_manifold);
   j.str("union_path", r.union_path);
   j.str("cage_source", r.cage_source);
+  if (r.max_cage_vertices > 0)
+    j.open("vertex_budget").integer("max", r.max_cage_vertices).boolean("met", r.vertex_budget_met).close();
   if (!r.union_fallback_reason.empty()) j.str("union_fallback_reason", r.union_fallback_reason);
   j.open("auto").boolean("used", r.auto_sized).boolean("converged", r.auto_size.converged);
   j.open("iterations", '[');

@@ -80,6 +80,8 @@ TEST(Cli, BadInputGivesMessageAndNoOutput) {
   EXPECT_EQ(run("generate " + cow + " -o /nonexistent-dir/cage.obj --voxel-size 0.1", &err), 1);
   EXPECT_NE(err.find("cannot write"), std::string::npos) << err;
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --union magic", &err), 2);
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --max-vertices 3", &err), 2);
+  EXPECT_NE(err.find("at least 4"), std::string::npos) << err;
   EXPECT_EQ(run("frobnicate", &err), 2);
   EXPECT_FALSE(fs::exists(out));
   // Help on a command is not an error.
@@ -114,4 +116,14 @@ TEST(Cli, DeformRefusesACageWithOtherVerticesOrFaces) {
   EXPECT_NE(err.find("does not match"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(run("deform " + cow + " " + cage.string(), &err), 2);
+}
+
+TEST(Cli, VertexBudgetIsReportedAndAMissedOneWarns) {
+  const fs::path cage = scratch() / "cow-budget.obj", report = scratch() / "cow-budget.json";
+  std::string err;
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string() + " --resolution 32 --max-vertices 65 --report " + report.string(), &err), 0);
+  EXPECT_NE(slurp(report).find("\"vertex_budget\": {\"max\": 65, \"met\": true}"), std::string::npos) << slurp(report);
+  EXPECT_LE(cagekit::load_mesh(cage.string()).V.rows(), 65);
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string() + " --resolution 32 --max-vertices 4", &err), 0);
+  EXPECT_NE(err.find("over the budget of 4"), std::string::npos) << err;
 }

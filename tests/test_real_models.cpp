@@ -139,3 +139,28 @@ TEST(Determinism, ConvexHullHasTheSameFacesEveryCall) {
   EXPECT_TRUE(topo.closed && topo.manifold && topo.oriented);
   EXPECT_EQ(first.F.rows(), 2 * first.V.rows() - 4);  // a closed triangulated sphere
 }
+
+// A vertex budget: met where enclosure allows (cow at the paper's 65 vertices, fixed size), else
+// missed and said so; the cage passes every check either way, and no budget changes nothing.
+TEST(VertexBudget, MetWhereEnclosureAllowsAndSaidWhereNot) {
+  const Mesh model = load_mesh(cgal_model("cow.off"));
+  GenerateOptions opt;
+  opt.resolution = 32;
+  const CageResult free = generate_cage(model, opt);
+  ASSERT_GT(free.cage.V.rows(), 65);
+  EXPECT_TRUE(free.vertex_budget_met);
+
+  opt.max_cage_vertices = 65;
+  const CageResult budget = generate_cage(model, opt);
+  EXPECT_TRUE(budget.vertex_budget_met);
+  EXPECT_LE(budget.cage.V.rows(), 65);
+  EXPECT_GT(budget.cage.V.rows(), 50);  // collapses stop at the budget, not far below it
+  EXPECT_TRUE(budget.evaluation.checks.all_pass()) << budget.evaluation.checks.failures();
+
+  opt.max_cage_vertices = 4;  // a tetrahedron cannot hold a cow at this voxel size
+  const CageResult tiny = generate_cage(model, opt);
+  EXPECT_FALSE(tiny.vertex_budget_met);
+  EXPECT_GT(tiny.cage.V.rows(), 4);
+  EXPECT_LT(tiny.cage.V.rows(), budget.cage.V.rows());
+  EXPECT_TRUE(tiny.evaluation.checks.all_pass()) << tiny.evaluation.checks.failures();
+}
