@@ -639,7 +639,7 @@ void deform_mouse_move(EditorState& s, glm::vec2 pos) {
 void deform_overlay(const EditorState& s) {
   const DeformState& d = s.deform;
   const ViewportInfo& v = d.viewport;
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();  // under dialogs and menus, over the 3D view
   const ImVec2 corner(v.x0 + 10, v.y0 + 8);
   if (!deform_bound(s)) {
     dl->AddText(corner, IM_COL32(255, 200, 120, 255),

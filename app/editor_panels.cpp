@@ -83,6 +83,14 @@ bool path_field(const char* id, char* buf, size_t size, PanelsUi& ui) {
   return enter;
 }
 
+// The next dialog opens centred in the window, and no larger than it (a small window had the
+// file dialog's buttons off screen).
+void centre_next_dialog(float w = 0.0f, float h = 0.0f) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (w > 0.0f) ImGui::SetNextWindowSize(ImVec2(std::min(w, vp->WorkSize.x - 16.0f), std::min(h, vp->WorkSize.y - 16.0f)), ImGuiCond_Appearing);
+}
+
 // A tooltip for the last item, wrapped at about 60 characters (SetTooltip does not wrap).
 void wrapped_tooltip(const std::string& text) {
   if (!ImGui::IsItemHovered()) return;
@@ -560,6 +568,7 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
     ImGui::OpenPopup("Discard cage edits?");
     ui.discard_opened_frame = ImGui::GetFrameCount();
   }
+  centre_next_dialog();
   if (!ImGui::BeginPopupModal("Discard cage edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "discard";
   // Keys count from the frame after the dialog opened: the Enter that submitted a path or a
@@ -658,7 +667,7 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
     ui.dialog_error.clear();
     ImGui::OpenPopup("###Open mesh");
   }
-  ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
+  centre_next_dialog(640, 460);
   const char* titles[] = {"Open mesh###Open mesh", "Load cage (closed triangle mesh) and bind it###Open mesh",
                           "Load deformed cage (same vertices and faces as the bound cage)###Open mesh"};
   if (!ImGui::BeginPopupModal(titles[std::clamp(ui.browse_purpose, 0, 2)], nullptr)) return;
@@ -765,6 +774,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   }
   const char* titles[] = {"Export cage###Export cage", "Export deformed model###Export cage",
                           "Export deformed cage###Export cage"};
+  centre_next_dialog();
   if (!ImGui::BeginPopupModal(titles[std::clamp(ui.export_target, 0, 2)], nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "export";
   bool go = false;
@@ -852,6 +862,7 @@ void screenshot_dialog(PanelsUi& ui) {
     ui.overwrite_confirmed.clear();
     ImGui::OpenPopup("Save screenshot");
   }
+  centre_next_dialog();
   if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "screenshot";
   bool go = false;
@@ -895,6 +906,7 @@ void shortcuts_window(PanelsUi& ui) {
     ui.want_shortcuts = false;
     ImGui::OpenPopup("Shortcuts");
   }
+  centre_next_dialog();
   if (ImGui::BeginPopupModal("Shortcuts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ui.dialog = "shortcuts";
     ImGui::TextUnformatted(kShortcutsText);
