@@ -469,7 +469,13 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     ImGui::SameLine();
     if (ImGui::Button("Cancel##bind")) cancel_bind(s);
   } else if (deform_bound(s)) {
-    ImGui::Text("bound to %s cage: %d vertices", d.source.c_str(), int(d.cage.rows()));
+    // A cancelled bind leaves the cage bound before, which a newer generation has replaced.
+    const bool earlier = d.source == "generated" && s.result && d.rest.get() != &s.result->cage;
+    ImGui::Text("bound to %s cage: %d vertices", earlier ? "an older" : d.source.c_str(), int(d.cage.rows()));
+    if (earlier && s.result->cage.F.rows() > 0 && !deform_edited(s)) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Bind new")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
+    }
     ImGui::Text("bind: %d model vertices in %.0f ms", d.stats.bind_points, d.stats.bind_ms);
   } else if (s.model) {
     ImGui::TextDisabled("not bound");
