@@ -23,10 +23,10 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
-#include "core/mesh_io.hpp"
 #include "app/editor_panels.hpp"
 #include "app/editor_scene.hpp"
 #include "app/editor_state.hpp"
+#include "core/mesh_io.hpp"
 
 namespace {
 

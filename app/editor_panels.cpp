@@ -12,8 +12,8 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
-#include "core/mesh_io.hpp"
 #include "app/editor_scene.hpp"
+#include "core/mesh_io.hpp"
 #include "render/layer_data.hpp"
 
 namespace cagekit::editor {
