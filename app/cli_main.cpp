@@ -1,5 +1,7 @@
 // cagekit-cli: cage generation and evaluation without a window. Usage: see usage() below.
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -40,6 +42,14 @@ double parse_number(const std::string& flag, const char* text) {
   const double v = std::strtod(text, &end);
   if (end == text || *end != '\0') throw UsageError(flag + " needs a number, got '" + text + "'");
   return v;
+}
+
+// The two paths name one file (existing or not: compared as absolute, normalised paths, and
+// through links when both exist).
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) return std::filesystem::equivalent(a, b, ec);
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
 }
 
 struct Loaded {
@@ -84,7 +94,10 @@ int run_generate(int argc, char** argv) {
     } else if (a == "--auto") ++size_options;
     else if (a == "--mu0") opt.auto_size.mu0 = parse_number(a, value());
     else if (a == "--mu1") opt.auto_size.mu1 = parse_number(a, value());
-    else if (a == "--delta") opt.delta = parse_number(a, value());
+    else if (a == "--delta") {
+      opt.delta = parse_number(a, value());
+      if (!std::isfinite(opt.delta)) throw UsageError("--delta needs a finite number (negative: no collapses)");
+    }
     else if (a == "--max-vertices") {
       const double n = parse_number(a, value());
       if (n != std::floor(n) || n < 4 || n > 1e9)
@@ -107,7 +120,11 @@ int run_generate(int argc, char** argv) {
   if (size_options > 1) throw UsageError("give at most one of --voxel-size, --resolution, --auto");
   if (!is_supported_mesh_extension(out_path))
     throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
-  // Refused before the work, so that a bad report path leaves no cage behind either.
+  // Refused before the work, so that a bad report path leaves no cage behind either; so is a
+  // cage that would replace the model, or a report that would replace the cage.
+  if (same_file(out_path, mesh_path)) throw Error("cannot write '" + out_path + "': it is the input mesh; give the cage another name");
+  if (!report_path.empty() && (same_file(report_path, out_path) || same_file(report_path, mesh_path)))
+    throw Error("cannot write the report to '" + report_path + "': it is the cage or the input mesh");
   check_writable(out_path);
   if (!report_path.empty()) check_writable(report_path);
 
@@ -127,7 +144,10 @@ int run_generate(int argc, char** argv) {
               result.parts.narrow_parts, result.union_path.c_str(),
               result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(), e.quality, total,
               e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
-  if (!result.vertex_budget_met)
+  if (!result.vertex_budget_met && (!opt.refine || opt.delta < 0.0))
+    std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: refinement is off "
+                 "(--no-refine or a negative --delta), so the budget does not apply\n", e.cage_vertices, opt.max_cage_vertices);
+  else if (!result.vertex_budget_met)
     std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: fewer would not "
                  "enclose the model at this voxel size (try a coarser one)\n", e.cage_vertices, opt.max_cage_vertices);
   return e.checks.all_pass() ? 0 : 3;
@@ -182,6 +202,11 @@ int run_deform(int argc, char** argv) {
   if (out_path.empty()) throw UsageError("deform needs -o OUT");
   if (!is_supported_mesh_extension(out_path))
     throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  for (const std::string& input : paths)
+    if (same_file(out_path, input) || (!report_path.empty() && same_file(report_path, input)))
+      throw Error("cannot write over the input '" + input + "': give the output another name");
+  if (!report_path.empty() && same_file(report_path, out_path))
+    throw Error("cannot write the report to '" + report_path + "': it is the output mesh");
   check_writable(out_path);
   if (!report_path.empty()) check_writable(report_path);
   const Loaded model = load(paths[0]), cage = load(paths[1]), moved = load(paths[2]);

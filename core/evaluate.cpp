@@ -39,7 +39,8 @@ Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
 double cage_quality(const Mesh& cage, const ModelMeasure& model) { return evaluate_quality(cage, model).quality; }
 double cage_quality(const Mesh& cage, const Mesh& model) { return cage_quality(cage, measure_model(model)); }
 
-bool better_cage(double q_a, int n_a, double q_b, int n_b) {
+bool better_cage(double q_a, int n_a, double q_b, int n_b, int budget) {
+  if (budget > 0 && (n_a <= budget) != (n_b <= budget)) return n_a <= budget;
   const double tie = 0.05 * std::abs(q_b);
   if (q_a > q_b + tie) return true;
   if (q_a < q_b - tie) return false;

@@ -152,7 +152,11 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
     return;
   }
   Mesh merged = merge_coplanar_faces(u.mesh, 1e-7, &r.refine_stats);
-  const double delta = (opt.delta == 0.0 ? r.voxel_size : opt.delta) / r.voxel_size;  // in voxels
+  // In voxels, at most a quarter of the grid's longest side: beyond it every collapse the model
+  // allows is taken anyway, and the degenerate-face threshold (which grows with the distance)
+  // refused them all (--delta 100 on cow left the 777-vertex union).
+  const double longest_side = double(frame.interior_dims().maxCoeff());
+  const double delta = std::min((opt.delta == 0.0 ? r.voxel_size : opt.delta) / r.voxel_size, 0.25 * longest_side);
   if (delta > 0.0) {
     const std::unique_ptr<ModelClearance> clearance_ptr = clearance_future.get();
     const ModelClearance& model_clearance = *clearance_ptr;
@@ -169,7 +173,9 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
         cage = shrink_toward_model(cage, 0.25, model_clearance, stats);
       }
       double distance = std::max(opt.simplify_distance, opt.resimplify_distance);
-      for (int pass = 0; pass < kBudgetPasses && opt.max_cage_vertices > 0 && cage.V.rows() > opt.max_cage_vertices; ++pass) {
+      for (int pass = 0; pass < kBudgetPasses && opt.max_cage_vertices > 0 && cage.V.rows() > opt.max_cage_vertices &&
+                         distance * delta < longest_side;  // farther allows nothing more
+           ++pass) {
         distance *= 1.5;
         cage = simplify_cage(cage, distance * delta, model_clearance, stats, opt.max_cage_vertices);
         cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
@@ -220,7 +226,7 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
       // The stats are those of the cage kept.
       const ModelMeasure& measured = measure.get();  // E_c does not depend on the frame
       if (better_cage(cage_quality(hull->cage, measured), int(hull->cage.V.rows()),
-                      cage_quality(r.cage, measured), int(r.cage.V.rows()))) {
+                      cage_quality(r.cage, measured), int(r.cage.V.rows()), opt.max_cage_vertices)) {
         r.cage = std::move(hull->cage);
         r.refine_stats = hull->stats;
         r.cage_source = "convex hull";
@@ -309,7 +315,8 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
     both.partial_cages += fine.ms.partial_cages;
     both.union_ += fine.ms.union_;
     both.refine += fine.ms.refine;
-    if (better_cage(q_fine, int(fine.cage.V.rows()), q_chosen, int(r.cage.V.rows()))) r = std::move(fine);
+    if (better_cage(q_fine, int(fine.cage.V.rows()), q_chosen, int(r.cage.V.rows()), opt.max_cage_vertices))
+      r = std::move(fine);
     r.auto_finalists = finalists;
     r.ms = both;
   }

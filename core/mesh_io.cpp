@@ -741,8 +741,25 @@ void save_mesh(const Mesh& mesh, const std::string& path) {
   write_mesh_text(mesh, path);
 }
 
+namespace {
+
+// Where writing `path` goes: a symbolic link's target (the link stays a link). A folder is an
+// error (the rename failed late, with "cannot write '.': Success").
+std::string write_target(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || path.back() == '/' || std::filesystem::is_directory(path, ec))
+    throw Error("cannot write '" + path + "': it is a folder; give a file name");
+  if (std::filesystem::is_symlink(path, ec)) {
+    const std::filesystem::path link(path), target = std::filesystem::read_symlink(link, ec);
+    if (!ec) return (target.is_absolute() ? target : link.parent_path() / target).string();
+  }
+  return path;
+}
+
+}  // namespace
+
 void check_writable(const std::string& path) {
-  const std::string tmp = temporary_sibling(path);
+  const std::string tmp = temporary_sibling(write_target(path));
   if (!std::ofstream(tmp, std::ios::binary))
     throw Error("cannot write '" + path + "': the folder does not exist or is not writable");
   std::error_code ec;
@@ -750,7 +767,8 @@ void check_writable(const std::string& path) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = temporary_sibling(path);
+  const std::string target = write_target(path);
+  const std::string tmp = temporary_sibling(target);
   {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw Error("cannot write '" + path + "': the folder does not exist or is not writable");
@@ -763,7 +781,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
       throw Error("cannot write '" + path + "': write failed (disk full?)");
     }
   }
-  rename_into_place(tmp, path);
+  rename_into_place(tmp, target);
 }
 
 }  // namespace cagekit

@@ -23,7 +23,8 @@ void save_mesh(const Mesh& mesh, const std::string& path);
 // True when the extension is one save_mesh/load_mesh understands.
 bool is_supported_mesh_extension(const std::string& path);
 
-// Writes `text` to `path` atomically (temporary sibling + rename). Throws Error on failure.
+// Writes `text` to `path` atomically (temporary sibling + rename). Throws Error on failure, and
+// for a folder. A symbolic link stays one: its target is written.
 void write_file_atomically(const std::string& path, const std::string& text);
 // Throws the error write_file_atomically would give when `path`'s folder is missing or not
 // writable (by creating and removing a temporary sibling): lets a tool refuse before long work.

@@ -82,6 +82,12 @@ TEST(Cli, BadInputGivesMessageAndNoOutput) {
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --union magic", &err), 2);
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --max-vertices 3", &err), 2);
   EXPECT_NE(err.find("at least 4"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --delta nan", &err), 2);
+  // A folder as the cage or the report: refused before the work (it failed after it, with
+  // "cannot write '.': Success", and left the cage behind).
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --report " + scratch().string(), &err), 1);
+  EXPECT_NE(err.find("it is a folder"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + scratch().string(), &err), 1);
   EXPECT_EQ(run("frobnicate", &err), 2);
   EXPECT_FALSE(fs::exists(out));
   // Help on a command is not an error.
@@ -126,4 +132,29 @@ TEST(Cli, VertexBudgetIsReportedAndAMissedOneWarns) {
   EXPECT_LE(cagekit::load_mesh(cage.string()).V.rows(), 65);
   ASSERT_EQ(run("generate " + cow + " -o " + cage.string() + " --resolution 32 --max-vertices 4", &err), 0);
   EXPECT_NE(err.find("over the budget of 4"), std::string::npos) << err;
+}
+
+TEST(Cli, OutputsNeverReplaceTheInputsOrEachOther) {
+  const fs::path model = scratch() / "model-copy.off", cage = scratch() / "same.obj";
+  fs::copy_file(cow, model, fs::copy_options::overwrite_existing);
+  const std::string before = slurp(model);
+  std::string err;
+  EXPECT_EQ(run("generate " + model.string() + " -o " + model.string(), &err), 1);
+  EXPECT_NE(err.find("it is the input mesh"), std::string::npos) << err;
+  EXPECT_EQ(slurp(model), before);
+  EXPECT_EQ(run("generate " + model.string() + " -o " + cage.string() + " --report " + cage.string(), &err), 1);
+  EXPECT_FALSE(fs::exists(cage));
+  EXPECT_EQ(run("deform " + model.string() + " " + cow + " " + cow + " -o " + model.string(), &err), 1);
+  EXPECT_EQ(slurp(model), before);
+}
+
+TEST(Cli, BudgetPicksTheFinalistWithinItAndSaysWhyWhenRefinementIsOff) {
+  const std::string hand = cagekit::test::cgal_model("hand.off");
+  const fs::path cage = scratch() / "hand-budget.off";
+  std::string err;
+  // hand's two auto-size finalists: the better E_c had 58 vertices, the other met 45.
+  ASSERT_EQ(run("generate " + hand + " -o " + cage.string() + " --max-vertices 45", &err), 0);
+  EXPECT_LE(cagekit::load_mesh(cage.string()).V.rows(), 45) << err;
+  ASSERT_EQ(run("generate " + hand + " -o " + cage.string() + " --no-refine --max-vertices 20", &err), 0);
+  EXPECT_NE(err.find("refinement is off"), std::string::npos) << err;
 }

@@ -139,6 +139,23 @@ TEST(MeshIo, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
   EXPECT_EQ(files, 1);
 }
 
+TEST(MeshIo, AFolderIsNoFileAndALinkStaysALink) {
+  const Mesh m = sphere({0, 0, 0}, 1.0, 1);
+  const fs::path dir = scratch() / "folder.obj";
+  fs::create_directories(dir);
+  EXPECT_THROW(save_mesh(m, dir.string()), Error);
+  EXPECT_THROW(check_writable(dir.string()), Error);
+  EXPECT_TRUE(fs::is_directory(dir));
+  // A link (here dangling, to a relative name) is written through: its target gets the mesh.
+  const fs::path link = scratch() / "link.off", target = scratch() / "target.off";
+  fs::remove(link);
+  fs::remove(target);
+  fs::create_symlink("target.off", link);
+  save_mesh(m, link.string());
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(load_mesh(target.string()).F.rows(), m.F.rows());
+}
+
 // The same mesh in any vertex and face order sorts to one mesh, with every face kept (same
 // corners, same orientation).
 TEST(SortCanonically, AnyOrderGivesTheSameMesh) {

@@ -164,3 +164,16 @@ TEST(VertexBudget, MetWhereEnclosureAllowsAndSaidWhereNot) {
   EXPECT_LT(tiny.cage.V.rows(), budget.cage.V.rows());
   EXPECT_TRUE(tiny.evaluation.checks.all_pass()) << tiny.evaluation.checks.failures();
 }
+
+// A refinement distance far beyond the model: every collapse the model allows is taken (the
+// degenerate-face threshold, which grows with the distance, refused them all: cow kept its
+// 777-vertex union at --delta 100).
+TEST(Refinement, DeltaFarBeyondTheModelStillCollapses) {
+  const Mesh model = load_mesh(cgal_model("cow.off"));
+  GenerateOptions opt;
+  opt.resolution = 32;
+  opt.delta = 100.0;  // model units: the cow is about 1 long
+  const CageResult far = generate_cage(model, opt);
+  EXPECT_LT(far.cage.V.rows(), far.initial_cage.V.rows() / 4);
+  EXPECT_TRUE(far.evaluation.checks.all_pass()) << far.evaluation.checks.failures();
+}

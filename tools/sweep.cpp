@@ -72,8 +72,9 @@ int main(int argc, char** argv) {
       std::stringstream ss(argv[++i]);
       for (std::string n; std::getline(ss, n, ',');) only.push_back(n);
     } else {
-      std::fprintf(stderr, "usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR] [--jobs N] [--seed N]\n");
-      return 2;
+      const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+      std::fprintf(help ? stdout : stderr, "usage: cagekit-sweep [--data DIR] [--only NAME,...] [--out TABLE.md] [--keep-failures DIR] [--jobs N] [--seed N]\n");
+      return help ? 0 : 2;
     }
   }
   std::vector<fs::path> files;
