@@ -643,6 +643,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.38f, 1));
     ImGui::TextWrapped("%s", s.error.c_str());
     ImGui::PopStyleColor();
+    wrapped_tooltip(s.error);  // whole, where the status area cuts a long one
   } else if (!s.notice.empty()) {
     ImGui::TextWrapped("%s", s.notice.c_str());
   }
