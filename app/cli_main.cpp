@@ -1,7 +1,6 @@
 // cagekit-cli: cage generation and evaluation without a window. Usage: see usage() below.
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -42,14 +41,6 @@ double parse_number(const std::string& flag, const char* text) {
   const double v = std::strtod(text, &end);
   if (end == text || *end != '\0') throw UsageError(flag + " needs a number, got '" + text + "'");
   return v;
-}
-
-// The two paths name one file (existing or not: compared as absolute, normalised paths, and
-// through links when both exist).
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) return std::filesystem::equivalent(a, b, ec);
-  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
 }
 
 struct Loaded {
@@ -148,8 +139,9 @@ int run_generate(int argc, char** argv) {
     std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: refinement is off "
                  "(--no-refine or a negative --delta), so the budget does not apply\n", e.cage_vertices, opt.max_cage_vertices);
   else if (!result.vertex_budget_met)
-    std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: fewer would not "
-                 "enclose the model at this voxel size (try a coarser one)\n", e.cage_vertices, opt.max_cage_vertices);
+    std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: refinement could "
+                 "remove no more while keeping the model enclosed (a coarser voxel size may get lower)\n",
+                 e.cage_vertices, opt.max_cage_vertices);
   return e.checks.all_pass() ? 0 : 3;
 }
 
@@ -166,6 +158,8 @@ int run_evaluate(int argc, char** argv) {
     else throw UsageError("unexpected argument '" + a + "'");
   }
   if (cage_path.empty()) throw UsageError("evaluate needs MESH and CAGE");
+  if (!report_path.empty() && (same_file(report_path, mesh_path) || same_file(report_path, cage_path)))
+    throw Error("cannot write the report to '" + report_path + "': it is an input (the mesh or the cage)");
   if (!report_path.empty()) check_writable(report_path);
   Loaded model = load(mesh_path);
   Loaded cage = load(cage_path);

@@ -352,8 +352,8 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   if (s.result && !s.result->vertex_budget_met) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "missed (?)");
-    wrapped_tooltip("The cage has " + std::to_string(s.result->cage.V.rows()) + " vertices: fewer would not enclose "
-                    "the model at this voxel size. A coarser voxel size gives fewer.");
+    wrapped_tooltip("The cage has " + std::to_string(s.result->cage.V.rows()) + " vertices: refinement could remove "
+                    "no more while keeping the model enclosed. A coarser voxel size may get lower.");
   }
 
   if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
@@ -819,6 +819,13 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Export")) go = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  std::error_code folder_ec;
+  if (go && (std::string(ui.export_path).empty() || std::string(ui.export_path).back() == '/' ||
+             std::filesystem::is_directory(ui.export_path, folder_ec))) {
+    ui.dialog_error = std::string("'") + ui.export_path + "' is a folder: add a file name";
+    ui.refocus_path = true;
+    go = false;
+  }
   if (go && std::filesystem::path(ui.export_path).extension().empty()) {  // no extension: the chosen format's
     const std::string p = std::string(ui.export_path) + kFormatExt[ui.export_format];
     std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
@@ -831,6 +838,11 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     ui.dialog_error.clear();  // the warning about the other path or content
   }
   std::error_code ec;
+  if (go && !s.model_path.empty() && same_file(ui.export_path, s.model_path)) {  // the model would be lost
+    ui.dialog_error = std::string("'") + ui.export_path + "' is the open model's file: give the export another name";
+    ui.refocus_path = true;
+    go = false;
+  }
   if (go && std::filesystem::exists(ui.export_path, ec) && ui.overwrite_confirmed != confirm_key) {
     ui.overwrite_confirmed = confirm_key;
     ui.dialog_error = std::string("'") + ui.export_path + "' exists: Export again (Enter) to replace it";
@@ -880,9 +892,21 @@ void screenshot_dialog(PanelsUi& ui) {
   if (ImGui::Button("Save PNG")) go = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  std::error_code folder_ec;
+  if (go && (std::string(ui.shot_path).empty() || std::string(ui.shot_path).back() == '/' ||
+             std::filesystem::is_directory(ui.shot_path, folder_ec))) {
+    ui.dialog_error = std::string("'") + ui.shot_path + "' is a folder: add a file name";
+    ui.refocus_path = true;
+    go = false;
+  }
   if (go && std::filesystem::path(ui.shot_path).extension().empty()) {
     const std::string p = std::string(ui.shot_path) + ".png";
     std::snprintf(ui.shot_path, sizeof ui.shot_path, "%s", p.c_str());
+  }
+  if (go && strcasecmp(std::filesystem::path(ui.shot_path).extension().string().c_str(), ".png") != 0) {
+    ui.dialog_error = "screenshots are PNG files: end the name with .png";
+    ui.refocus_path = true;
+    go = false;
   }
   // As Export: an existing file is replaced only when asked twice; a bad folder is said here.
   if (ui.overwrite_confirmed != ui.shot_path) ui.overwrite_confirmed.clear();

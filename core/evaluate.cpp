@@ -41,6 +41,7 @@ double cage_quality(const Mesh& cage, const Mesh& model) { return cage_quality(c
 
 bool better_cage(double q_a, int n_a, double q_b, int n_b, int budget) {
   if (budget > 0 && (n_a <= budget) != (n_b <= budget)) return n_a <= budget;
+  if (budget > 0 && n_a > budget && n_b > budget && n_a != n_b) return n_a < n_b;  // both over: the closer
   const double tie = 0.05 * std::abs(q_b);
   if (q_a > q_b + tie) return true;
   if (q_a < q_b - tie) return false;

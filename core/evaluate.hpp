@@ -37,7 +37,8 @@ double cage_quality(const Mesh& cage, const Mesh& model);
 // Choosing between two cages of one model by E_c (q) and vertex count (n): a wins when its E_c
 // is over 5% higher, or within 5% with fewer vertices (or as many and a higher E_c). Near ties
 // go to the simpler cage: E_c differences that small flip with the pose. With a vertex budget
-// (> 0), a cage within it beats one over it whatever their E_c.
+// (> 0), a cage within it beats one over it whatever their E_c, and of two over it the one
+// with fewer vertices wins.
 bool better_cage(double q_a, int n_a, double q_b, int n_b, int budget = 0);
 
 }  // namespace cagekit

@@ -743,20 +743,35 @@ void save_mesh(const Mesh& mesh, const std::string& path) {
 
 namespace {
 
-// Where writing `path` goes: a symbolic link's target (the link stays a link). A folder is an
-// error (the rename failed late, with "cannot write '.': Success").
+// Where writing `path` goes (see file_written_by). A folder is an error (the rename failed
+// late, with "cannot write '.': Success").
 std::string write_target(const std::string& path) {
   std::error_code ec;
   if (path.empty() || path.back() == '/' || std::filesystem::is_directory(path, ec))
     throw Error("cannot write '" + path + "': it is a folder; give a file name");
-  if (std::filesystem::is_symlink(path, ec)) {
-    const std::filesystem::path link(path), target = std::filesystem::read_symlink(link, ec);
-    if (!ec) return (target.is_absolute() ? target : link.parent_path() / target).string();
-  }
-  return path;
+  return file_written_by(path);
 }
 
 }  // namespace
+
+std::string file_written_by(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = fs::absolute(path, ec);
+  if (ec) return path;
+  for (int hops = 0; hops < 40 && fs::is_symlink(p, ec); ++hops) {  // a chain of links, as the kernel follows
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+  return fs::weakly_canonical(p, ec).string();
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) return std::filesystem::equivalent(a, b, ec);
+  return file_written_by(a) == file_written_by(b);
+}
 
 void check_writable(const std::string& path) {
   const std::string tmp = temporary_sibling(write_target(path));

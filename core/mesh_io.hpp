@@ -26,6 +26,11 @@ bool is_supported_mesh_extension(const std::string& path);
 // Writes `text` to `path` atomically (temporary sibling + rename). Throws Error on failure, and
 // for a folder. A symbolic link stays one: its target is written.
 void write_file_atomically(const std::string& path, const std::string& text);
+// The file that writing `path` replaces: absolute, normalised, through a chain of symbolic
+// links (a link stays one; its final target is written).
+std::string file_written_by(const std::string& path);
+// `a` and `b` name one file, existing or not (spelt differently, or through links).
+bool same_file(const std::string& a, const std::string& b);
 // Throws the error write_file_atomically would give when `path`'s folder is missing or not
 // writable (by creating and removing a temporary sibling): lets a tool refuse before long work.
 void check_writable(const std::string& path);

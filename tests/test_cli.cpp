@@ -146,6 +146,14 @@ TEST(Cli, OutputsNeverReplaceTheInputsOrEachOther) {
   EXPECT_FALSE(fs::exists(cage));
   EXPECT_EQ(run("deform " + model.string() + " " + cow + " " + cow + " -o " + model.string(), &err), 1);
   EXPECT_EQ(slurp(model), before);
+  EXPECT_EQ(run("evaluate " + model.string() + " " + cow + " --report " + model.string(), &err), 1);
+  EXPECT_EQ(slurp(model), before);
+  // The same new file spelt two ways: the report wrote over the cage and exited 0.
+  const fs::path fresh = scratch() / "fresh.obj";
+  fs::remove(fresh);
+  EXPECT_EQ(run("generate " + model.string() + " -o " + fresh.string() + " --report " +
+                (scratch() / "." / "fresh.obj").string(), &err), 1);
+  EXPECT_FALSE(fs::exists(fresh));
 }
 
 TEST(Cli, BudgetPicksTheFinalistWithinItAndSaysWhyWhenRefinementIsOff) {

@@ -154,6 +154,16 @@ TEST(MeshIo, AFolderIsNoFileAndALinkStaysALink) {
   save_mesh(m, link.string());
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_EQ(load_mesh(target.string()).F.rows(), m.F.rows());
+  // A chain of links: the last target is written, both links stay.
+  const fs::path outer = scratch() / "outer.off";
+  fs::remove(outer);
+  fs::create_symlink("link.off", outer);
+  save_mesh(sphere({0, 0, 0}, 1.0, 2), outer.string());
+  EXPECT_TRUE(fs::is_symlink(outer));
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(load_mesh(target.string()).F.rows(), 320);
+  EXPECT_TRUE(same_file(outer.string(), target.string()));
+  EXPECT_TRUE(same_file((scratch() / "none.off").string(), (scratch() / "." / "none.off").string()));
 }
 
 // The same mesh in any vertex and face order sorts to one mesh, with every face kept (same

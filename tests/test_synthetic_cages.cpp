@@ -144,6 +144,12 @@ TEST(BetterCage, HigherQualityWinsAndNearTiesGoToFewerVertices) {
   EXPECT_TRUE(better_cage(0.51, 60, 0.50, 60));   // a tie in vertices: the higher E_c
   EXPECT_FALSE(better_cage(0.50, 60, 0.50, 60));  // no cage is better than itself
   EXPECT_TRUE(better_cage(-0.1, 10, -0.3, 10));   // E_c can be negative (more cage than model vertices)
+  // A vertex budget first: within it beats over it; of two over it, the closer wins (armadillo
+  // at budget 10 kept a 50-vertex finalist over a 28-vertex one); within it, E_c as before.
+  EXPECT_TRUE(better_cage(0.30, 40, 0.60, 58, 45));
+  EXPECT_TRUE(better_cage(0.10, 28, 0.50, 50, 10));
+  EXPECT_FALSE(better_cage(0.50, 50, 0.10, 28, 10));
+  EXPECT_FALSE(better_cage(0.30, 40, 0.60, 30, 45));
 }
 
 TEST(SyntheticCages, AutoSizeReportsIterationsAndStaysInCap) {
