@@ -764,7 +764,8 @@ std::string file_written_by(const std::string& path) {
     if (ec) break;
     p = target.is_absolute() ? target : p.parent_path() / target;
   }
-  return fs::weakly_canonical(p, ec).string();
+  const fs::path normal = fs::weakly_canonical(p, ec);
+  return ec ? p.lexically_normal().string() : normal.string();
 }
 
 bool same_file(const std::string& a, const std::string& b) {
