@@ -91,6 +91,15 @@ void centre_next_dialog(float w = 0.0f, float h = 0.0f) {
   if (w > 0.0f) ImGui::SetNextWindowSize(ImVec2(std::min(w, vp->WorkSize.x - 16.0f), std::min(h, vp->WorkSize.y - 16.0f)), ImGuiCond_Appearing);
 }
 
+// A dialog's path that names a folder (or ends with '/'): the dialog says so, and does not go on.
+bool refused_as_folder(const std::string& path, PanelsUi& ui) {
+  std::error_code ec;
+  if (!path.empty() && path.back() != '/' && !std::filesystem::is_directory(path, ec)) return false;
+  ui.dialog_error = "'" + path + "' is a folder: add a file name";
+  ui.refocus_path = true;
+  return true;
+}
+
 // A tooltip for the last item, wrapped at about 60 characters (SetTooltip does not wrap).
 void wrapped_tooltip(const std::string& text) {
   if (!ImGui::IsItemHovered()) return;
@@ -819,13 +828,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Export")) go = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-  std::error_code folder_ec;
-  if (go && (std::string(ui.export_path).empty() || std::string(ui.export_path).back() == '/' ||
-             std::filesystem::is_directory(ui.export_path, folder_ec))) {
-    ui.dialog_error = std::string("'") + ui.export_path + "' is a folder: add a file name";
-    ui.refocus_path = true;
-    go = false;
-  }
+  if (go && refused_as_folder(ui.export_path, ui)) go = false;
   if (go && std::filesystem::path(ui.export_path).extension().empty()) {  // no extension: the chosen format's
     const std::string p = std::string(ui.export_path) + kFormatExt[ui.export_format];
     std::snprintf(ui.export_path, sizeof ui.export_path, "%s", p.c_str());
@@ -892,13 +895,7 @@ void screenshot_dialog(PanelsUi& ui) {
   if (ImGui::Button("Save PNG")) go = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-  std::error_code folder_ec;
-  if (go && (std::string(ui.shot_path).empty() || std::string(ui.shot_path).back() == '/' ||
-             std::filesystem::is_directory(ui.shot_path, folder_ec))) {
-    ui.dialog_error = std::string("'") + ui.shot_path + "' is a folder: add a file name";
-    ui.refocus_path = true;
-    go = false;
-  }
+  if (go && refused_as_folder(ui.shot_path, ui)) go = false;
   if (go && std::filesystem::path(ui.shot_path).extension().empty()) {
     const std::string p = std::string(ui.shot_path) + ".png";
     std::snprintf(ui.shot_path, sizeof ui.shot_path, "%s", p.c_str());
