@@ -167,20 +167,17 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
       // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes
       // many. It leaves faces where the first shrink could not reach: tighten again, with a
       // finer step last.
-      if (opt.resimplify_distance > 0.0) {
-        cage = simplify_cage(cage, opt.resimplify_distance * delta, model_clearance, stats);
+      auto simplify_and_tighten = [&](double distance, int min_vertices) {
+        cage = simplify_cage(cage, distance * delta, model_clearance, stats, min_vertices);
         cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
         cage = shrink_toward_model(cage, 0.25, model_clearance, stats);
-      }
+      };
+      if (opt.resimplify_distance > 0.0) simplify_and_tighten(opt.resimplify_distance, 0);
       double distance = std::max(opt.simplify_distance, opt.resimplify_distance);
       for (int pass = 0; pass < kBudgetPasses && opt.max_cage_vertices > 0 && cage.V.rows() > opt.max_cage_vertices &&
                          distance * delta < longest_side;  // farther allows nothing more
-           ++pass) {
-        distance *= 1.5;
-        cage = simplify_cage(cage, distance * delta, model_clearance, stats, opt.max_cage_vertices);
-        cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
-        cage = shrink_toward_model(cage, 0.25, model_clearance, stats);
-      }
+           ++pass)
+        simplify_and_tighten(distance *= 1.5, opt.max_cage_vertices);
       return grid_to_world(frame, cage);
     };
     // A convex or nearly convex model: its inflated convex hull, refined the same way (on a
