@@ -15,6 +15,9 @@ add_library(core STATIC
   model_clearance.cpp   # CGAL (AABB tree, exact predicates)
   convex_hull_cage.cpp  # CGAL (convex_hull_3)
   refine.cpp
+  linear_program.cpp
+  tighten_cage.cpp
+  wrap_model.cpp        # CGAL (alpha_wrap_3)
   shape_similarity.cpp
   evaluate.cpp
   auto_voxel_size.cpp

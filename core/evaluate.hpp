@@ -15,6 +15,8 @@ struct Evaluation {
   double volume_ratio = 0.0;   // Vc / Vm (NaN when Vm = 0)
   double similarity = 0.0;     // S(C, M), see shape_similarity.hpp
   double quality = 0.0;        // E_c = (1 - Nc/Nm) exp(1 - Vc/Vm) S (NaN when Vm = 0)
+  double min_angle_degrees = 0.0;    // the cage's smallest triangle angle
+  double median_aspect_ratio = 0.0;  // over its triangles: circumradius / (2 inradius), 1 when equilateral
   CageChecks checks;
 };
 
@@ -29,6 +31,13 @@ ModelMeasure measure_model(const Mesh& model);
 
 // E_c and its terms (Evaluation without the checks), the cage in the measured model's frame.
 Evaluation evaluate_quality(const Mesh& cage, const ModelMeasure& model);
+
+// The smallest angle (degrees) and the median aspect ratio of a triangle mesh's faces (a
+// degenerate face: angle 0, aspect ratio infinite; no face: 0 and 0).
+struct TriangleQuality {
+  double min_angle_degrees = 0.0, median_aspect_ratio = 0.0;
+};
+TriangleQuality triangle_quality(const Mesh& mesh);
 
 // E_c alone (Evaluation::quality, without the checks), to compare candidate cages.
 double cage_quality(const Mesh& cage, const ModelMeasure& model);

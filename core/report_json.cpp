@@ -84,6 +84,7 @@ void write_model(Json& j, const ModelInfo& m) {
 void write_quality(Json& j, const Evaluation& e) {
   j.open("cage").integer("vertices", e.cage_vertices).integer("faces", e.cage_faces).num("volume", e.cage_volume).close();
   j.num("model_volume", e.model_volume).num("volume_ratio", e.volume_ratio).num("S", e.similarity).num("E_c", e.quality);
+  j.num("min_angle_degrees", e.min_angle_degrees).num("median_aspect_ratio", e.median_aspect_ratio);
   write_checks(j, e.checks);
 }
 
