@@ -21,7 +21,7 @@ const char* kUsage =
     "usage:\n"
     "  cagekit-cli generate MESH -o CAGE.(obj|off|ply|stl) [--voxel-size S | --resolution N | --auto]\n"
     "                       [--mu0 A --mu1 B] [--delta D] [--max-vertices N] [--union corefine|nef] [--no-refine]\n"
-    "                       [--report R.json]\n"
+    "                       [--no-tighten] [--report R.json]\n"
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
     "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--report R.json]\n"
     "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
@@ -96,6 +96,7 @@ int run_generate(int argc, char** argv) {
       opt.max_cage_vertices = int(n);
     }
     else if (a == "--no-refine") opt.refine = false;
+    else if (a == "--no-tighten") opt.tighten = false;
     else if (a == "--union") {
       const std::string m = value();
       if (m == "corefine") opt.union_method = UnionMethod::Corefine;

@@ -1,60 +1,126 @@
-// prototype
+// cagekit-bench-tight: tightness against the stock CGAL recipe (stock_cage.hpp), in one process
+// on the same models. Not a test: it prints figures. Per model: the stock cage's vertex count,
+// volume ratio and time; cagekit's (`generate --max-vertices N`) at that count, timed without
+// the verification (the stock recipe verifies nothing); cagekit at budgets 40, 65, 100, 150 and
+// at --auto; then the paper's Table 1 sizes with the volume ratios its E_c allows (S <= 1).
+// Usage: cagekit-bench-tight [MODEL ...]   (names in the CGAL data, or paths)
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <string>
+#include <vector>
 
 #include "core/evaluate.hpp"
 #include "core/generate_cage.hpp"
 #include "core/mesh_io.hpp"
-#include "core/model_clearance.hpp"
-#include "core/tighten_cage.hpp"
-#include "core/wrap_model.hpp"
-#include "core/mesh_topology.hpp"
 #include "bench_support.hpp"
 #include "stock_cage.hpp"
 
 using namespace cagekit;
 using bench::now_ms;
 
+namespace {
+
+struct Run {
+  int vertices = 0;
+  double ratio = 0, ms = 0, min_angle = 0, aspect = 0;
+  bool pass = false;
+  std::string source;
+};
+
+Run measure(const Mesh& cage, const Mesh& model, const ModelMeasure& measured, double ms) {
+  Run r;
+  const Evaluation e = evaluate_quality(cage, measured);
+  r.vertices = e.cage_vertices;
+  r.ratio = e.volume_ratio;
+  r.min_angle = e.min_angle_degrees;
+  r.aspect = e.median_aspect_ratio;
+  r.pass = check_cage(cage, model).encloses;
+  r.ms = ms;
+  return r;
+}
+
+Run cagekit_run(const Mesh& model, const ModelMeasure& measured, int budget) {
+  GenerateOptions opt;
+  opt.max_cage_vertices = budget;
+  opt.evaluate = false;
+  const double t0 = now_ms();
+  const CageResult c = generate_cage(model, opt);
+  Run r = measure(c.cage, model, measured, now_ms() - t0);
+  r.source = c.cage_source;
+  return r;
+}
+
+std::string path_of(const std::string& name) {
+  return name.find('/') != std::string::npos ? name : std::string(CAGEKIT_DATA_DIR) + "/" + name + ".off";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  double alpha = std::atof(getenv("ALPHA") ? getenv("ALPHA") : "0.05");
-  double offset = std::atof(getenv("OFFSET") ? getenv("OFFSET") : "0.003");
+  std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
-    const Mesh model = load_mesh(std::string(CAGEKIT_DATA_DIR) + "/" + argv[i] + ".off");
-    const double vm = std::abs(signed_volume(model));
-    double t0 = now_ms();
-    bench::StockCage st = bench::stock_cage(model);
-    double stock_ms = now_ms() - t0;
-    const double sr = std::abs(signed_volume(st.cage)) / vm;
-    const int N = int(st.cage.V.rows());
-    t0 = now_ms();
-    const double diag = bounding_diagonal(model.V);
-    Mesh wrap = wrap_model(model, alpha * diag, offset * diag);
-    double wrap_ms = now_ms() - t0;
-    ModelClearance clear(model);
-    double cl_ms = now_ms() - t0 - wrap_ms;
-    TightenOptions o;
-    if (getenv("SWEEPS")) o.sweeps = atoi(getenv("SWEEPS"));
-    o.max_vertices = N;
-    o.margin = 1e-4 * diag;
-    TightenStats ts;
-    Mesh cage = tighten_cage(wrap, model.V, clear, o, &ts);
-    double ms = now_ms() - t0;
-    const double r = std::abs(signed_volume(cage)) / vm;
-    CageChecks ch = check_cage(cage, model);
-    if (getenv("TODAY")) {
-      GenerateOptions g; g.max_cage_vertices = N;
-      const double t1 = now_ms();
-      CageResult today = generate_cage(model, g);
-      const TriangleQuality tq = triangle_quality(today.cage);
-      std::printf("  today: V %d ratio %.3f ms %.0f min angle %.2f median AR %.2f\n", int(today.cage.V.rows()), today.evaluation.volume_ratio, now_ms() - t1, tq.min_angle_degrees, tq.median_aspect_ratio);
+    if (argv[i][0] == '-') {
+      std::fprintf(stderr, "usage: cagekit-bench-tight [MODEL ...]\n"
+                           "  default: cow armadillo dino elephant camel bunny00 hand (CGAL data)\n");
+      return std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h" ? 0 : 2;
     }
-    { const TriangleQuality q1 = triangle_quality(cage), q2 = triangle_quality(st.cage);
-      std::printf("  ours min angle %.2f AR %.2f | stock min angle %.2f AR %.2f\n", q1.min_angle_degrees, q1.median_aspect_ratio, q2.min_angle_degrees, q2.median_aspect_ratio); }
-    std::printf("%-10s stock V %d ratio %.3f ms %.0f (wrap %.0f) | ours V %d ratio %.3f ms %.0f (wrap %d V %.0f ms, ratio %.3f; clear %.0f) coll %d (%.0f ms) sweeps %.0f ms moves %d flips %d refused %d checks %s\n",
-                argv[i], N, sr, stock_ms, st.wrap_ms, int(cage.V.rows()), r, ms, int(wrap.V.rows()), wrap_ms,
-                std::abs(signed_volume(wrap)) / vm, cl_ms, ts.collapses, ts.collapse_ms, ts.sweep_ms, ts.moves, ts.flips, ts.refused,
-                ch.encloses ? "pass" : ch.failures().c_str());
+    names.push_back(argv[i]);
+  }
+  if (names.empty()) names = {"cow", "armadillo", "dino", "elephant", "camel", "bunny00", "hand"};
+  std::printf("| model | stock V | stock ratio | stock ms | cagekit V | ratio | ms | excess / stock | time / stock "
+              "| min angle stock / cagekit | checks | 40 | 65 | 100 | 150 | auto |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  double excess_sum = 0.0;
+  int models = 0, tighter = 0;
+  struct Paper {
+    const char* model;
+    int vertices;
+    double bound;
+  };
+  const Paper paper[] = {{"cow", 65, 1.408}, {"bunny00", 94, 1.148}, {"armadillo", 139, 1.197}};
+  std::vector<std::string> paper_rows;
+  for (const std::string& name : names) {
+    try {
+      const Mesh model = load_mesh(path_of(name));
+      const ModelMeasure measured = measure_model(model);
+      const double t0 = now_ms();
+      const bench::StockCage stock_result = bench::stock_cage(model);
+      const Run stock = measure(stock_result.cage, model, measured, now_ms() - t0);
+      const Run at_stock = cagekit_run(model, measured, stock.vertices);
+      std::string budgets;
+      for (int b : {40, 65, 100, 150, 0}) {
+        const Run r = cagekit_run(model, measured, b);
+        char cell[64];
+        std::snprintf(cell, sizeof cell, " %d V %.3f%s |", r.vertices, r.ratio, r.pass ? "" : " FAIL");
+        budgets += cell;
+      }
+      const double excess = (at_stock.ratio - 1.0) / (stock.ratio - 1.0);
+      excess_sum += excess, ++models;
+      tighter += at_stock.ratio < stock.ratio;
+      std::printf("| %s | %d | %.3f | %.0f | %d | %.3f | %.0f | %.2f | %.2f | %.1f / %.1f | %s |%s\n", name.c_str(),
+                  stock.vertices, stock.ratio, stock.ms, at_stock.vertices, at_stock.ratio, at_stock.ms, excess,
+                  at_stock.ms / stock.ms, stock.min_angle, at_stock.min_angle, at_stock.pass ? "pass" : "FAIL",
+                  budgets.c_str());
+      for (const Paper& p : paper)
+        if (name == p.model) {
+          const Run r = cagekit_run(model, measured, p.vertices);
+          char row[160];
+          std::snprintf(row, sizeof row, "| %s | %d | <= %.3f | %d | %.3f | %s | %s |", p.model, p.vertices, p.bound,
+                        r.vertices, r.ratio, r.ratio <= p.bound ? "within" : "over", r.pass ? "pass" : "FAIL");
+          paper_rows.push_back(row);
+        }
+    } catch (const std::exception& e) {
+      std::printf("| %s | error: %s |\n", name.c_str(), e.what());
+    }
     std::fflush(stdout);
   }
+  if (models > 0)
+    std::printf("\n%d of %d models tighter than the stock recipe; excess volume (ratio - 1) on average %.2f of the "
+                "stock one\n",
+                tighter, models, excess_sum / models);
+  if (!paper_rows.empty()) {
+    std::printf("\n| paper size | vertices | ratio bound | cagekit V | ratio | | checks |\n|---|---|---|---|---|---|---|\n");
+    for (const std::string& r : paper_rows) std::printf("%s\n", r.c_str());
+  }
+  return 0;
 }

@@ -14,6 +14,7 @@
 #include "mesh_topology.hpp"
 #include "model_clearance.hpp"
 #include "voxelize.hpp"
+#include "wrap_model.hpp"
 
 namespace cagekit {
 namespace {
@@ -235,6 +236,40 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
   r.ms.refine += clock.lap();
 }
 
+// The tightening candidate: the model's alpha wrap tightened to `target` vertices (model in box
+// coordinates). Empty when the wrap fails.
+struct TightCandidate {
+  Mesh cage;
+  TightenStats stats;
+  double wrap_ms = 0.0, tighten_ms = 0.0;
+};
+
+TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int target,
+                              const std::function<bool()>& keep_going) {
+  TightCandidate c;
+  Stopwatch clock;
+  const double diag = bounding_diagonal(model.V);
+  // The clearance structure builds on a second thread while CGAL wraps.
+  std::future<std::unique_ptr<ModelClearance>> clearance =
+      std::async(std::launch::async, [&model] { return std::make_unique<ModelClearance>(model); });
+  Mesh wrap;
+  try {
+    wrap = wrap_model(model, opt.wrap_alpha * diag, opt.wrap_offset * diag);
+  } catch (const Error&) {
+    (void)clearance.get();
+    return c;
+  }
+  c.wrap_ms = clock.lap();
+  TightenOptions t;
+  t.max_vertices = target;
+  t.sweeps = opt.tighten_sweeps;
+  t.margin = 1e-4 * diag;
+  t.keep_going = keep_going;
+  c.cage = tighten_cage(wrap, model.V, *clearance.get(), t, &c.stats);
+  c.tighten_ms = clock.lap();
+  return c;
+}
+
 }  // namespace
 
 CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, const ProgressCallback& progress) {
@@ -250,6 +285,33 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   // pose. The results are mapped to world coordinates at the end.
   const Mesh model = world_to_box(world_box, world_model);
   r.model_box = own_frame(world_box);
+
+  // Tightening: with a budget, beside the method from the start (its target is known); without
+  // one, after it. Stopped (Cancelled inside) when the method fails or is cancelled.
+  const bool tighten = opt.tighten && opt.refine && (model.F.rows() == 0 || loose_vertices(model).empty());
+  std::atomic<bool> stop_tight{false};
+  const auto tight_keep_going = [&stop_tight] { return !stop_tight.load(); };
+  std::future<TightCandidate> tight_run;
+  const bool tighten_beside = tighten && opt.max_cage_vertices > 0;
+  if (tighten_beside)
+    tight_run = std::async(std::launch::async, [&] {
+      try {
+        return tightened_wrap(model, opt, opt.max_cage_vertices, tight_keep_going);
+      } catch (const Cancelled&) {  // the method failed or was cancelled
+        return TightCandidate{};
+      } catch (const Error&) {  // no candidate: the method's cage is kept
+        return TightCandidate{};
+      }
+    });
+  struct StopTightOnExit {  // a failed or cancelled method stops the tightening before waiting
+    std::atomic<bool>& stop;
+    ~StopTightOnExit() { stop = true; }
+  } stop_tight_on_exit{stop_tight};
+
+  // Beside it the method keeps to one thread (no convex-hull candidate, one auto-size finalist):
+  // there it is the fallback, and the second core is the tightening's.
+  GenerateOptions method_opt = opt;
+  if (tighten_beside) method_opt.try_convex_hull = false;
 
   step(0.0, "choosing voxel size");
   if (opt.voxel_size != 0.0) {
@@ -272,9 +334,11 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   // The two sizes run at once (a single run leaves the second core idle most of the time):
   // the finer on another thread, which reports progress only once the first is done (so that
   // one thread at a time calls `progress`) and stops at its next stage when the first stops.
-  const double finest = r.auto_sized && !r.auto_size.converged && opt.refine ? r.auto_size.finest_candidate : 0.0;
+  const double finest =
+      r.auto_sized && !r.auto_size.converged && opt.refine && !tighten_beside ? r.auto_size.finest_candidate : 0.0;
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
   SharedMeasure measure(model);
+
   CageResult fine;
   std::future<void> fine_run;
   std::atomic<bool> first_done{false}, stop_fine{false};
@@ -287,14 +351,14 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
         if (first_done) step(fraction, stage);
       };
       try {
-        cage_at_size(model, opt, fine_step, 0.6, 0.9, measure, fine);
+        cage_at_size(model, method_opt, fine_step, 0.6, 0.9, measure, fine);
       } catch (const Error&) {  // a failure at the finer size keeps the first cage
         fine.cage = Mesh();
       }
     });
   }
   try {
-    cage_at_size(model, opt, step, 0.3, second ? 0.6 : 0.9, measure, r);
+    cage_at_size(model, method_opt, step, 0.3, second ? 0.6 : 0.9, measure, r);
   } catch (...) {
     stop_fine = true;  // fine_run's destructor waits for it
     throw;
@@ -316,6 +380,34 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
       r = std::move(fine);
     r.auto_finalists = finalists;
     r.ms = both;
+  }
+
+  if (tighten) {
+    TightCandidate tight;
+    if (tight_run.valid()) {
+      tight = tight_run.get();
+    } else {
+      step(0.85, "tightening");
+      r.tighten_target = int(r.cage.V.rows());
+      try {
+        tight = tightened_wrap(model, opt, r.tighten_target, [&] { return !progress || progress(0.85, "tightening"); });
+      } catch (const Error&) {  // no candidate: the method's cage is kept
+      }
+    }
+    if (opt.max_cage_vertices > 0) r.tighten_target = opt.max_cage_vertices;
+    r.ms.wrap = tight.wrap_ms;
+    r.ms.tighten = tight.tighten_ms;
+    r.tighten_stats = tight.stats;
+    r.method_volume = std::abs(signed_volume(r.cage));
+    if (tight.cage.V.rows() > 0) {
+      r.tightened_volume = std::abs(signed_volume(tight.cage));
+      const bool method_over = opt.max_cage_vertices > 0 && r.cage.V.rows() > opt.max_cage_vertices;
+      const bool tight_over = opt.max_cage_vertices > 0 && tight.cage.V.rows() > opt.max_cage_vertices;
+      if ((method_over && !tight_over) || (method_over == tight_over && r.tightened_volume < r.method_volume)) {
+        r.cage = std::move(tight.cage);
+        r.cage_source = "tightened wrap";
+      }
+    }
   }
 
   r.model_box = world_box;

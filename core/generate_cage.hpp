@@ -10,6 +10,7 @@
 #include "evaluate.hpp"
 #include "partial_cages.hpp"
 #include "refine.hpp"
+#include "tighten_cage.hpp"
 #include "voxel_grid.hpp"
 
 namespace cagekit {
@@ -34,10 +35,19 @@ struct GenerateOptions {
   bool refine = true;        // false: the cage is the union itself
   bool try_convex_hull = true;  // also refine the inflated convex hull; keep it if better (better_cage)
   bool evaluate = true;      // false: skip E_c and the checks (the editor's live preview)
+  // Tightening (tighten_cage.hpp): CGAL's alpha wrap of the model, tightened to the budget (or,
+  // without one, to the method's vertex count); the cage with the smaller volume is kept. With a
+  // budget it runs beside the method, on the second core. Needs refine; skipped for a model with
+  // loose vertices (the wrap of its triangles would not hold them).
+  bool tighten = true;
+  double wrap_alpha = 0.05;   // the wrap's alpha, as a fraction of the model box's diagonal
+  double wrap_offset = 0.01;  // the wrap's distance from the model, the same way
+  int tighten_sweeps = 3;     // rounds of vertex moves and flips at the end
 };
 
 struct StageTimings {  // milliseconds; with two auto-size finalists, stages sum both runs
   double auto_size = 0, voxelize = 0, decompose = 0, partial_cages = 0, union_ = 0, refine = 0,
+         wrap = 0, tighten = 0,  // the tightening (beside the method when there is a budget)
          evaluate = 0, total = 0;
 };
 
@@ -63,7 +73,12 @@ struct CageResult {
   Mesh cage;                  // world coordinates: the final cage
   std::string union_path;     // "corefine", "nef", or "a->b" after a fallback
   std::string union_fallback_reason;
-  std::string cage_source = "voxels";  // "voxels" (the method) or "convex hull" (see options)
+  std::string cage_source = "voxels";  // "voxels" (the method), "convex hull" or "tightened wrap"
+                                       // (see options)
+  int tighten_target = 0;              // the vertex count tightening aimed at (0: it did not run)
+  double method_volume = 0.0;          // the method's own cage's volume, to compare (when it ran)
+  double tightened_volume = 0.0;       // the tightened wrap's volume (when it ran)
+  TightenStats tighten_stats;
   int max_cage_vertices = 0;           // the vertex budget asked for (0: none)
   bool vertex_budget_met = true;       // the cage has at most that many vertices
   RefineStats refine_stats;

@@ -132,6 +132,13 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
   j.open("refine").integer("coplanar_merges", r.refine_stats.coplanar_merges)
       .integer("close_merges", r.refine_stats.close_merges).integer("refused", r.refine_stats.refused)
       .integer("shrink_moves", r.refine_stats.shrink_moves).close();
+  j.open("tighten").boolean("ran", r.tighten_target > 0);
+  if (r.tighten_target > 0)
+    j.integer("target_vertices", r.tighten_target).num("method_volume", r.method_volume)
+        .num("tightened_volume", r.tightened_volume).integer("collapses", r.tighten_stats.collapses)
+        .integer("moves", r.tighten_stats.moves).integer("flips", r.tighten_stats.flips)
+        .integer("refused", r.tighten_stats.refused);
+  j.close();
   j.open("timings_ms")
       .num("load", model.load_ms)
       .num("auto_size", r.ms.auto_size)
@@ -140,6 +147,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
       .num("partial_cages", r.ms.partial_cages)
       .num("union", r.ms.union_)
       .num("refine", r.ms.refine)
+      .num("wrap", r.ms.wrap)
+      .num("tighten", r.ms.tighten)
       .num("evaluate", r.ms.evaluate)
       .num("total", total_ms)
       .close();

@@ -246,14 +246,40 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+double mean_edge_length(const OMesh& m) {
+  double sum = 0.0;
+  size_t edges = 0;
+  for (auto e : m.edges()) sum += m.calc_edge_length(e), ++edges;
+  return sum / double(std::max<size_t>(1, edges));
+}
+
+// v to its volume-optimal position, or as far towards it as allowed, or else along its inward
+// direction. Returns whether v moved.
+bool relocate(OMesh& m, SafeCageEditor& editor, VH v, const PointGrid& grid, double margin, std::vector<double>& rows,
+              std::vector<double>& rhs) {
+  double reach = 0.0;
+  int n = 0;
+  for (auto u : m.vv_range(v)) reach += (pos(m, u) - pos(m, v)).norm(), ++n;
+  reach = n > 0 ? 0.5 * reach / n : 0.0;
+  if (!(reach > 0.0)) return false;
+  const Vec3 goal = volume_optimal_position(pos(m, v), fan_edges(m, v), reach, margin, grid, rows, rhs);
+  const Vec3 dir = inward_direction(m, v);
+  return move_toward(m, editor, v, goal, margin) ||
+         (dir.squaredNorm() > 0.0 && move_inward(m, editor, v, dir, reach, margin));
+}
+
 // Collapses, least added volume first, until the cage has `target` vertices or no collapse is
-// allowed. (A collapse changes the placements of the ring's other edges too; their queue
+// allowed; each merged vertex is then relocated (see relocate). (A collapse changes the placements of the ring's other edges too; their queue
 // entries keep the older cost, and a placement is computed anew when an edge comes up.)
 void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen::Index target, double volume_step,
-                 const TightenOptions& opt, TightenStats& s) {
+                 const TightenOptions& opt, TightenStats& s, const Points& model_vertices) {
   const Stopwatch clock(s.collapse_ms);
   std::vector<double> rows, rhs;
   Vec3 placed;
+  // The model's vertices for relocating merged vertices, gridded as for the edges at the target
+  // count (edge lengths grow with the square root of the vertex ratio).
+  const double target_edge = mean_edge_length(m) * std::sqrt(double(vertices) / double(std::max<Eigen::Index>(target, 4)));
+  const PointGrid grid(model_vertices, std::max(0.25 * target_edge, 1e-9), 4);
   s.collapses += queue_collapse(
       m, std::numeric_limits<double>::max(), volume_step,
       [&](HH h) {
@@ -273,6 +299,7 @@ void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen
         m.set_point(v1, {placed.x(), placed.y(), placed.z()});
         editor.after_change(v1);
         --vertices;
+        if (relocate(m, editor, v1, grid, opt.margin, rows, rhs)) ++s.moves;
       });
 }
 
@@ -282,13 +309,9 @@ void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen
 void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int sweeps, double volume_step,
            const TightenOptions& opt, TightenStats& s) {
   const Stopwatch clock(s.sweep_ms);
-  double mean_edge = 0.0;
-  size_t edges = 0;
-  for (auto e : m.edges()) mean_edge += m.calc_edge_length(e), ++edges;
-  mean_edge /= double(std::max<size_t>(1, edges));
   // A few model vertices per cell of a quarter edge: a dense model's vertices say the same
   // thing, and the exact tests see every triangle.
-  const PointGrid grid(model_vertices, std::max(0.25 * mean_edge, 1e-9), 4);
+  const PointGrid grid(model_vertices, std::max(0.25 * mean_edge_length(m), 1e-9), 4);
   std::vector<double> rows, rhs;
   std::vector<uint8_t> active(m.n_vertices(), 1), next(m.n_vertices(), 0);
   auto touch = [&](VH v) {
@@ -301,16 +324,7 @@ void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int s
     for (auto v : m.vertices()) {
       if (!active[size_t(v.idx())]) continue;
       if (opt.keep_going && !opt.keep_going()) throw Cancelled();
-      double reach = 0.0;
-      int n = 0;
-      for (auto u : m.vv_range(v)) reach += (pos(m, u) - pos(m, v)).norm(), ++n;
-      reach = n > 0 ? 0.5 * reach / n : 0.0;
-      if (!(reach > 0.0)) continue;
-      const Vec3 goal = volume_optimal_position(pos(m, v), fan_edges(m, v), reach, opt.margin, grid, rows, rhs);
-      const Vec3 dir = inward_direction(m, v);
-      if (move_toward(m, editor, v, goal, opt.margin) ||
-          (dir.squaredNorm() > 0.0 && move_inward(m, editor, v, dir, reach, opt.margin)))
-        ++s.moves, ++changed, touch(v);
+      if (relocate(m, editor, v, grid, opt.margin, rows, rhs)) ++s.moves, ++changed, touch(v);
     }
     for (auto e : m.edges()) {
       if (!(flip_added_volume(m, e) < -volume_step) || !editor.allows_flip(e)) continue;
@@ -338,10 +352,10 @@ Mesh tighten_cage(const Mesh& cage, const Points& model_vertices, const ModelCle
   // Through twice the budget first, tightened there: the last collapses then start from a
   // surface that rests on the model rather than at the start cage's distance from it.
   if (target > 0 && vertices > 2 * target) {
-    collapse_to(m, editor, vertices, 2 * target, volume_step, opt, s);
+    collapse_to(m, editor, vertices, 2 * target, volume_step, opt, s, model_vertices);
     sweep(m, editor, model_vertices, 3, volume_step, opt, s);
   }
-  if (target > 0) collapse_to(m, editor, vertices, target, volume_step, opt, s);
+  if (target > 0) collapse_to(m, editor, vertices, target, volume_step, opt, s, model_vertices);
   sweep(m, editor, model_vertices, opt.sweeps, volume_step, opt, s);
   s.refused = editor.refused;
   if (stats) *stats = s;
