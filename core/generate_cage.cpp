@@ -400,9 +400,10 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
     r.tighten_stats = tight.stats;
     r.method_volume = std::abs(signed_volume(r.cage));
     if (tight.cage.V.rows() > 0) {
+      // Without a budget the method's count is one: the tightened cage may not have more.
       r.tightened_volume = std::abs(signed_volume(tight.cage));
-      const bool method_over = opt.max_cage_vertices > 0 && r.cage.V.rows() > opt.max_cage_vertices;
-      const bool tight_over = opt.max_cage_vertices > 0 && tight.cage.V.rows() > opt.max_cage_vertices;
+      const bool method_over = r.cage.V.rows() > r.tighten_target;
+      const bool tight_over = tight.cage.V.rows() > r.tighten_target;
       if ((method_over && !tight_over) || (method_over == tight_over && r.tightened_volume < r.method_volume)) {
         r.cage = std::move(tight.cage);
         r.cage_source = "tightened wrap";

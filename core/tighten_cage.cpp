@@ -264,12 +264,15 @@ bool relocate(OMesh& m, SafeCageEditor& editor, VH v, const PointGrid& grid, dou
   if (!(reach > 0.0)) return false;
   const Vec3 goal = volume_optimal_position(pos(m, v), fan_edges(m, v), reach, margin, grid, rows, rhs);
   const Vec3 dir = inward_direction(m, v);
-  return move_toward(m, editor, v, goal, margin) ||
+  // The volume is linear in v's position: a move removes volume when it has a part along dir
+  // (v itself may break the linearised constraints, so the optimum may lie uphill).
+  return ((goal - pos(m, v)).dot(dir) > 0.0 && move_toward(m, editor, v, goal, margin)) ||
          (dir.squaredNorm() > 0.0 && move_inward(m, editor, v, dir, reach, margin));
 }
 
 // Collapses, least added volume first, until the cage has `target` vertices or no collapse is
-// allowed; each merged vertex is then relocated (see relocate). (A collapse changes the placements of the ring's other edges too; their queue
+// allowed; each merged vertex is then relocated (see relocate). (A collapse changes the
+// placements of the ring's other edges too; their queue
 // entries keep the older cost, and a placement is computed anew when an edge comes up.)
 void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen::Index target, double volume_step,
                  const TightenOptions& opt, TightenStats& s, const Points& model_vertices) {

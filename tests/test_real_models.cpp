@@ -15,7 +15,18 @@ class RealModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
   const Mesh model = load_mesh(cgal_model(GetParam() + ".off"));
-  const CageResult r = generate_cage(model, GenerateOptions{});
+  // With tightening (the default): no more vertices than the method's cage, and no more volume.
+  const CageResult tight = generate_cage(model, GenerateOptions{});
+  EXPECT_TRUE(tight.evaluation.checks.encloses) << GetParam() << ": " << tight.evaluation.checks.failures();
+  EXPECT_GT(tight.tighten_target, 0);
+  EXPECT_LE(tight.cage.V.rows(), tight.tighten_target);
+  EXPECT_LE(tight.evaluation.cage_volume, tight.method_volume * (1.0 + 1e-9));
+  // The method alone (Algorithm 1's finalists are the method's cages).
+  GenerateOptions method;
+  method.tighten = false;
+  const CageResult r = generate_cage(model, method);
+  EXPECT_EQ(r.tighten_target, 0);
+  EXPECT_EQ(tight.tighten_target, int(r.cage.V.rows()));
   const CageChecks& c = r.evaluation.checks;
   EXPECT_TRUE(c.encloses) << GetParam() << ": " << c.failures();
   EXPECT_EQ(c.vertices_outside, 0);
@@ -60,6 +71,7 @@ TEST_P(PoseStability, RotatedOrMovedCopyGetsTheSamePartsAndCage) {
   const double diag = bounding_diagonal(model.V);
   GenerateOptions opt;
   opt.resolution = 24;
+  opt.tighten = false;  // the method exactly; tightened cages are within 10% (test_tighten)
   const CageResult a = generate_cage(model, opt);
   struct Pose {
     Mat3 R;

@@ -285,6 +285,7 @@ TEST(SyntheticCages, BallTakesTheConvexHullCage) {
   const Mesh ball = sphere({0, 0, 0}, 1.0, 2);  // 162 vertices, like the CGAL data's sphere.off
   GenerateOptions opt;
   opt.voxel_size = 0.1;
+  opt.tighten = false;  // the method's own choice (tightening has tests of its own)
   const CageResult hull = generate_cage(ball, opt);
   opt.try_convex_hull = false;
   const CageResult voxels = generate_cage(ball, opt);
@@ -300,7 +301,10 @@ TEST(SyntheticCages, BallTakesTheConvexHullCage) {
 
 // A model with limbs keeps the method's cage: its hull would hold far more than the model.
 TEST(SyntheticCages, DumbbellKeepsTheVoxelCage) {
-  const CageResult r = cage_at(dumbbell(), 0.2);
+  GenerateOptions opt;
+  opt.voxel_size = 0.2;
+  opt.tighten = false;  // the method's own choice
+  const CageResult r = generate_cage(dumbbell(), opt);
   EXPECT_EQ(r.cage_source, "voxels");
 }
 
