@@ -43,6 +43,6 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
     add_test(NAME editor_deform
       COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/deform_test.sh
               $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-deform-test)
-    set_tests_properties(editor_deform PROPERTIES LABELS editor TIMEOUT 90)
+    set_tests_properties(editor_deform PROPERTIES LABELS editor TIMEOUT 150)
   endif()
 endif()

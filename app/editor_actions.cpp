@@ -139,25 +139,27 @@ void collect_jobs(EditorState& s) {
   if (auto o = s.generation.poll()) {
     s.stats.last_generation_ms = o->run_ms;
     if (o->value) {
-      s.result = *o->value;
-      ++s.stats.generations;
+      // The new cage replaces the one on screen only when the model is bound to it: over cage
+      // edits the user is asked first, and "Keep editing" leaves the cage, the status, the
+      // controls and both exports as they were (bug: the panel and "generated cage" export had
+      // moved on to a cage the model was not bound to).
       s.stats.cage_arrived = true;
-      // A preview requested after this generation started stays (the user is still dragging).
-      if (!s.preview_job.busy()) s.preview.reset();
-      s.error.clear();
-      s.generation_failed = false;
-      if (s.params.auto_size) s.params.voxel_size = s.result->voxel_size;
-      s.result_params = s.requested_params;
-      s.result_params.voxel_size = s.result->voxel_size;
-      s.voxels_dirty = s.cage_dirty = true;
-      s.model_dirty = true;  // narrow-part colours
-      if (!s.result->evaluation.checks.all_pass() && s.result->evaluation.cage_vertices > 0)
-        s.error = "the cage fails a check: " + s.result->evaluation.checks.failures();
-      // Bind the model to the new cage (asking first if the old one has edits).
-      if (s.result->cage.F.rows() > 0) {
-        std::shared_ptr<const Mesh> cage(s.result, &s.result->cage);
-        confirm_discard_edits(s, [&s, cage]() { request_bind(s, cage, "generated"); });
-      }
+      confirm_discard_edits(s, [&s, result = *o->value, made_with = s.requested_params]() {
+        s.result = result;
+        ++s.stats.generations;
+        // A preview requested after this generation started stays (the user is still dragging).
+        if (!s.preview_job.busy()) s.preview.reset();
+        s.error.clear();
+        s.generation_failed = false;
+        if (s.params.auto_size) s.params.voxel_size = s.result->voxel_size;
+        s.result_params = made_with;
+        s.result_params.voxel_size = s.result->voxel_size;
+        s.voxels_dirty = s.cage_dirty = true;
+        s.model_dirty = true;  // narrow-part colours
+        if (!s.result->evaluation.checks.all_pass() && s.result->evaluation.cage_vertices > 0)
+          s.error = "the cage fails a check: " + s.result->evaluation.checks.failures();
+        if (s.result->cage.F.rows() > 0) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
+      });
     } else if (!o->cancelled) {
       s.error = "generation failed: " + o->error;
       s.generation_failed = true;

@@ -385,7 +385,11 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n", bind_word(s),
           d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
           ImGui::GetIO().WantTextInput ? 1 : 0);
+  if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
   if (deform_bound(s)) {
+    // Whether the cage on screen (and the "generated cage" export) is the one the model is bound to.
+    appendf(out, "bound_vertices %d\nresult_is_bound %d\n", int(d.rest->V.rows()),
+            s.result && s.result->cage.V.rows() == d.rest->V.rows() && s.result->cage.V == d.rest->V ? 1 : 0);
     // A cage vertex the test can grab: well apart from the others on screen.
     glm::vec2 at;
     const int v = well_separated_cage_vertex(s, &at);

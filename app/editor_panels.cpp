@@ -352,17 +352,18 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   if (ImGui::Combo("union", &p.union_method, methods, 2)) request_generation(s);
   ImGui::SetNextItemWidth(100);
   const bool budget_changed = ImGui::InputInt("max vertices", &p.max_vertices, 5, 20, ImGuiInputTextFlags_EnterReturnsTrue);
-  wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies): refinement goes on with coarser "
-                  "collapses until the cage has at most this many vertices, as far as it can still enclose the model.");
+  wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies): the tightest verified cage with at most "
+                  "this many vertices (the model's wrap tightened to the budget, or the method's cage if that is tighter). "
+                  "0: as many vertices as the method's cage, tightened the same way.");
   if (budget_changed) {
     if (p.max_vertices != 0 && p.max_vertices < 4) p.max_vertices = p.max_vertices < 0 ? 0 : 4;  // a tetrahedron at least
     request_generation(s);
   }
-  if (s.result && !s.result->vertex_budget_met) {
+  if (s.result && !s.result->vertex_budget_met && !s.generation.busy()) {  // not about the cage on its way
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "missed (?)");
-    wrapped_tooltip("The cage has " + std::to_string(s.result->cage.V.rows()) + " vertices: refinement could remove "
-                    "no more while keeping the model enclosed. A coarser voxel size may get lower.");
+    wrapped_tooltip("The cage has " + std::to_string(s.result->cage.V.rows()) + " vertices: no further collapse "
+                    "keeps the model enclosed. A larger budget gets a cage within it.");
   }
 
   if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
@@ -429,12 +430,16 @@ void stats_section(const EditorState& s) {
               static_cast<long long>(r->grid.count(VoxelClass::Inner)), static_cast<long long>(r->grid.count(VoxelClass::Outer)));
   ImGui::TextWrapped("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
   ImGui::TextWrapped("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
-  ImGui::TextWrapped("cage: %d vertices, %d faces, from the %s", int(r->cage.V.rows()), int(r->cage.F.rows()),
-              r->cage_source.c_str());
+  ImGui::TextWrapped("cage: %d vertices, %d faces, volume ratio %.3f, from the %s", int(r->cage.V.rows()),
+                     int(r->cage.F.rows()), r->evaluation.volume_ratio, r->cage_source.c_str());
   ImGui::TextWrapped("union: %s", r->union_path.c_str());
   if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
   ImGui::TextWrapped("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
               r->refine_stats.close_merges, r->refine_stats.refused);
+  if (r->tighten_target > 0)
+    ImGui::TextWrapped("tighten to %d vertices: %d collapses, %d moves, %d flips; volume %.4g (method's cage %.4g)",
+                       r->tighten_target, r->tighten_stats.collapses, r->tighten_stats.moves, r->tighten_stats.flips,
+                       r->tightened_volume, r->method_volume);
   if (ImGui::BeginTable("ms", 2, ImGuiTableFlags_SizingFixedFit)) {
     auto row = [](const char* name, double ms) {
       ImGui::TableNextRow();
@@ -449,12 +454,14 @@ void stats_section(const EditorState& s) {
     row("partial cages", r->ms.partial_cages);
     row("union", r->ms.union_);
     row("refine", r->ms.refine);
+    if (r->tighten_target > 0) row("wrap", r->ms.wrap), row("tighten", r->ms.tighten);
     row("evaluate", r->ms.evaluate);
     row("total", r->ms.total);
     ImGui::EndTable();
   }
   const Evaluation& e = r->evaluation;
   ImGui::Text("E_c %.3f  (Vc/Vm %.3f, S %.3f)", e.quality, e.volume_ratio, e.similarity);
+  ImGui::Text("triangles: smallest angle %.1f deg, median aspect %.2f", e.min_angle_degrees, e.median_aspect_ratio);
   const CageChecks& c = e.checks;
   pass_fail("closed", c.closed);
   ImGui::SameLine(120);
@@ -640,8 +647,9 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     if (ImGui::Button("Cancel")) cancel_generation(s);
   } else if (s.result) {
     ImGui::TextColored(s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1),
-                       "%s: %d vertices, E_c %.3f", deform_bound(s) && s.deform.source != "generated" ? "generated cage" : "cage ready",
-                       int(s.result->cage.V.rows()), s.result->evaluation.quality);
+                       "%s: %d vertices, volume ratio %.3f, E_c %.3f",
+                       deform_bound(s) && s.deform.source != "generated" ? "generated cage" : "cage ready",
+                       int(s.result->cage.V.rows()), s.result->evaluation.volume_ratio, s.result->evaluation.quality);
   }
   if (deform_bound(s) && s.deform.source != "generated")
     ImGui::TextWrapped("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));

@@ -16,14 +16,14 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 
 if [[ -z "${CAGEKIT_IN_XVFB:-}" ]]; then
   export CAGEKIT_IN_XVFB=1 LIBGL_ALWAYS_SOFTWARE=1
-  exec timeout 90 xvfb-run -a -s "-screen 0 1280x800x24" "$0" "$EDITOR" "$MODEL" "$WORK"
+  exec timeout 150 xvfb-run -a -s "-screen 0 1280x800x24" "$0" "$EDITOR" "$MODEL" "$WORK"
 fi
 
 mkdir -p "$WORK"
 export XDG_CONFIG_HOME="$WORK/config"   # keep the user's recent files out of it
 STATE="$WORK/ui-state.txt" LOG="$WORK/editor.log" SHOT="$WORK/deformed.png"
 REST="$WORK/rest.obj" MOVED="$WORK/moved.obj" UNDONE="$WORK/undone.obj"
-rm -f "$STATE" "$REST" "$MOVED" "$UNDONE" "$SHOT" "$WORK"/step-*.png
+rm -f "$STATE" "$REST" "$MOVED" "$UNDONE" "$SHOT" "$WORK"/step-*.png "$WORK/generated.off"
 MODEL=$(realpath "$MODEL")
 PID=
 
@@ -113,6 +113,40 @@ wait_state undo 0 10
 [[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "undo did not restore the vertex"
 press ctrl+shift+z
 wait_state undo 1 10
+
+# Regression (issue 18, bug 1): a new cage arriving over an edit made while it was generated,
+# then Keep editing: the cage on screen, the status and the "generated cage" export stay the
+# bound cage (they had moved on to the new cage while the model stayed bound to the old one).
+echo "undo, regenerate (voxel-size slider), redo while it runs, keep editing: the bound cage stays"
+press ctrl+z
+wait_state undo 0 10
+[[ "$(state result_is_bound)" == 1 ]] || fail "before regenerating, the cage on screen is not the bound cage"
+BOUND_V=$(state bound_vertices)
+GEN=$(state generations)
+read -r SX0 SX1 SY <<< "$(state voxel_slider)"
+xdotool mousemove --window "$WIN" $(( SX0 + (SX1 - SX0) / 5 )) "$SY"
+sleep 0.15
+xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
+xdotool mousemove --window "$WIN" 820 120
+xdotool key ctrl+shift+z  # the edit back while the cage is generated
+wait_state undo 1 10
+[[ "$(state status)" != ready ]] || fail "the generation ended before the edit: no cage arrived over it"
+wait_state dialog discard 60
+press Escape
+wait_state dialog none 10
+[[ "$(state undo)" == 1 ]] || fail "keeping the edits lost the edit"
+[[ "$(state result_is_bound)" == 1 ]] || fail "after Keep editing the cage on screen ($(state result_vertices) vertices) is not the bound one ($BOUND_V)"
+[[ "$(state generations)" == "$GEN" ]] || fail "the refused cage still counts as the cage"
+press ctrl+e
+wait_state dialog export 10
+press ctrl+a
+xdotool type --delay 8 "$WORK/generated.off"
+sleep 0.1
+press Return
+wait_file "$WORK/generated.off" 10
+wait_state dialog none 10
+EXPORTED_V=$(awk 'NR == 1 && $1 == "OFF" { getline } NR <= 2 && NF >= 3 { print $1; exit }' "$WORK/generated.off")
+[[ "$EXPORTED_V" == "$BOUND_V" ]] || fail "the generated-cage export has $EXPORTED_V vertices, the bound cage $BOUND_V"
 
 # Regression: the Enter that submits a path in the Open dialog must not also answer the discard
 # question (it threw the edits away unseen).
