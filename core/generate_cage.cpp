@@ -244,19 +244,23 @@ struct TightCandidate {
   double wrap_ms = 0.0, tighten_ms = 0.0;
 };
 
-TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int target,
+using SharedClearance = std::shared_future<std::shared_ptr<const ModelClearance>>;
+
+// The model's clearance structure, built on another thread.
+SharedClearance clearance_of(const Mesh& model) {
+  return std::async(std::launch::async, [&model] { return std::make_shared<const ModelClearance>(model); }).share();
+}
+
+// `clearance`: of `model`, ready by the time the wrap is (built meanwhile on another thread).
+TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int target, const SharedClearance& clearance,
                               const std::function<bool()>& keep_going) {
   TightCandidate c;
   Stopwatch clock;
   const double diag = bounding_diagonal(model.V);
-  // The clearance structure builds on a second thread while CGAL wraps.
-  std::future<std::unique_ptr<ModelClearance>> clearance =
-      std::async(std::launch::async, [&model] { return std::make_unique<ModelClearance>(model); });
   Mesh wrap;
   try {
     wrap = wrap_model(model, opt.wrap_alpha * diag, opt.wrap_offset * diag);
   } catch (const Error&) {
-    (void)clearance.get();
     return c;
   }
   c.wrap_ms = clock.lap();
@@ -293,25 +297,35 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   const auto tight_keep_going = [&stop_tight] { return !stop_tight.load(); };
   std::future<TightCandidate> tight_run;
   const bool tighten_beside = tighten && opt.max_cage_vertices > 0;
-  if (tighten_beside)
-    tight_run = std::async(std::launch::async, [&] {
+  if (tighten_beside) {
+    // Two threads in all: the wrap, and here the clearance structure and then the method (a
+    // third thread slowed the wrap by half).
+    std::promise<std::shared_ptr<const ModelClearance>> clearance;
+    const SharedClearance ready = clearance.get_future().share();
+    tight_run = std::async(std::launch::async, [&, ready] {
       try {
-        return tightened_wrap(model, opt, opt.max_cage_vertices, tight_keep_going);
+        return tightened_wrap(model, opt, opt.max_cage_vertices, ready, tight_keep_going);
       } catch (const Cancelled&) {  // the method failed or was cancelled
         return TightCandidate{};
-      } catch (const Error&) {  // no candidate: the method's cage is kept
+      } catch (const std::exception&) {  // no candidate: the method's cage is kept
         return TightCandidate{};
       }
     });
+    try {
+      clearance.set_value(std::make_shared<const ModelClearance>(model));
+    } catch (...) {
+      clearance.set_exception(std::current_exception());
+    }
+  }
   struct StopTightOnExit {  // a failed or cancelled method stops the tightening before waiting
     std::atomic<bool>& stop;
     ~StopTightOnExit() { stop = true; }
   } stop_tight_on_exit{stop_tight};
 
-  // Beside it the method keeps to one thread (no convex-hull candidate, one auto-size finalist):
-  // there it is the fallback, and the second core is the tightening's.
+  // Beside it the method goes as far as the union (the viewer's layers) on one thread (one
+  // auto-size finalist); it refines only when the tightening gives no cage within the budget.
   GenerateOptions method_opt = opt;
-  if (tighten_beside) method_opt.try_convex_hull = false;
+  if (tighten_beside) method_opt.refine = false;
 
   step(0.0, "choosing voxel size");
   if (opt.voxel_size != 0.0) {
@@ -386,25 +400,33 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
     TightCandidate tight;
     if (tight_run.valid()) {
       tight = tight_run.get();
+      r.tighten_target = opt.max_cage_vertices;
+      if (tight.cage.V.rows() == 0 || tight.cage.V.rows() > r.tighten_target) {
+        // No tightened cage within the budget: the method's own refined cage, as without tightening.
+        step(0.85, "refining");
+        cage_at_size(model, opt, step, 0.85, 0.9, measure, r);
+        r.method_volume = std::abs(signed_volume(r.cage));
+      }
     } else {
       step(0.85, "tightening");
       r.tighten_target = int(r.cage.V.rows());
+      r.method_volume = std::abs(signed_volume(r.cage));
       try {
-        tight = tightened_wrap(model, opt, r.tighten_target, [&] { return !progress || progress(0.85, "tightening"); });
+        tight = tightened_wrap(model, opt, r.tighten_target, clearance_of(model),
+                               [&] { return !progress || progress(0.85, "tightening"); });
       } catch (const Error&) {  // no candidate: the method's cage is kept
       }
     }
-    if (opt.max_cage_vertices > 0) r.tighten_target = opt.max_cage_vertices;
     r.ms.wrap = tight.wrap_ms;
     r.ms.tighten = tight.tighten_ms;
     r.tighten_stats = tight.stats;
-    r.method_volume = std::abs(signed_volume(r.cage));
     if (tight.cage.V.rows() > 0) {
       // Without a budget the method's count is one: the tightened cage may not have more.
       r.tightened_volume = std::abs(signed_volume(tight.cage));
-      const bool method_over = r.cage.V.rows() > r.tighten_target;
+      const bool method_over = r.cage.V.rows() > r.tighten_target;  // the unrefined union beside a budget
       const bool tight_over = tight.cage.V.rows() > r.tighten_target;
-      if ((method_over && !tight_over) || (method_over == tight_over && r.tightened_volume < r.method_volume)) {
+      if ((method_over && !tight_over) ||
+          (method_over == tight_over && (r.method_volume == 0.0 || r.tightened_volume < r.method_volume))) {
         r.cage = std::move(tight.cage);
         r.cage_source = "tightened wrap";
       }

@@ -36,9 +36,10 @@ struct GenerateOptions {
   bool try_convex_hull = true;  // also refine the inflated convex hull; keep it if better (better_cage)
   bool evaluate = true;      // false: skip E_c and the checks (the editor's live preview)
   // Tightening (tighten_cage.hpp): CGAL's alpha wrap of the model, tightened to the budget (or,
-  // without one, to the method's vertex count); the cage with the smaller volume is kept. With a
-  // budget it runs beside the method, on the second core. Needs refine; skipped for a model with
-  // loose vertices (the wrap of its triangles would not hold them).
+  // without one, to the method's vertex count). Without a budget the cage with the smaller
+  // volume is kept. With one, the method runs beside it up to the union (the viewer's layers)
+  // and refines only when the tightening gives no cage within the budget. Needs refine; skipped
+  // for a model with loose vertices (the wrap of its triangles would not hold them).
   bool tighten = true;
   double wrap_alpha = 0.05;   // the wrap's alpha, as a fraction of the model box's diagonal
   double wrap_offset = 0.01;  // the wrap's distance from the model, the same way
@@ -76,7 +77,8 @@ struct CageResult {
   std::string cage_source = "voxels";  // "voxels" (the method), "convex hull" or "tightened wrap"
                                        // (see options)
   int tighten_target = 0;              // the vertex count tightening aimed at (0: it did not run)
-  double method_volume = 0.0;          // the method's own cage's volume, to compare (when it ran)
+  double method_volume = 0.0;          // the method's refined cage's volume (0: not refined, see
+                                       // GenerateOptions::tighten)
   double tightened_volume = 0.0;       // the tightened wrap's volume (when it ran)
   TightenStats tighten_stats;
   int max_cage_vertices = 0;           // the vertex budget asked for (0: none)

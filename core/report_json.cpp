@@ -134,10 +134,11 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
       .integer("shrink_moves", r.refine_stats.shrink_moves).close();
   j.open("tighten").boolean("ran", r.tighten_target > 0);
   if (r.tighten_target > 0)
-    j.integer("target_vertices", r.tighten_target).num("method_volume", r.method_volume)
+    j.integer("target_vertices", r.tighten_target).num("method_volume", r.method_volume)  // 0: not refined
         .num("tightened_volume", r.tightened_volume).integer("collapses", r.tighten_stats.collapses)
         .integer("moves", r.tighten_stats.moves).integer("flips", r.tighten_stats.flips)
-        .integer("refused", r.tighten_stats.refused);
+        .integer("refused", r.tighten_stats.refused).num("collapse_ms", r.tighten_stats.collapse_ms)
+        .num("sweep_ms", r.tighten_stats.sweep_ms);
   j.close();
   j.open("timings_ms")
       .num("load", model.load_ms)

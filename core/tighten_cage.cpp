@@ -352,11 +352,13 @@ Mesh tighten_cage(const Mesh& cage, const Points& model_vertices, const ModelCle
   TightenStats s;
   Eigen::Index vertices = cage.V.rows();
   const Eigen::Index target = opt.max_vertices;
-  // Through twice the budget first, tightened there: the last collapses then start from a
-  // surface that rests on the model rather than at the start cage's distance from it.
-  if (target > 0 && vertices > 2 * target) {
-    collapse_to(m, editor, vertices, 2 * target, volume_step, opt, s, model_vertices);
-    sweep(m, editor, model_vertices, 3, volume_step, opt, s);
+  // Through twice and 1.4 times the budget first, tightened there: the later collapses then
+  // start from a surface that rests on the model rather than at the start cage's distance.
+  for (const double factor : {2.0, 1.4}) {
+    const Eigen::Index step_target = Eigen::Index(factor * double(target));
+    if (target == 0 || vertices <= step_target) continue;
+    collapse_to(m, editor, vertices, step_target, volume_step, opt, s, model_vertices);
+    sweep(m, editor, model_vertices, 2, volume_step, opt, s);
   }
   if (target > 0) collapse_to(m, editor, vertices, target, volume_step, opt, s, model_vertices);
   sweep(m, editor, model_vertices, opt.sweeps, volume_step, opt, s);

@@ -1,7 +1,7 @@
 // Tightening: the enclosing cage with the least volume the project can make at a vertex budget.
 // Three kinds of edits, each accepted only when it keeps the cage closed, 2-manifold, free of
 // self-intersections and strictly around the model (the exact tests of refinement):
-// The cage first goes down to twice the budget and is tightened there, then to the budget.
+// The cage goes down to twice, then 1.4 times the budget, tightened at each, then to the budget.
 // 1. Volume-optimal collapses (after Sander et al. 2000, "Silhouette clipping", progressive
 //    hulls): each edge collapse places the merged vertex by a small linear program that
 //    minimises the volume the collapse adds, outside the planes of the faces around both
