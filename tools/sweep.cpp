@@ -29,7 +29,8 @@ namespace {
 struct Row {
   std::string model, pose;
   int model_vertices = 0, cage_vertices = 0;
-  double voxel_size = 0, quality = 0, ms = 0;
+  double voxel_size = 0, quality = 0, volume_ratio = 0, min_angle = 0, ms = 0;
+  std::string source;
   std::string result;  // "pass", the failed checks, or the error
   bool ok = false;
 };
@@ -132,6 +133,9 @@ int main(int argc, char** argv) {
         r.cage_vertices = int(c.cage.V.rows());
         r.voxel_size = c.voxel_size;
         r.quality = c.evaluation.quality;
+        r.volume_ratio = c.evaluation.volume_ratio;
+        r.min_angle = c.evaluation.min_angle_degrees;
+        r.source = c.cage_source;
         r.ok = c.evaluation.checks.all_pass();
         r.result = r.ok ? "pass" : c.evaluation.checks.failures();
         lo = std::min(lo, r.cage_vertices);
@@ -167,15 +171,20 @@ int main(int argc, char** argv) {
   std::ostringstream t;
   int passed = 0;
   for (const Row& r : rows) passed += r.ok;
-  t << "| model | pose | model V | cage V | voxel | E_c | ms | checks |\n|---|---|---|---|---|---|---|---|\n";
+  t << "| model | pose | model V | cage V | voxel | E_c | volume ratio | min angle | cage from | ms | checks |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int tightened = 0;
   for (const Row& r : rows) {
-    char line[512];
-    std::snprintf(line, sizeof line, "| %s | %s | %d | %d | %.4g | %.3f | %.0f | %s |\n", r.model.c_str(), r.pose.c_str(),
-                  r.model_vertices, r.cage_vertices, r.voxel_size, r.quality, r.ms, r.result.c_str());
+    char line[640];
+    std::snprintf(line, sizeof line, "| %s | %s | %d | %d | %.4g | %.3f | %.3f | %.1f | %s | %.0f | %s |\n",
+                  r.model.c_str(), r.pose.c_str(), r.model_vertices, r.cage_vertices, r.voxel_size, r.quality,
+                  r.volume_ratio, r.min_angle, r.source.c_str(), r.ms, r.result.c_str());
     t << line;
+    tightened += r.source == "tightened wrap";
   }
   std::sort(stability.begin(), stability.end(), [](auto& a, auto& b) { return a.second > b.second; });
-  t << "\n" << passed << " of " << rows.size() << " rows pass every check.\n";
+  t << "\n" << passed << " of " << rows.size() << " rows pass every check; " << tightened
+    << " cages come from the tightened wrap.\n";
   if (!stability.empty())
     t << "Worst pose stability (largest / smallest cage vertex count over the poses): " << stability[0].first
       << " " << stability[0].second << "; models over 1.25: "
