@@ -7,11 +7,11 @@
 #include <sstream>
 #include <string>
 
-#include "core/cage_deformer.hpp"
-#include "core/evaluate.hpp"
-#include "core/generate_cage.hpp"
-#include "core/mesh_io.hpp"
-#include "core/report_json.hpp"
+#include "core/deform/cage_deformer.hpp"
+#include "core/evaluate/evaluate.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/evaluate/report_json.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 namespace cagekit::editor {
 

@@ -9,7 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/editor_files.hpp"
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "render/layer_data.hpp"
 
 namespace cagekit::editor {

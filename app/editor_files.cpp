@@ -7,7 +7,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 namespace fs = std::filesystem;
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "core/mesh.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace cagekit::editor {
 

@@ -26,7 +26,7 @@
 #include "app/editor_panels.hpp"
 #include "app/editor_scene.hpp"
 #include "app/editor_state.hpp"
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 namespace {
 

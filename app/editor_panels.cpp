@@ -13,7 +13,7 @@
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
 #include "app/editor_scene.hpp"
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "render/layer_data.hpp"
 
 namespace cagekit::editor {

@@ -8,8 +8,8 @@
 #include <functional>
 
 #include "app/editor_jobs.hpp"
-#include "core/cage_deformer.hpp"
-#include "core/generate_cage.hpp"
+#include "core/deform/cage_deformer.hpp"
+#include "core/generate/generate_cage.hpp"
 #include "render/orbit_camera.hpp"
 
 namespace cagekit::editor {

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <map>
 
-#include "core/cage_deformer.hpp"
-#include "core/generate_cage.hpp"
-#include "core/mesh_io.hpp"
+#include "core/deform/cage_deformer.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "bench_support.hpp"
 
 using namespace cagekit;

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <map>
 
-#include "core/generate_cage.hpp"
-#include "core/mesh_io.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "bench_support.hpp"
 
 using namespace cagekit;

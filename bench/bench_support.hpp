@@ -3,7 +3,7 @@
 #include <chrono>
 #include <map>
 
-#include "core/mesh.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace cagekit::bench {
 

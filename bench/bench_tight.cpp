@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/evaluate.hpp"
-#include "core/generate_cage.hpp"
-#include "core/mesh_io.hpp"
+#include "core/evaluate/evaluate.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "bench_support.hpp"
 #include "stock_cage.hpp"
 

@@ -4,7 +4,7 @@
 // cost and placement down to 196 faces, refusing any collapse whose new triangles are degenerate
 // or meet the model (AABB tree of the model's triangles).
 #pragma once
-#include "core/mesh.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace cagekit::bench {
 

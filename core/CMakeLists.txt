@@ -1,33 +1,37 @@
 # core: the cage generation method as plain functions of plain data. No OpenGL, GLFW or ImGui.
 add_library(core STATIC
-  mesh.cpp
-  icosphere.cpp
-  mesh_io.cpp
-  mesh_topology.cpp
-  oriented_box.cpp
-  voxel_grid.cpp
-  voxelize.cpp
-  decompose.cpp
-  narrow_part_boxes.cpp
-  partial_cages.cpp
-  cage_union.cpp        # CGAL (Epeck, corefinement, Nef)
-  cage_checks.cpp       # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)
-  model_clearance.cpp   # CGAL (AABB tree, exact predicates)
-  convex_hull_cage.cpp  # CGAL (convex_hull_3)
-  refine.cpp
-  linear_program.cpp
-  tighten_cage.cpp
-  wrap_model.cpp        # CGAL (alpha_wrap_3)
-  shape_similarity.cpp
-  evaluate.cpp
-  auto_voxel_size.cpp
-  generate_cage.cpp
-  mean_value_coordinates.cpp
-  cage_deformer.cpp
-  mvc_kernel.cpp
-  mvc_kernel_avx2.cpp
-  mvc_kernel_generic.cpp
-  report_json.cpp
+  # mesh/: types, files, topology, the exact checks
+  mesh/mesh.cpp
+  mesh/icosphere.cpp
+  mesh/mesh_io.cpp
+  mesh/mesh_topology.cpp
+  mesh/cage_checks.cpp         # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)
+  mesh/model_clearance.cpp     # CGAL (AABB tree, exact predicates)
+  # generate/: the method, voxels to refined cage, then tightening
+  generate/oriented_box.cpp
+  generate/voxel_grid.cpp
+  generate/voxelize.cpp
+  generate/decompose.cpp
+  generate/narrow_part_boxes.cpp
+  generate/partial_cages.cpp
+  generate/cage_union.cpp      # CGAL (Epeck, corefinement, Nef)
+  generate/convex_hull_cage.cpp  # CGAL (convex_hull_3)
+  generate/refine.cpp
+  generate/linear_program.cpp
+  generate/wrap_model.cpp      # CGAL (alpha_wrap_3)
+  generate/tighten_cage.cpp
+  generate/auto_voxel_size.cpp
+  generate/generate_cage.cpp
+  # evaluate/: E_c, its shape similarity, the JSON reports
+  evaluate/shape_similarity.cpp
+  evaluate/evaluate.cpp
+  evaluate/report_json.cpp
+  # deform/: mean value coordinates and the deformer
+  deform/mean_value_coordinates.cpp
+  deform/cage_deformer.cpp
+  deform/mvc_kernel.cpp
+  deform/mvc_kernel_avx2.cpp
+  deform/mvc_kernel_generic.cpp
 )
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(core PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools PRIVATE CGAL::CGAL)
@@ -40,5 +44,5 @@ endif()
 # -ffast-math (the kernel is written for it). Built for AVX2+FMA and for plain x86-64, chosen at
 # run time.
 set(CAGEKIT_KERNEL_FLAGS -O3 -ffast-math -fopenmp-simd)
-set_source_files_properties(mvc_kernel_generic.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS}")
-set_source_files_properties(mvc_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS};-mavx2;-mfma")
+set_source_files_properties(deform/mvc_kernel_generic.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS}")
+set_source_files_properties(deform/mvc_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS};-mavx2;-mfma")

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <string>
 
-#include "core/generate_cage.hpp"
-#include "core/mesh_io.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;

@@ -4,9 +4,9 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/mesh.hpp"
-#include "core/oriented_box.hpp"
-#include "core/voxel_grid.hpp"
+#include "core/mesh/mesh.hpp"
+#include "core/generate/oriented_box.hpp"
+#include "core/generate/voxel_grid.hpp"
 
 namespace cagekit::render {
 

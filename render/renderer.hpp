@@ -3,7 +3,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "core/voxel_grid.hpp"
+#include "core/generate/voxel_grid.hpp"
 #include "render/gl_program.hpp"
 #include "render/gpu_batches.hpp"
 

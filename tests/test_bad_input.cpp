@@ -8,7 +8,7 @@
 #include <random>
 #include <sstream>
 
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "test_shapes.hpp"
 
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "test_shapes.hpp"
 
 namespace fs = std::filesystem;

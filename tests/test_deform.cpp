@@ -4,11 +4,11 @@
 #include <limits>
 #include <random>
 
-#include "core/cage_deformer.hpp"
-#include "core/generate_cage.hpp"
-#include "core/mean_value_coordinates.hpp"
-#include "core/mesh_io.hpp"
-#include "core/mvc_kernel.hpp"
+#include "core/deform/cage_deformer.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/deform/mean_value_coordinates.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/deform/mvc_kernel.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

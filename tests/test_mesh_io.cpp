@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/mesh_io.hpp"
+#include "core/mesh/mesh_io.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

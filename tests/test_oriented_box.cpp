@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "core/oriented_box.hpp"
+#include "core/generate/oriented_box.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

@@ -1,11 +1,11 @@
 // Real models of libcgal-demo: every cage must pass every check.
 #include <gtest/gtest.h>
 
-#include "core/convex_hull_cage.hpp"
-#include "core/generate_cage.hpp"
-#include "core/mesh_io.hpp"
-#include "core/mesh_topology.hpp"
-#include "core/partial_cages.hpp"
+#include "core/generate/convex_hull_cage.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/mesh/mesh_topology.hpp"
+#include "core/generate/partial_cages.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

@@ -2,11 +2,11 @@
 
 #include <random>
 
-#include "core/cage_checks.hpp"
-#include "core/mesh_topology.hpp"
-#include "core/partial_cages.hpp"
-#include "core/refine.hpp"
-#include "core/voxelize.hpp"
+#include "core/mesh/cage_checks.hpp"
+#include "core/mesh/mesh_topology.hpp"
+#include "core/generate/partial_cages.hpp"
+#include "core/generate/refine.hpp"
+#include "core/generate/voxelize.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

@@ -5,8 +5,8 @@
 #include <map>
 #include <vector>
 
-#include "core/icosphere.hpp"
-#include "core/oriented_box.hpp"
+#include "core/mesh/icosphere.hpp"
+#include "core/generate/oriented_box.hpp"
 
 namespace cagekit::test {
 namespace {

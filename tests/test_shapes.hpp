@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-#include "core/mesh.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace cagekit::test {
 

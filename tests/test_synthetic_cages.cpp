@@ -1,11 +1,11 @@
 // Shapes whose decomposition is known: a box, two balls joined by a thin rod, a torus.
 #include <gtest/gtest.h>
 
-#include "core/cage_union.hpp"
-#include "core/generate_cage.hpp"
-#include "core/mesh_topology.hpp"
-#include "core/narrow_part_boxes.hpp"
-#include "core/voxelize.hpp"
+#include "core/generate/cage_union.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_topology.hpp"
+#include "core/generate/narrow_part_boxes.hpp"
+#include "core/generate/voxelize.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

@@ -5,15 +5,15 @@
 #include <algorithm>
 #include <random>
 
-#include "core/cage_checks.hpp"
-#include "core/evaluate.hpp"
-#include "core/generate_cage.hpp"
-#include "core/linear_program.hpp"
-#include "core/mesh_io.hpp"
-#include "core/mesh_topology.hpp"
-#include "core/model_clearance.hpp"
-#include "core/tighten_cage.hpp"
-#include "core/wrap_model.hpp"
+#include "core/mesh/cage_checks.hpp"
+#include "core/evaluate/evaluate.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/generate/linear_program.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/mesh/mesh_topology.hpp"
+#include "core/mesh/model_clearance.hpp"
+#include "core/generate/tighten_cage.hpp"
+#include "core/generate/wrap_model.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "core/voxelize.hpp"
+#include "core/generate/voxelize.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;

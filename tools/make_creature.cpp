@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/cage_union.hpp"
-#include "core/icosphere.hpp"
-#include "core/mesh_io.hpp"
+#include "core/generate/cage_union.hpp"
+#include "core/mesh/icosphere.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 using namespace cagekit;
 

@@ -17,9 +17,9 @@
 #include <random>
 #include <sstream>
 
-#include "core/generate_cage.hpp"
-#include "core/mesh_io.hpp"
-#include "core/mesh_topology.hpp"
+#include "core/generate/generate_cage.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/mesh/mesh_topology.hpp"
 
 using namespace cagekit;
 namespace fs = std::filesystem;

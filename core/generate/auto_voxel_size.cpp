@@ -1,0 +1,170 @@
+#include "core/generate/auto_voxel_size.hpp"
+
+#include <cstdio>
+#include <cmath>
+#include <future>
+#include <limits>
+
+#include "core/generate/decompose.hpp"
+#include "core/generate/voxelize.hpp"
+
+namespace cagekit {
+
+AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const AutoSizeOptions& opt,
+                               const std::function<bool(double)>& keep_going) {
+  if (!(opt.mu0 > 0.0) || !(opt.mu1 >= opt.mu0))
+  {
+    char got[64];
+    std::snprintf(got, sizeof got, "got %g and %g", opt.mu0, opt.mu1);
+    throw Error(std::string("mu0 and mu1 must satisfy 0 < mu0 <= mu1 (") + got + ")");
+  }
+  const double longest = 2.0 * box.half_extents.maxCoeff();
+  const double box_volume = 8.0 * box.half_extents.prod();
+  double fine = std::min(longest / 8.0, std::cbrt(box_volume / opt.finest_voxels)), coarse = longest / 3.0;
+  auto within_cap = [&](double s) {
+    try {
+      (void)make_voxel_frame(box, s);
+      return true;
+    } catch (const Error&) {
+      return false;
+    }
+  };
+  while (!within_cap(fine)) fine *= 1.25;  // keep the finest grid within the cap
+  AutoSizeResult result;
+  const double inf = std::numeric_limits<double>::infinity();
+  auto distance = [&](double f) {  // log distance of f to [mu0, mu1]
+    if (f >= opt.mu0 && f <= opt.mu1) return 0.0;
+    if (f <= 0.0 || f == inf) return inf;
+    return f < opt.mu0 ? std::log(opt.mu0 / f) : std::log(f / opt.mu1);
+  };
+  auto evaluate = [&](double s) {
+    const VoxelGrid grid = voxelize(model, make_voxel_frame(box, s));
+    const Decomposition parts = decompose(model, grid);
+    AutoSizeIteration step;
+    step.voxel_size = s;
+    step.narrow_parts = parts.narrow_parts;
+    step.inner_voxels = grid.count(VoxelClass::Inner);
+    int64_t broad = 0;
+    for (int b : parts.vertex_broad_part) broad += b >= 0;
+    step.broad_fraction = model.V.rows() > 0 ? double(broad) / double(model.V.rows()) : 0.0;
+    int64_t broad_voxels = 0;
+    for (int b : parts.broad_part) broad_voxels += b >= 0;
+    step.partial_volume = double(broad_voxels) * s * s * s;
+    for (const OrientedBox& b : parts.narrow_boxes) {
+      const double v = 8.0 * b.half_extents.prod();
+      step.partial_volume += v;
+      step.largest_box_share = std::max(step.largest_box_share, v / box_volume);
+    }
+    if (step.inner_voxels == 0) step.f = inf;
+    else if (parts.narrow_parts == 0) step.f = 0.0;
+    else {
+      // The paper's boxes of P_j^n (narrow components before splitting): the model vertices
+      // lying in each one's voxels (the enclosing boxes of decompose() also hold every touching
+      // triangle, so they are about two voxels thicker and would keep f above any mu1).
+      std::vector<std::vector<Vec3>> points(static_cast<size_t>(parts.narrow_components));
+      for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
+        const int p = parts.vertex_narrow_component[size_t(v)];
+        if (p >= 0) points[size_t(p)].push_back(vertex(model, int(v)));
+      }
+      double sum = 0.0;
+      int counted = 0;
+      for (const auto& pts : points)
+        if (!pts.empty()) sum += pca_oriented_box(pts).shortest_edge() / s, ++counted;
+      step.f = counted > 0 ? sum / counted : 0.0;
+    }
+    return step;
+  };
+  // A thin model (a plate, a squashed figure: its box less than 4 s_f thick) may have no inner
+  // voxel at s_f: s_f then shrinks by 1.5 until it has one (down to L / 256 or the voxel cap),
+  // so that the search can find broad parts at all.
+  const double thinnest = 2.0 * box.half_extents.minCoeff();
+  int it = 0;
+  while (thinnest < 4.0 * fine && fine > longest / 256.0 && it < opt.max_iterations) {
+    if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
+    const AutoSizeIteration probe = evaluate(fine);
+    result.iterations.push_back(probe);
+    ++it;
+    if (probe.inner_voxels > 0 || !within_cap(fine / 1.5)) break;
+    coarse = fine;
+    fine /= 1.5;
+  }
+  // s_f itself is the first candidate (the finest grid usually holds the least volume).
+  if (result.iterations.empty() && it < opt.max_iterations) {
+    if (keep_going && !keep_going(0.0)) throw Cancelled();
+    result.iterations.push_back(evaluate(fine));
+    ++it;
+  }
+  double least_seen = inf;
+  for (const auto& step : result.iterations) least_seen = std::min(least_seen, step.partial_volume);
+  bool probe_fine = false;
+  // The step after s, when f(s) > mu1 (nearly always: a narrow part is under about three voxels
+  // thick), is sqrt(fine * s): it is evaluated on a second thread meanwhile, and used if it is
+  // the next step (the same size, so the same result; the search is the same, only faster).
+  std::future<AutoSizeIteration> ahead;
+  double ahead_size = 0.0;
+  auto evaluate_step = [&](double s) {
+    if (ahead.valid() && s == ahead_size) {
+      try {
+        return ahead.get();
+      } catch (const Error&) {  // evaluated again below, where the error surfaces as usual
+      }
+    }
+    return evaluate(s);  // a wrong guess still running finishes meanwhile
+  };
+  for (; it < opt.max_iterations; ++it) {
+    if (keep_going && !keep_going(double(it) / opt.max_iterations)) throw Cancelled();
+    const double s = probe_fine ? fine : std::sqrt(fine * coarse);
+    probe_fine = false;
+    const double guess = std::sqrt(fine * s);
+    std::future<AutoSizeIteration> next;
+    if (it + 1 < opt.max_iterations && s >= 1.01 * fine)
+      next = std::async(std::launch::async, [&evaluate, guess] { return evaluate(guess); });
+    const AutoSizeIteration step = evaluate_step(s);
+    ahead = std::move(next);
+    ahead_size = guess;
+    result.iterations.push_back(step);
+    least_seen = std::min(least_seen, step.partial_volume);
+    if (distance(step.f) == 0.0 && step.partial_volume <= (1.0 + opt.volume_tolerance) * least_seen) {
+      result.converged = true;
+      result.voxel_size = s;
+      return result;
+    }
+    // f in range but partial cages holding much more than a finer grid's count as too coarse.
+    if (step.f < opt.mu0) fine = s;
+    else coarse = s;
+    if (coarse < 1.01 * fine) {
+      // The interval has closed. If a narrow box still holds much of the model, s_f was too
+      // coarse for its narrow parts: s_f shrinks, the new s_f is evaluated next (with f above
+      // mu1, as it mostly is, that step closes the interval at once: one iteration per shrink,
+      // not a bisection each), and the search goes on; else it stops.
+      if (step.largest_box_share <= opt.max_box_share || fine <= longest / 128.0 || !within_cap(fine / 1.5))
+        break;
+      coarse = fine;
+      fine /= 1.5;
+      probe_fine = true;
+    }
+  }
+  // Not converged: among the steps without a narrow box over `max_box_share` of the model's box
+  // (if there are such steps), the one whose partial cages hold the least volume (the tightest
+  // cage to come); among those within `volume_tolerance` of it, the coarsest (fewer vertices).
+  bool any_tight = false;
+  for (const auto& step : result.iterations) any_tight |= step.largest_box_share <= opt.max_box_share;
+  auto candidate = [&](const AutoSizeIteration& step) {
+    return !any_tight || step.largest_box_share <= opt.max_box_share;
+  };
+  double least = inf;
+  for (const auto& step : result.iterations)
+    if (candidate(step)) least = std::min(least, step.partial_volume);
+  result.voxel_size = 0.0;
+  for (const auto& step : result.iterations)
+    if (candidate(step)) {
+      if (step.partial_volume <= (1.0 + opt.volume_tolerance) * least)
+        result.voxel_size = std::max(result.voxel_size, step.voxel_size);
+      if (result.finest_candidate == 0.0 || step.voxel_size < result.finest_candidate)
+        result.finest_candidate = step.voxel_size;
+    }
+  if (result.iterations.empty()) result.voxel_size = std::sqrt(fine * coarse);
+  return result;
+}
+
+}  // namespace cagekit

@@ -1,0 +1,458 @@
+#include "core/generate/generate_cage.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "core/mesh/cage_checks.hpp"
+#include "core/generate/convex_hull_cage.hpp"
+#include "core/mesh/mesh_topology.hpp"
+#include "core/mesh/model_clearance.hpp"
+#include "core/generate/voxelize.hpp"
+#include "core/generate/wrap_model.hpp"
+
+namespace cagekit {
+namespace {
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+OrientedBox validated_model_box(const Mesh& model) {
+  if (model.V.rows() == 0) throw Error("the model has no vertices");
+  if (!model.V.allFinite()) throw Error("the model has NaN or infinite coordinates");
+  for (Eigen::Index f = 0; f < model.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (model.F(f, k) < 0 || model.F(f, k) >= model.V.rows())
+        throw Error("face " + std::to_string(f) + " refers to a vertex that does not exist");
+  const OrientedBox box = model_oriented_box(model);
+  const double largest = box.half_extents.maxCoeff();
+  if (!(largest > 0.0)) throw Error("the model is a single point: nothing to enclose");
+  if (box.half_extents.minCoeff() <= 1e-9 * largest)
+    throw Error("the model is flat (no thickness along one axis): a cage needs a solid model");
+  return box;
+}
+
+namespace {
+
+// The model's volume moments for E_c comparisons, measured once per generation on first use
+// (from any thread): the hull candidate of each finalist size and the finalists' comparison
+// all need them, and measuring orients the whole model.
+class SharedMeasure {
+ public:
+  explicit SharedMeasure(const Mesh& model) : model_(model) {}
+  const ModelMeasure& get() {
+    std::call_once(once_, [this] { measure_ = measure_model(model_); });
+    return measure_;
+  }
+
+ private:
+  const Mesh& model_;
+  std::once_flag once_;
+  ModelMeasure measure_;
+};
+
+// The model box as its own frame: centre 0, axes the identity (box coordinates, partial_cages.hpp).
+OrientedBox own_frame(const OrientedBox& box) {
+  OrientedBox local;
+  local.half_extents = box.half_extents;
+  return local;
+}
+
+// Maps what was computed in box coordinates of `box` (frame, narrow boxes) to world coordinates.
+void frame_to_world(const OrientedBox& box, VoxelGrid& grid, Decomposition& parts) {
+  grid.frame.origin = box.center + box.axes * grid.frame.origin;
+  grid.frame.axes = box.axes * grid.frame.axes;
+  for (OrientedBox& b : parts.narrow_boxes) {
+    b.center = box.center + box.axes * b.center;
+    b.axes = box.axes * b.axes;
+  }
+}
+
+}  // namespace
+
+VoxelLayers compute_voxel_layers(const Mesh& model, double voxel_size) {
+  VoxelLayers layers;
+  layers.model_box = validated_model_box(model);
+  const Mesh local = world_to_box(layers.model_box, model);  // as generate_cage works
+  layers.grid = voxelize(local, make_voxel_frame(own_frame(layers.model_box), voxel_size));
+  layers.parts = decompose(local, layers.grid);
+  frame_to_world(layers.model_box, layers.grid, layers.parts);
+  return layers;
+}
+
+std::vector<Mesh> union_inputs(const PartialCages& partial) {
+  std::vector<Mesh> pieces;
+  if (partial.voxel_hull.F.rows() > 0) pieces.push_back(merge_coplanar_faces(partial.voxel_hull, 1e-9));
+  for (const Mesh& b : partial.boxes) pieces.push_back(b);
+  return pieces;
+}
+
+namespace {
+
+// Voxels, parts, partial cages, union and refinement at r.voxel_size (r.model_box set), with
+// progress from `from` to `to`; fills r's stages and adds to its stage timings (evaluation
+// excluded). All in box coordinates: `model` and r.model_box are in the box's own frame; the
+// union and refinement run in grid coordinates, where the voxel hull's corners are integers
+// (exact in every pose: in box coordinates, rounding made lattice points a little off their
+// lines and planes, differently in each pose, and exact predicates saw contacts in one pose and
+// not in another). The model's clearance structure, in grid coordinates too, builds on a second
+// thread meanwhile.
+void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::function<void(double, const char*)>& step,
+                  double from, double to, SharedMeasure& measure, CageResult& r) {
+  Stopwatch clock;
+  auto at = [&](double t) { return from + t * (to - from); };
+  const VoxelFrame frame = make_voxel_frame(r.model_box, r.voxel_size);
+  std::future<std::unique_ptr<ModelClearance>> clearance_future;
+  if (opt.refine)
+    clearance_future = std::async(std::launch::async, [&model, &frame] {
+      return std::make_unique<ModelClearance>(world_to_grid(frame, model));
+    });
+  step(at(0.0), "voxelizing");
+  r.grid = voxelize(model, frame);
+  r.ms.voxelize += clock.lap();
+
+  step(at(0.1), "decomposing");
+  r.parts = decompose(model, r.grid);
+  r.ms.decompose += clock.lap();
+
+  step(at(0.2), "building partial cages");
+  r.partial = build_partial_cages(r.grid, r.parts);
+  const std::vector<Mesh> pieces = union_inputs(r.partial);
+  r.ms.partial_cages += clock.lap();
+
+  step(at(0.3), "uniting partial cages");
+  UnionResult u = union_meshes(pieces, opt.union_method);
+  r.union_path = u.path;
+  r.union_fallback_reason = u.fallback_reason;
+  r.initial_cage = grid_to_world(frame, u.mesh);
+  r.ms.union_ += clock.lap();
+
+  step(at(0.6), "refining");
+  r.refine_stats = {};
+  r.cage_source = "voxels";
+  if (!opt.refine) {
+    r.cage = r.initial_cage;
+    r.ms.refine += clock.lap();
+    return;
+  }
+  Mesh merged = merge_coplanar_faces(u.mesh, 1e-7, &r.refine_stats);
+  // In voxels, at most a quarter of the grid's longest side: beyond it every collapse the model
+  // allows is taken anyway, and the degenerate-face threshold (which grows with the distance)
+  // refused them all (--delta 100 on cow left the 777-vertex union).
+  const double longest_side = double(frame.interior_dims().maxCoeff());
+  const double delta = std::min((opt.delta == 0.0 ? r.voxel_size : opt.delta) / r.voxel_size, 0.25 * longest_side);
+  if (delta > 0.0) {
+    const std::unique_ptr<ModelClearance> clearance_ptr = clearance_future.get();
+    const ModelClearance& model_clearance = *clearance_ptr;
+    auto refine = [&](Mesh cage, RefineStats* stats) {  // grid coordinates
+      cage = simplify_cage(cage, opt.simplify_distance * delta, model_clearance, stats);
+      cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
+      // Shrinking leaves vertices the first pass could not remove (they sat on the voxel
+      // staircase) on smoother ground: a second pass, measured on the shrunk cage, removes
+      // many. It leaves faces where the first shrink could not reach: tighten again, with a
+      // finer step last.
+      auto simplify_and_tighten = [&](double distance, int min_vertices) {
+        cage = simplify_cage(cage, distance * delta, model_clearance, stats, min_vertices);
+        cage = shrink_toward_model(cage, 0.5, model_clearance, stats);
+        cage = shrink_toward_model(cage, 0.25, model_clearance, stats);
+      };
+      if (opt.resimplify_distance > 0.0) simplify_and_tighten(opt.resimplify_distance, 0);
+      double distance = std::max(opt.simplify_distance, opt.resimplify_distance);
+      for (int pass = 0; pass < kBudgetPasses && opt.max_cage_vertices > 0 && cage.V.rows() > opt.max_cage_vertices &&
+                         distance * delta < longest_side;  // farther allows nothing more
+           ++pass)
+        simplify_and_tighten(distance *= 1.5, opt.max_cage_vertices);
+      return grid_to_world(frame, cage);
+    };
+    // A convex or nearly convex model: its inflated convex hull, refined the same way (on a
+    // second thread), may make the better cage (a ball's voxel staircase costs vertices its
+    // shape does not need). Tried for models of at most 100000 vertices (the hull's time) when
+    // the hull has at most 400 vertices and 3.5 times the union's volume (refinement rarely
+    // wins more back).
+    struct Candidate {
+      Mesh cage;
+      RefineStats stats;
+    };
+    std::future<std::optional<Candidate>> hull_future;
+    if (opt.try_convex_hull && model.V.rows() <= 100000) {
+      const double union_volume = std::abs(signed_volume(merged)) * std::pow(r.voxel_size, 3);
+      hull_future = std::async(std::launch::async, [&, union_volume]() -> std::optional<Candidate> {
+        constexpr Eigen::Index kMaxHullVertices = 400;
+        // Grown about one voxel where the model is thinnest, so that collapses have room.
+        Mesh hull;
+        try {
+          hull = inflated_convex_hull(model, r.voxel_size / r.model_box.half_extents.minCoeff());
+        } catch (const Error&) {  // vertices spanning no volume: no candidate
+          return std::nullopt;
+        }
+        if (hull.V.rows() > kMaxHullVertices || std::abs(signed_volume(hull)) > 3.5 * union_volume)
+          return std::nullopt;
+        Candidate c;
+        // Snapped to 2^-16 voxel, far below the hull's growth: exact binary fractions, the
+        // same in every pose (box-to-grid rounding differs).
+        Mesh grid_hull = world_to_grid(frame, hull);
+        grid_hull.V = (grid_hull.V.array() * 65536.0).round() / 65536.0;
+        c.cage = refine(std::move(grid_hull), &c.stats);
+        // Refinement keeps a cage free of self-intersections if it starts so, and the snap can
+        // fold a sliver face (a nearly flat facet's) over its neighbour; refinement often removes
+        // such a fold (mpi), not always (corner, far pose): a refined hull that meets itself is no
+        // candidate.
+        if (self_intersects(c.cage)) return std::nullopt;
+        (void)measure.get();  // measured on this thread, while the voxel cage is refined
+        return c;
+      });
+    }
+    r.cage = refine(std::move(merged), &r.refine_stats);
+    if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
+      // The stats are those of the cage kept.
+      const ModelMeasure& measured = measure.get();  // E_c does not depend on the frame
+      if (better_cage(cage_quality(hull->cage, measured), int(hull->cage.V.rows()),
+                      cage_quality(r.cage, measured), int(r.cage.V.rows()), opt.max_cage_vertices)) {
+        r.cage = std::move(hull->cage);
+        r.refine_stats = hull->stats;
+        r.cage_source = "convex hull";
+      }
+    }
+  } else {
+    r.cage = grid_to_world(frame, merged);
+  }
+  r.ms.refine += clock.lap();
+}
+
+// The tightening candidate: the model's alpha wrap tightened to `target` vertices (model in box
+// coordinates). Empty when the wrap fails.
+struct TightCandidate {
+  Mesh cage;
+  TightenStats stats;
+  double wrap_ms = 0.0, tighten_ms = 0.0;
+};
+
+using SharedClearance = std::shared_future<std::shared_ptr<const ModelClearance>>;
+
+// The model's clearance structure, built on another thread.
+SharedClearance clearance_of(const Mesh& model) {
+  return std::async(std::launch::async, [&model] { return std::make_shared<const ModelClearance>(model); }).share();
+}
+
+// `clearance`: of `model`, ready by the time the wrap is (built meanwhile on another thread).
+TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int target, const SharedClearance& clearance,
+                              const std::function<bool()>& keep_going) {
+  TightCandidate c;
+  Stopwatch clock;
+  const double diag = bounding_diagonal(model.V);
+  Mesh wrap;
+  try {
+    wrap = wrap_model(model, opt.wrap_alpha * diag, opt.wrap_offset * diag);
+  } catch (const Error&) {
+    return c;
+  }
+  c.wrap_ms = clock.lap();
+  TightenOptions t;
+  t.max_vertices = target;
+  t.sweeps = opt.tighten_sweeps;
+  t.margin = 1e-4 * diag;
+  t.keep_going = keep_going;
+  c.cage = tighten_cage(wrap, model.V, *clearance.get(), t, &c.stats);
+  c.tighten_ms = clock.lap();
+  return c;
+}
+
+}  // namespace
+
+CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, const ProgressCallback& progress) {
+  auto step = [&](double fraction, const char* stage) {
+    if (progress && !progress(fraction, stage)) throw Cancelled();
+  };
+  Stopwatch clock, total;
+  CageResult r;
+  const OrientedBox world_box = validated_model_box(world_model);
+  // The method runs in the box's own frame (box coordinates): a rotated or moved model is the
+  // same model there but for rounding, where in world coordinates rounding decided near ties
+  // (voxel planes a little tilted, folds seen or not by exact predicates) differently in every
+  // pose. The results are mapped to world coordinates at the end.
+  const Mesh model = world_to_box(world_box, world_model);
+  r.model_box = own_frame(world_box);
+
+  // Tightening: with a budget, beside the method from the start (its target is known); without
+  // one, after it. Stopped (Cancelled inside) when the method fails or is cancelled.
+  const bool tighten = opt.tighten && opt.refine && (model.F.rows() == 0 || loose_vertices(model).empty());
+  std::atomic<bool> stop_tight{false};
+  const auto tight_keep_going = [&stop_tight] { return !stop_tight.load(); };
+  std::future<TightCandidate> tight_run;
+  const bool tighten_beside = tighten && opt.max_cage_vertices > 0;
+  if (tighten_beside) {
+    // Two threads in all: the wrap, and here the clearance structure and then the method (a
+    // third thread slowed the wrap by half).
+    std::promise<std::shared_ptr<const ModelClearance>> clearance;
+    const SharedClearance ready = clearance.get_future().share();
+    tight_run = std::async(std::launch::async, [&, ready] {
+      try {
+        return tightened_wrap(model, opt, opt.max_cage_vertices, ready, tight_keep_going);
+      } catch (const Cancelled&) {  // the method failed or was cancelled
+        return TightCandidate{};
+      } catch (const std::exception&) {  // no candidate: the method's cage is kept
+        return TightCandidate{};
+      }
+    });
+    try {
+      clearance.set_value(std::make_shared<const ModelClearance>(model));
+    } catch (...) {
+      clearance.set_exception(std::current_exception());
+    }
+  }
+  struct StopTightOnExit {  // a failed or cancelled method stops the tightening before waiting
+    std::atomic<bool>& stop;
+    ~StopTightOnExit() { stop = true; }
+  } stop_tight_on_exit{stop_tight};
+
+  // Beside it the method goes as far as the union (the viewer's layers) on one thread (one
+  // auto-size finalist); it refines only when the tightening gives no cage within the budget.
+  GenerateOptions method_opt = opt;
+  if (tighten_beside) method_opt.refine = false;
+
+  step(0.0, "choosing voxel size");
+  if (opt.voxel_size != 0.0) {
+    r.voxel_size = opt.voxel_size;
+  } else if (opt.resolution != 0) {
+    r.voxel_size = voxel_size_for_resolution(r.model_box, opt.resolution);
+  } else {
+    r.auto_sized = true;
+    r.auto_size = auto_voxel_size(model, r.model_box, opt.auto_size,
+                                  [&](double f) { return !progress || progress(0.3 * f, "auto voxel size"); });
+    r.voxel_size = r.auto_size.voxel_size;
+  }
+  (void)make_voxel_frame(r.model_box, r.voxel_size);  // a bad size or a grid over the cap throws here
+  r.ms.auto_size = clock.lap();
+
+  // Unconverged auto size: Algorithm 1's pick is a guess from partial-cage volumes, which favour
+  // coarse grids whose few vertices cannot follow the model. The finest candidate step, when it
+  // is over 10% finer, is carried through too, and the better cage is kept (better_cage).
+  // A failure at the finer size keeps the first cage.
+  // The two sizes run at once (a single run leaves the second core idle most of the time):
+  // the finer on another thread, which reports progress only once the first is done (so that
+  // one thread at a time calls `progress`) and stops at its next stage when the first stops.
+  const double finest =
+      r.auto_sized && !r.auto_size.converged && opt.refine && !tighten_beside ? r.auto_size.finest_candidate : 0.0;
+  const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
+  SharedMeasure measure(model);
+
+  CageResult fine;
+  std::future<void> fine_run;
+  std::atomic<bool> first_done{false}, stop_fine{false};
+  if (second) {
+    fine = r;
+    fine.voxel_size = finest;
+    fine_run = std::async(std::launch::async, [&] {
+      const auto fine_step = [&](double fraction, const char* stage) {
+        if (stop_fine) throw Cancelled();
+        if (first_done) step(fraction, stage);
+      };
+      try {
+        cage_at_size(model, method_opt, fine_step, 0.6, 0.9, measure, fine);
+      } catch (const Error&) {  // a failure at the finer size keeps the first cage
+        fine.cage = Mesh();
+      }
+    });
+  }
+  try {
+    cage_at_size(model, method_opt, step, 0.3, second ? 0.6 : 0.9, measure, r);
+  } catch (...) {
+    stop_fine = true;  // fine_run's destructor waits for it
+    throw;
+  }
+  first_done = true;
+  if (second) fine_run.get();
+  if (second && fine.cage.V.rows() > 0) {
+    const ModelMeasure& measured = measure.get();
+    const double q_chosen = cage_quality(r.cage, measured), q_fine = cage_quality(fine.cage, measured);
+    const std::vector<SizeFinalist> finalists = {{r.voxel_size, q_chosen, int(r.cage.V.rows())},
+                                                 {finest, q_fine, int(fine.cage.V.rows())}};
+    StageTimings both = r.ms;  // the stages of both runs (auto size once)
+    both.voxelize += fine.ms.voxelize;
+    both.decompose += fine.ms.decompose;
+    both.partial_cages += fine.ms.partial_cages;
+    both.union_ += fine.ms.union_;
+    both.refine += fine.ms.refine;
+    if (better_cage(q_fine, int(fine.cage.V.rows()), q_chosen, int(r.cage.V.rows()), opt.max_cage_vertices))
+      r = std::move(fine);
+    r.auto_finalists = finalists;
+    r.ms = both;
+  }
+
+  if (tighten) {
+    TightCandidate tight;
+    if (tight_run.valid()) {
+      tight = tight_run.get();
+      r.tighten_target = opt.max_cage_vertices;
+      if (tight.cage.V.rows() == 0 || tight.cage.V.rows() > r.tighten_target) {
+        // No tightened cage within the budget: the method's own refined cage, as without tightening.
+        step(0.85, "refining");
+        cage_at_size(model, opt, step, 0.85, 0.9, measure, r);
+        r.method_volume = std::abs(signed_volume(r.cage));
+      }
+    } else {
+      step(0.85, "tightening");
+      r.tighten_target = int(r.cage.V.rows());
+      r.method_volume = std::abs(signed_volume(r.cage));
+      try {
+        tight = tightened_wrap(model, opt, r.tighten_target, clearance_of(model),
+                               [&] { return !progress || progress(0.85, "tightening"); });
+      } catch (const Error&) {  // no candidate: the method's cage is kept
+      }
+    }
+    r.ms.wrap = tight.wrap_ms;
+    r.ms.tighten = tight.tighten_ms;
+    r.tighten_stats = tight.stats;
+    if (tight.cage.V.rows() > 0) {
+      // Without a budget the method's count is one: the tightened cage may not have more.
+      r.tightened_volume = std::abs(signed_volume(tight.cage));
+      const bool method_over = r.cage.V.rows() > r.tighten_target;  // the unrefined union beside a budget
+      const bool tight_over = tight.cage.V.rows() > r.tighten_target;
+      if ((method_over && !tight_over) ||
+          (method_over == tight_over && (r.method_volume == 0.0 || r.tightened_volume < r.method_volume))) {
+        r.cage = std::move(tight.cage);
+        r.cage_source = "tightened wrap";
+      }
+    }
+  }
+
+  r.model_box = world_box;
+  frame_to_world(world_box, r.grid, r.parts);
+  r.initial_cage = box_to_world(world_box, r.initial_cage);
+  const Mesh box_cage = std::move(r.cage);
+  r.cage = box_to_world(world_box, box_cage);
+  r.max_cage_vertices = std::max(0, opt.max_cage_vertices);
+  r.vertex_budget_met = r.max_cage_vertices == 0 || r.cage.V.rows() <= r.max_cage_vertices;
+
+  if (opt.evaluate) {
+    step(0.9, "checking the cage");
+    Stopwatch check;
+    // E_c in the box frame, from the model's measure if a comparison took it already (orienting
+    // a 1.2M-triangle model for its moments takes 0.3 s); the checks on what is returned.
+    r.evaluation = evaluate_quality(box_cage, measure.get());
+    r.evaluation.checks = check_cage(r.cage, world_model);
+    r.ms.evaluate = check.lap();
+  }
+  r.ms.total = total.lap();
+  step(1.0, "done");
+  return r;
+}
+
+}  // namespace cagekit

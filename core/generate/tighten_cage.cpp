@@ -1,0 +1,370 @@
+#include "core/generate/tighten_cage.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "core/generate/cage_editing.hpp"
+#include "core/generate/linear_program.hpp"
+
+namespace cagekit {
+namespace {
+
+using namespace detail;
+
+// The corners of face f, in order.
+void corners(const OMesh& m, OMesh::FaceHandle f, Vec3* c) {
+  int k = 0;
+  for (auto v : m.fv_range(f)) c[k++] = pos(m, v);
+}
+
+// Minus the gradient of the cage's volume with respect to v's position (sum of the areas times
+// normals of its faces, over 2): the direction in which moving v removes the most volume.
+Vec3 inward_direction(const OMesh& m, VH v) {
+  Vec3 g = Vec3::Zero();
+  for (auto f : m.vf_range(v)) {
+    Vec3 c[3];
+    corners(m, f, c);
+    g += (c[1] - c[0]).cross(c[2] - c[0]);
+  }
+  const double len = g.norm();
+  return len > 0.0 ? Vec3(-g / len) : Vec3::Zero();
+}
+
+// Moves v along `dir` as far as the editor allows, up to `reach`: the shortest step first (most
+// vertices already rest on the model), then bisection between the longest step allowed and the
+// shortest refused. Every tested position keeps `margin` more room. Returns whether v moved.
+bool move_inward(OMesh& m, SafeCageEditor& editor, VH v, const Vec3& dir, double reach, double margin) {
+  const Vec3 p0 = pos(m, v);
+  auto allowed = [&](double t) { return editor.allows(v, p0 + t * dir, HH(), (t + margin) / t); };
+  double good = reach / 64.0, bad = reach;
+  if (!allowed(good)) return false;
+  if (allowed(bad)) good = bad;
+  else
+    for (int i = 0; i < 6; ++i) {
+      const double t = 0.5 * (good + bad);
+      (allowed(t) ? good : bad) = t;
+    }
+  const Vec3 target = p0 + good * dir;
+  editor.before_change(v);
+  m.set_point(v, {target.x(), target.y(), target.z()});
+  editor.after_change(v);
+  return true;
+}
+
+// A uniform hash grid of the model's vertices, for the points under a fan.
+class PointGrid {
+ public:
+  // Keeps at most `per_cell` points of each cell (a dense model's points say the same thing).
+  PointGrid(const Points& p, double cell, size_t per_cell) : p_(p), inv_(1.0 / cell) {
+    for (Eigen::Index i = 0; i < p.rows(); ++i) {
+      std::vector<int>& c = cells_[key(p.row(i).transpose())];
+      if (c.size() < per_cell) c.push_back(int(i));
+    }
+  }
+  template <class Visit>
+  void for_each_in(const Vec3& lo, const Vec3& hi, Visit visit) const {
+    const Eigen::Vector3i a = cell(lo), b = cell(hi);
+    if ((b - a).cast<long>().prod() > 4096) return;  // a box far larger than the fan's: none
+    for (int z = a.z(); z <= b.z(); ++z)
+      for (int y = a.y(); y <= b.y(); ++y)
+        for (int x = a.x(); x <= b.x(); ++x) {
+          auto it = cells_.find(pack(x, y, z));
+          if (it == cells_.end()) continue;
+          for (int i : it->second) {
+            const Vec3 q = p_.row(i).transpose();
+            if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) visit(q);
+          }
+        }
+  }
+
+ private:
+  Eigen::Vector3i cell(const Vec3& q) const { return (q * inv_).array().floor().cast<int>(); }
+  static uint64_t pack(int x, int y, int z) {
+    return (uint64_t(uint32_t(x) & 0x1fffff) << 42) | (uint64_t(uint32_t(y) & 0x1fffff) << 21) | uint64_t(uint32_t(z) & 0x1fffff);
+  }
+  uint64_t key(const Vec3& q) const {
+    const Eigen::Vector3i c = cell(q);
+    return pack(c.x(), c.y(), c.z());
+  }
+  const Points& p_;
+  double inv_;
+  std::unordered_map<uint64_t, std::vector<int>> cells_;
+};
+
+using FanEdges = std::vector<std::array<Vec3, 2>>;  // faces (p, a, b) around a point p, as (a, b)
+
+// Where p should go to remove the most volume with the fan's other corners fixed and the
+// model's vertices kept behind its faces: a linear program over x in p's box of half-size
+// `reach`. Each model vertex q under a face (p, a, b) (its projection inside the face, a
+// little grown, and behind it) must stay behind (x, a, b) by `margin`: det(a - q, b - q, x - q)
+// is linear in x. Returns p when the program has no solution.
+Vec3 volume_optimal_position(const Vec3& p, const FanEdges& fan, double reach, double margin,
+                             const PointGrid& points, std::vector<double>& rows, std::vector<double>& rhs) {
+  rows.clear();
+  rhs.clear();
+  Vec3 gradient = Vec3::Zero();
+  Vec3 lo = p - Vec3::Constant(reach), hi = p + Vec3::Constant(reach);
+  struct Face {
+    Vec3 a, b, n;
+    double inv_len, area2;
+  };
+  Face faces[32];
+  int n_faces = 0;
+  if (fan.size() > 32) return p;  // a vertex this busy is left alone
+  for (const auto& [a, b] : fan) {
+    const Vec3 n = (a - p).cross(b - p);
+    gradient += n;
+    lo = lo.cwiseMin(a.cwiseMin(b)), hi = hi.cwiseMax(a.cwiseMax(b));
+    const double area2 = n.squaredNorm();
+    if (area2 > 0.0) faces[n_faces++] = {a, b, n, 1.0 / std::sqrt(area2), area2};
+  }
+  points.for_each_in(lo - Vec3::Constant(reach), hi + Vec3::Constant(reach), [&](const Vec3& q) {
+    for (int f = 0; f < n_faces; ++f) {
+      const Face& t = faces[f];
+      const double depth = t.n.dot(p - q) * t.inv_len;  // > 0: q behind the face
+      if (depth < 0.0 || depth > 2.0 * reach) continue;
+      // Barycentric coordinates of q's projection, each at least -0.1.
+      const Vec3 aq = t.a - q, bq = t.b - q, pq = p - q;
+      const Vec3 row = aq.cross(bq);
+      if (t.n.dot(row) < -0.1 * t.area2 || t.n.dot(bq.cross(pq)) < -0.1 * t.area2 ||
+          t.n.dot(pq.cross(aq)) < -0.1 * t.area2)
+        continue;
+      const double len = row.norm();
+      if (len == 0.0) continue;
+      // q behind (x, a, b): row . (x - q) >= 0, with room: row . x >= row . q + margin |row|.
+      for (int k = 0; k < 3; ++k) rows.push_back(row[k] / len);
+      rhs.push_back(row.dot(q) / len + margin);
+    }
+  });
+  // About p, for conditioning.
+  for (size_t r = 0; r < rhs.size(); ++r) rhs[r] -= rows[3 * r] * p.x() + rows[3 * r + 1] * p.y() + rows[3 * r + 2] * p.z();
+  double x[3];
+  const Vec3 box_lo = Vec3::Constant(-reach), box_hi = Vec3::Constant(reach);
+  if (!minimize_linear(3, rows, rhs, gradient.data(), box_lo.data(), box_hi.data(), x)) return p;
+  return p + Vec3(x[0], x[1], x[2]);
+}
+
+FanEdges fan_edges(const OMesh& m, VH v) {
+  FanEdges fan;
+  for (auto h : m.voh_range(v))
+    fan.push_back({pos(m, m.to_vertex_handle(h)), pos(m, m.to_vertex_handle(m.next_halfedge_handle(h)))});
+  return fan;
+}
+
+// Where to put the vertex that collapsing h (v0 -> v1) leaves, and the volume the collapse adds.
+struct Placement {
+  bool feasible = false;
+  Vec3 x = Vec3::Zero();
+  double added_volume = 0.0;
+};
+
+// Progressive-hull placement: minimise the volume of the new faces around x subject to x lying
+// on or outside the plane of every face around v0 and v1 (then the new surface stays outside
+// the old one near the edge), within a box of the two stars grown by half its size. Volumes are
+// taken relative to the edge's midpoint (the LP in coordinates about it: better conditioned).
+Placement place_collapse(const OMesh& m, HH h, std::vector<double>& rows, std::vector<double>& rhs) {
+  const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
+  const Vec3 mid = 0.5 * (pos(m, v0) + pos(m, v1));
+  rows.clear();
+  rhs.clear();
+  Vec3 gradient = Vec3::Zero(), lo = Vec3::Constant(1e300), hi = -lo;
+  double old_volume = 0.0;
+  for (const VH v : {v0, v1})
+    for (auto f : m.vf_range(v)) {
+      Vec3 c[3];
+      corners(m, f, c);
+      for (Vec3& p : c) p -= mid, lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      const Vec3 n = (c[1] - c[0]).cross(c[2] - c[0]);
+      const double len = n.norm();
+      bool shared = false;  // a face around both endpoints: counted once, vanishes
+      for (auto g : m.vf_range(v == v0 ? v1 : v0)) shared |= g == f;
+      if (!(v == v1 && shared)) old_volume += c[0].dot(c[1].cross(c[2])) / 6.0;
+      if (len > 0.0) {
+        for (int k = 0; k < 3; ++k) rows.push_back(n[k] / len);
+        rhs.push_back(n.dot(c[0]) / len);
+      }
+      if (shared) continue;
+      // The face (v, a, b) becomes (x, a, b): volume x . (a x b) / 6 about the midpoint.
+      Vec3 a, b;
+      for (auto hh : m.fh_range(f))
+        if (m.from_vertex_handle(hh) == v) {
+          a = pos(m, m.to_vertex_handle(hh)) - mid;
+          b = pos(m, m.to_vertex_handle(m.next_halfedge_handle(hh))) - mid;
+        }
+      gradient += a.cross(b) / 6.0;
+    }
+  const Vec3 grow = 0.5 * (hi - lo);
+  lo -= grow, hi += grow;
+  Placement p;
+  double x[3];
+  p.feasible = minimize_linear(3, rows, rhs, gradient.data(), lo.data(), hi.data(), x);
+  if (!p.feasible) return p;
+  p.x = mid + Vec3(x[0], x[1], x[2]);
+  p.added_volume = gradient.dot(p.x - mid) - old_volume;
+  return p;
+}
+
+// Moves v towards `goal`, as far along the segment as the editor allows (the whole way, or
+// the farthest of halvings, or not at all). Returns whether v moved.
+bool move_toward(OMesh& m, SafeCageEditor& editor, VH v, const Vec3& goal, double margin) {
+  const Vec3 p0 = pos(m, v);
+  const double len = (goal - p0).norm();
+  if (!(len > 1e-3 * margin)) return false;
+  for (double t = 1.0; t >= 1.0 / 16; t *= 0.5) {
+    const Vec3 target = p0 + t * (goal - p0);
+    if (!editor.allows(v, target, HH(), (t * len + margin) / (t * len))) continue;
+    editor.before_change(v);
+    m.set_point(v, {target.x(), target.y(), target.z()});
+    editor.after_change(v);
+    return true;
+  }
+  return false;
+}
+
+// Signed volume the flip of e adds: the tetrahedron (a, b, c, d) of its two faces.
+double flip_added_volume(const OMesh& m, OMesh::EdgeHandle e) {
+  const HH h = m.halfedge_handle(e, 0), o = m.halfedge_handle(e, 1);
+  const Vec3 a = pos(m, m.from_vertex_handle(h)), b = pos(m, m.to_vertex_handle(h));
+  const Vec3 c = pos(m, m.to_vertex_handle(m.next_halfedge_handle(h)));
+  const Vec3 d = pos(m, m.to_vertex_handle(m.next_halfedge_handle(o)));
+  // Old faces (a, b, c), (b, a, d); new (a, d, c), (d, b, c). About a, only (d, b, c) counts.
+  return (d - a).dot((b - a).cross(c - a)) / 6.0;
+}
+
+
+// Adds the time from construction to destruction to a counter (milliseconds).
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total) : total_(total) {}
+  ~Stopwatch() { total_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+double mean_edge_length(const OMesh& m) {
+  double sum = 0.0;
+  size_t edges = 0;
+  for (auto e : m.edges()) sum += m.calc_edge_length(e), ++edges;
+  return sum / double(std::max<size_t>(1, edges));
+}
+
+// v to its volume-optimal position, or as far towards it as allowed, or else along its inward
+// direction. Returns whether v moved.
+bool relocate(OMesh& m, SafeCageEditor& editor, VH v, const PointGrid& grid, double margin, std::vector<double>& rows,
+              std::vector<double>& rhs) {
+  double reach = 0.0;
+  int n = 0;
+  for (auto u : m.vv_range(v)) reach += (pos(m, u) - pos(m, v)).norm(), ++n;
+  reach = n > 0 ? 0.5 * reach / n : 0.0;
+  if (!(reach > 0.0)) return false;
+  const Vec3 goal = volume_optimal_position(pos(m, v), fan_edges(m, v), reach, margin, grid, rows, rhs);
+  const Vec3 dir = inward_direction(m, v);
+  // The volume is linear in v's position: a move removes volume when it has a part along dir
+  // (v itself may break the linearised constraints, so the optimum may lie uphill).
+  return ((goal - pos(m, v)).dot(dir) > 0.0 && move_toward(m, editor, v, goal, margin)) ||
+         (dir.squaredNorm() > 0.0 && move_inward(m, editor, v, dir, reach, margin));
+}
+
+// Collapses, least added volume first, until the cage has `target` vertices or no collapse is
+// allowed; each merged vertex is then relocated (see relocate). (A collapse changes the
+// placements of the ring's other edges too; their queue
+// entries keep the older cost, and a placement is computed anew when an edge comes up.)
+void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen::Index target, double volume_step,
+                 const TightenOptions& opt, TightenStats& s, const Points& model_vertices) {
+  const Stopwatch clock(s.collapse_ms);
+  std::vector<double> rows, rhs;
+  Vec3 placed;
+  // The model's vertices for relocating merged vertices, gridded as for the edges at the target
+  // count (edge lengths grow with the square root of the vertex ratio).
+  const double target_edge = mean_edge_length(m) * std::sqrt(double(vertices) / double(std::max<Eigen::Index>(target, 4)));
+  const PointGrid grid(model_vertices, std::max(0.25 * target_edge, 1e-9), 4);
+  s.collapses += queue_collapse(
+      m, std::numeric_limits<double>::max(), volume_step,
+      [&](HH h) {
+        const Placement p = place_collapse(m, h, rows, rhs);
+        return p.feasible ? p.added_volume : std::numeric_limits<double>::infinity();
+      },
+      [&](HH h) {
+        if (opt.keep_going && !opt.keep_going()) throw Cancelled();
+        if (vertices <= target || !topology_allows(m, h)) return false;
+        const Placement p = place_collapse(m, h, rows, rhs);
+        if (!p.feasible || !editor.allows_collapse_to(h, p.x)) return false;
+        placed = p.x;
+        return true;
+      },
+      [&](VH v0, VH) { editor.before_change(v0); },
+      [&](VH, VH v1) {
+        m.set_point(v1, {placed.x(), placed.y(), placed.z()});
+        editor.after_change(v1);
+        --vertices;
+        if (relocate(m, editor, v1, grid, opt.margin, rows, rhs)) ++s.moves;
+      });
+}
+
+// Up to `sweeps` rounds: every vertex to its volume-optimal position (or as far towards it as
+// allowed, or else along its inward direction), then every flip that removes volume. A vertex
+// is tried again only if it or a neighbour changed in the last round.
+void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int sweeps, double volume_step,
+           const TightenOptions& opt, TightenStats& s) {
+  const Stopwatch clock(s.sweep_ms);
+  // A few model vertices per cell of a quarter edge: a dense model's vertices say the same
+  // thing, and the exact tests see every triangle.
+  const PointGrid grid(model_vertices, std::max(0.25 * mean_edge_length(m), 1e-9), 4);
+  std::vector<double> rows, rhs;
+  std::vector<uint8_t> active(m.n_vertices(), 1), next(m.n_vertices(), 0);
+  auto touch = [&](VH v) {
+    next[size_t(v.idx())] = 1;
+    for (auto u : m.vv_range(v)) next[size_t(u.idx())] = 1;
+  };
+  for (int round = 0; round < sweeps; ++round) {
+    int changed = 0;
+    std::fill(next.begin(), next.end(), 0);
+    for (auto v : m.vertices()) {
+      if (!active[size_t(v.idx())]) continue;
+      if (opt.keep_going && !opt.keep_going()) throw Cancelled();
+      if (relocate(m, editor, v, grid, opt.margin, rows, rhs)) ++s.moves, ++changed, touch(v);
+    }
+    for (auto e : m.edges()) {
+      if (!(flip_added_volume(m, e) < -volume_step) || !editor.allows_flip(e)) continue;
+      editor.flip(e);
+      ++s.flips, ++changed;
+      touch(m.from_vertex_handle(m.halfedge_handle(e, 0))), touch(m.to_vertex_handle(m.halfedge_handle(e, 0)));
+    }
+    if (changed == 0) break;
+    active.swap(next);
+  }
+}
+
+}  // namespace
+
+Mesh tighten_cage(const Mesh& cage, const Points& model_vertices, const ModelClearance& model,
+                  const TightenOptions& opt, TightenStats* stats) {
+  OMesh m = to_openmesh(cage);
+  const double diag = bounding_diagonal(cage.V);
+  const double volume_step = 1e-12 * diag * diag * diag;  // volumes below this are ties
+  SafeCageEditor editor(m, model, std::pow(1e-10 * diag * diag, 2));
+  editor.min_angle_sine = std::sin(opt.min_angle_degrees * M_PI / 180.0);
+  TightenStats s;
+  Eigen::Index vertices = cage.V.rows();
+  const Eigen::Index target = opt.max_vertices;
+  // Through twice and 1.4 times the budget first, tightened there: the later collapses then
+  // start from a surface that rests on the model rather than at the start cage's distance.
+  for (const double factor : {2.0, 1.4}) {
+    const Eigen::Index step_target = Eigen::Index(factor * double(target));
+    if (target == 0 || vertices <= step_target) continue;
+    collapse_to(m, editor, vertices, step_target, volume_step, opt, s, model_vertices);
+    sweep(m, editor, model_vertices, 2, volume_step, opt, s);
+  }
+  if (target > 0) collapse_to(m, editor, vertices, target, volume_step, opt, s, model_vertices);
+  sweep(m, editor, model_vertices, opt.sweeps, volume_step, opt, s);
+  s.refused = editor.refused;
+  if (stats) *stats = s;
+  return from_openmesh(m);
+}
+
+}  // namespace cagekit

@@ -1,0 +1,127 @@
+#include "core/generate/voxelize.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace cagekit {
+namespace {
+
+// Projections of the triangle and of the box onto `axis` must overlap.
+inline bool overlap_on_axis(const Vec3& axis, const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                            const Vec3& half) {
+  const double p0 = axis.dot(v0), p1 = axis.dot(v1), p2 = axis.dot(v2);
+  const double r = half.x() * std::abs(axis.x()) + half.y() * std::abs(axis.y()) +
+                   half.z() * std::abs(axis.z());
+  const double lo = std::min({p0, p1, p2}), hi = std::max({p0, p1, p2});
+  return !(lo > r || hi < -r);
+}
+
+}  // namespace
+
+bool triangle_overlaps_box(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center,
+                           const Vec3& half) {
+  const Vec3 v0 = a - center, v1 = b - center, v2 = c - center;
+  // 1. The box's face normals.
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::min({v0[k], v1[k], v2[k]}), hi = std::max({v0[k], v1[k], v2[k]});
+    if (lo > half[k] || hi < -half[k]) return false;
+  }
+  const Vec3 e0 = v1 - v0, e1 = v2 - v1, e2 = v0 - v2;
+  // 2. The triangle's normal.
+  const Vec3 n = e0.cross(e1);
+  if (n.squaredNorm() > 0 && !overlap_on_axis(n, v0, v1, v2, half)) return false;
+  // 3. Cross products of the edges with the box axes.
+  const std::array<Vec3, 3> edges{e0, e1, e2};
+  for (const Vec3& e : edges)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 axis = e.cross(Vec3::Unit(k));
+      if (axis.squaredNorm() > 1e-30 && !overlap_on_axis(axis, v0, v1, v2, half)) return false;
+    }
+  return true;
+}
+
+void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec3& b, const Vec3& c,
+                               const std::function<void(int, int, int)>& visit,
+                               const std::function<bool(int, int, int)>& wanted) {
+  const Vec3 ga = frame.to_grid(a), gb = frame.to_grid(b), gc = frame.to_grid(c);
+  const Vec3 lo = ga.cwiseMin(gb).cwiseMin(gc), hi = ga.cwiseMax(gb).cwiseMax(gc);
+  int i0[3], i1[3];
+  for (int k = 0; k < 3; ++k) {
+    i0[k] = std::max(0, int(std::floor(lo[k] - kOverlapTolerance)));
+    i1[k] = std::min(frame.dims[k] - 1, int(std::floor(hi[k] + kOverlapTolerance)));
+  }
+  const bool single = i0[0] == i1[0] && i0[1] == i1[1] && i0[2] == i1[2];
+  const Vec3 half = Vec3::Constant(0.5 + kOverlapTolerance);
+  for (int k = i0[2]; k <= i1[2]; ++k)
+    for (int j = i0[1]; j <= i1[1]; ++j)
+      for (int i = i0[0]; i <= i1[0]; ++i)
+        if ((!wanted || wanted(i, j, k)) &&
+            (single || triangle_overlaps_box(ga, gb, gc, Vec3(i + 0.5, j + 0.5, k + 0.5), half)))
+          visit(i, j, k);
+}
+
+Eigen::Vector3i voxel_of_point(const VoxelFrame& frame, const Vec3& p) {
+  const Vec3 g = frame.to_grid(p);
+  Eigen::Vector3i v;
+  for (int k = 0; k < 3; ++k) v[k] = std::clamp(int(std::floor(g[k])), 0, frame.dims[k] - 1);
+  return v;
+}
+
+VoxelGrid voxelize(const Mesh& model, const VoxelFrame& frame) {
+  VoxelGrid grid;
+  grid.frame = frame;
+  grid.label.assign(size_t(frame.count()), VoxelClass::Outer);
+  auto* label = reinterpret_cast<uint8_t*>(grid.label.data());
+  const uint8_t surface = uint8_t(VoxelClass::Surface);
+
+  if (model.F.rows() > 0) {
+    const Eigen::Index nf = model.F.rows();
+#pragma omp parallel for schedule(dynamic, 4096)
+    for (Eigen::Index f = 0; f < nf; ++f) {
+      for_each_overlapped_voxel(frame, vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)),
+                                vertex(model, model.F(f, 2)), [&](int i, int j, int k) {
+                                  const int64_t id = frame.index(i, j, k);
+#pragma omp atomic write
+                                  label[id] = surface;
+                                });
+    }
+  }
+  // Loose points (a point cloud, or stray vertices): the voxel holding each point, and its
+  // neighbours when the point lies on their shared boundary (within the overlap tolerance).
+  for (int v : loose_vertices(model)) {
+    const Vec3 p = vertex(model, v);
+    for_each_overlapped_voxel(frame, p, p, p, [&](int i, int j, int k) { label[frame.index(i, j, k)] = surface; });
+  }
+
+  // Flood the outside from the padding layer, 6-neighbourhood, through non-surface voxels.
+  std::vector<uint8_t> reached(size_t(frame.count()), 0);
+  std::vector<int64_t> stack;
+  const Eigen::Vector3i d = frame.dims;
+  auto push = [&](int i, int j, int k) {
+    const int64_t id = frame.index(i, j, k);
+    if (!reached[id] && label[id] != surface) {
+      reached[id] = 1;
+      stack.push_back(id);
+    }
+  };
+  for (int k = 0; k < d.z(); ++k)
+    for (int j = 0; j < d.y(); ++j)
+      for (int i = 0; i < d.x(); ++i)
+        if (i == 0 || j == 0 || k == 0 || i == d.x() - 1 || j == d.y() - 1 || k == d.z() - 1)
+          push(i, j, k);
+  while (!stack.empty()) {
+    const Eigen::Vector3i c = frame.cell(stack.back());
+    stack.pop_back();
+    for (int n = 0; n < 6; ++n) {
+      const int i = c.x() + kNeighbourOffsets[n][0], j = c.y() + kNeighbourOffsets[n][1],
+                k = c.z() + kNeighbourOffsets[n][2];
+      if (frame.in_grid(i, j, k)) push(i, j, k);
+    }
+  }
+  for (size_t id = 0; id < grid.label.size(); ++id)
+    if (label[id] != surface && !reached[id]) grid.label[id] = VoxelClass::Inner;
+  return grid;
+}
+
+}  // namespace cagekit

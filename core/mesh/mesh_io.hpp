@@ -1,0 +1,38 @@
+// Reading and writing meshes (OBJ, OFF, PLY, STL) through OpenMesh.
+#pragma once
+#include <string>
+
+#include "core/mesh/mesh.hpp"
+
+namespace cagekit {
+
+// Reads a mesh; polygons are fan-triangulated, a file with vertices and no faces is a point cloud.
+// Throws Error (one line: file name and problem) for a missing, unreadable, empty, truncated or
+// unsupported file, an unknown extension, NaN or infinite coordinates, coordinates beyond 1e150,
+// and face indices out of range. Faces with a repeated vertex are dropped (they bound no area).
+// ASCII OBJ, OFF and PLY coordinates are read as doubles (OpenMesh reads them as float).
+Mesh load_mesh(const std::string& path);
+
+// Writes a triangle mesh; the format follows the extension (.obj .off .ply .stl, any case).
+// The file is written to a temporary sibling and renamed into place, so a failure (bad path,
+// full disk) never leaves a half-written file where `path` was. Throws Error on failure.
+// Vertex order and faces are kept, manifold or not. OBJ, OFF and PLY are ASCII with 17 digits
+// (doubles round-trip); STL is binary, float by the format.
+void save_mesh(const Mesh& mesh, const std::string& path);
+
+// True when the extension is one save_mesh/load_mesh understands.
+bool is_supported_mesh_extension(const std::string& path);
+
+// Writes `text` to `path` atomically (temporary sibling + rename). Throws Error on failure, and
+// for a folder. A symbolic link stays one: its target is written.
+void write_file_atomically(const std::string& path, const std::string& text);
+// The file that writing `path` replaces: absolute, normalised, through a chain of symbolic
+// links (a link stays one; its final target is written).
+std::string file_written_by(const std::string& path);
+// `a` and `b` name one file, existing or not (spelt differently, or through links).
+bool same_file(const std::string& a, const std::string& b);
+// Throws the error write_file_atomically would give when `path`'s folder is missing or not
+// writable (by creating and removing a temporary sibling): lets a tool refuse before long work.
+void check_writable(const std::string& path);
+
+}  // namespace cagekit

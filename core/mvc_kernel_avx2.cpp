@@ -1,2 +1,0 @@
-#define MVC_KERNEL_NAME mvc_evaluate_avx2
-#include "mvc_kernel_impl.inc"
