@@ -380,7 +380,10 @@ void push_undo(EditorState& s, const Points& before) {
 
 void undo_edit(EditorState& s) {
   DeformState& d = s.deform;
-  end_tool(s, false);
+  if (deform_dragging(s)) {  // in a grab, rotate, scale or drag, undo only cancels it (as Blender)
+    end_tool(s, false);
+    return;
+  }
   if (d.undo.empty()) return;
   s.notice.clear();  // about the cage before
   d.redo.push_back(d.cage);
@@ -391,7 +394,10 @@ void undo_edit(EditorState& s) {
 
 void redo_edit(EditorState& s) {
   DeformState& d = s.deform;
-  end_tool(s, false);
+  if (deform_dragging(s)) {  // as undo: only the transform is cancelled
+    end_tool(s, false);
+    return;
+  }
   if (d.redo.empty()) return;
   s.notice.clear();  // about the cage before
   d.undo.push_back(d.cage);

@@ -207,3 +207,33 @@ TEST(SortCanonically, AnyOrderGivesTheSameMesh) {
   EXPECT_EQ(corner_triples(a), corner_triples(ball));
 }
 
+
+// Regression (issue 18, bug 5): a PNG renamed to .stl said "the file holds no vertices".
+TEST(MeshIo, NonStlFileNamedStlSaysItIsNotStl) {
+  const std::string path = (fs::temp_directory_path() / "cagekit-renamed-image.stl").string();
+  {
+    std::ofstream out(path, std::ios::binary);
+    const char png[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x02\0\0\0";
+    out.write(png, sizeof png - 1);
+    for (int i = 0; i < 300; ++i) out.put(char(i * 37));
+  }
+  try {
+    (void)load_mesh(path);
+    ADD_FAILURE() << "a PNG loaded as STL";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("not an STL file"), std::string::npos) << what;
+    EXPECT_NE(what.find("PNG"), std::string::npos) << what;
+  }
+  // Real STL files, binary and ASCII, still load.
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 1);
+  save_mesh(ball, path);
+  EXPECT_EQ(load_mesh(path).F.rows(), ball.F.rows());
+  {
+    std::ofstream out(path);
+    out << "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+           "  endloop\n endfacet\nendsolid t\n";
+  }
+  EXPECT_EQ(load_mesh(path).F.rows(), 1);
+  fs::remove(path);
+}

@@ -582,6 +582,29 @@ bool is_supported_mesh_extension(const std::string& path) {
   return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
 }
 
+namespace {
+
+// A .stl file is ASCII STL ("solid", then facets) or binary STL (80-byte header, a triangle
+// count, 50 bytes a triangle: the size says which). Anything else (a renamed image, say) is
+// refused as what it is, not read as an empty mesh.
+void check_stl_format(const std::string& path, const std::string& text) {
+  if (text.size() >= 84) {
+    uint32_t triangles = 0;
+    std::memcpy(&triangles, text.data() + 80, 4);  // little-endian, as the format and x86
+    if (84.0 + 50.0 * double(triangles) == double(text.size())) return;
+  }
+  const size_t start = text.find_first_not_of(" \t\r\n");
+  if (start != std::string::npos && text.compare(start, 5, "solid") == 0 &&
+      (text.find("facet", start) != std::string::npos || text.find("endsolid", start + 5) != std::string::npos))
+    return;
+  std::string what = "it is neither ASCII STL (\"solid\" and facets) nor binary STL (84 bytes plus 50 a triangle)";
+  if (text.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) what = "it is a PNG image";
+  else if (text.compare(0, 3, "\xff\xd8\xff") == 0) what = "it is a JPEG image";
+  throw Error("cannot read '" + path + "': not an STL file (" + what + "); open a mesh in OBJ, OFF, PLY or STL format");
+}
+
+}  // namespace
+
 Mesh load_mesh(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -596,6 +619,7 @@ Mesh load_mesh(const std::string& path) {
       throw Error("cannot open '" + path + "': the file is empty");
   }
   const std::string text = read_file(path);
+  if (lower_extension(path) == ".stl") check_stl_format(path, text);
   check_ascii_numbers(path, text);
 
   // OpenMesh wants the OFF keyword first and alone on its line, no comments (files from CGAL

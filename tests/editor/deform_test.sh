@@ -2,7 +2,8 @@
 # Live deformation driven by real X input events under Xvfb and Mesa's software OpenGL: open a
 # model, wait for the cage and the bind, enter deform mode (Tab), export the deformed model at rest
 # (Ctrl+Shift+E), drag a cage vertex with the mouse, export again, undo (Ctrl+Z), export again;
-# then Blender-style keys: G with an X lock cancelled by Escape, G confirmed by Enter, redo.
+# then Blender-style keys: G with an X lock cancelled by Escape, G confirmed by Enter, G cancelled
+# by Ctrl+Z (which undoes nothing else), undo, redo; a cage arriving over an edit, kept.
 # deform_check.py then checks that model vertices near the cage vertex moved along the drag,
 # distant ones barely moved, and the undone model is back at rest (1e-4 of the diagonal).
 # The editor's --ui-state file says when the bind is ready and where a cage vertex to grab is.
@@ -108,6 +109,18 @@ press Return
 wait_state tool none 10
 wait_state undo 1 10
 [[ "$(state selected_position)" != "$PX $PY $PZ" ]] || fail "the confirmed grab did not move the vertex"
+# Regression (issue 18, bug 2): Ctrl+Z during a grab cancels the grab and nothing more (it also
+# undid the edit before it).
+echo "grab again, Ctrl+Z: only the grab is cancelled"
+read -r QX QY QZ <<< "$(state selected_position)"
+press g
+for i in 1 2 3; do xdotool mousemove --window "$WIN" $(( X + 9 * i )) $(( Y + 11 * i )); sleep 0.1; done
+sleep 0.2
+[[ "$(state selected_position)" != "$QX $QY $QZ" ]] || fail "the second grab did not move the vertex"
+press ctrl+z
+wait_state tool none 10
+[[ "$(state undo)" == 1 ]] || fail "Ctrl+Z in a grab also undid the edit before it (undo $(state undo))"
+[[ "$(state selected_position)" == "$QX $QY $QZ" ]] || fail "Ctrl+Z in a grab did not put the vertex back"
 press ctrl+z
 wait_state undo 0 10
 [[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "undo did not restore the vertex"
