@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
+#include "core/mesh/from_surface_mesh.hpp"
 
 namespace cagekit::bench {
 namespace {
@@ -81,21 +82,7 @@ StockCage stock_cage(const Mesh& model, int target_faces) {
                      CGAL::parameters::get_cost(SMS::LindstromTurk_cost<SM>())
                          .get_placement(SMS::LindstromTurk_placement<SM>())
                          .filter(ModelFilter{&tree}));
-  out.cage.V.resize(Eigen::Index(wrap.number_of_vertices()), 3);
-  std::vector<int> index(wrap.num_vertices(), -1);
-  int n = 0;
-  for (auto v : wrap.vertices()) {
-    const Point& p = wrap.point(v);
-    out.cage.V.row(n) << p.x(), p.y(), p.z();
-    index[v.idx()] = n++;
-  }
-  out.cage.F.resize(Eigen::Index(wrap.number_of_faces()), 3);
-  int f = 0;
-  for (auto face : wrap.faces()) {
-    int k = 0;
-    for (auto v : vertices_around_face(wrap.halfedge(face), wrap)) out.cage.F(f, k++) = index[v.idx()];
-    ++f;
-  }
+  out.cage = from_surface_mesh(wrap);
   out.simplify_ms = now_ms() - t0 - out.wrap_ms;
   return out;
 }

@@ -11,6 +11,8 @@
 #include <numeric>
 #include <vector>
 
+#include "core/mesh/from_surface_mesh.hpp"
+
 namespace cagekit {
 namespace {
 
@@ -126,22 +128,7 @@ Mesh inflated_convex_hull(const Mesh& model, double growth) {
   SurfaceMesh hull;
   CGAL::convex_hull_3(points.begin(), points.end(), hull);
   if (hull.number_of_faces() < 4) throw Error("the model's vertices span no volume: no convex hull");
-  Mesh m;
-  m.V.resize(Eigen::Index(hull.number_of_vertices()), 3);
-  std::vector<int> id(hull.num_vertices(), -1);
-  int n = 0;
-  for (auto v : hull.vertices()) {
-    const auto& p = hull.point(v);
-    m.V.row(n) << p.x(), p.y(), p.z();
-    id[v.idx()] = n++;
-  }
-  m.F.resize(Eigen::Index(hull.number_of_faces()), 3);
-  int f = 0;
-  for (auto face : hull.faces()) {
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(hull.halfedge(face), hull)) m.F(f, k++) = id[v.idx()];
-    ++f;
-  }
+  Mesh m = from_surface_mesh(hull);
   sort_canonically(m);  // the hull's order depends on memory addresses
   m = fan_flat_facets(m);
   const Eigen::RowVector3d centre = m.V.colwise().mean();

@@ -6,6 +6,8 @@
 
 #include <array>
 
+#include "core/mesh/from_surface_mesh.hpp"
+
 namespace cagekit {
 
 Mesh wrap_model(const Mesh& model, double alpha, double offset) {
@@ -27,24 +29,8 @@ Mesh wrap_model(const Mesh& model, double alpha, double offset) {
     CGAL::alpha_wrap_3(points, alpha, offset, wrap);
   }
   if (wrap.number_of_faces() == 0 || !CGAL::is_closed(wrap))
-    throw Error("the alpha wrap of the model is empty or open; try a larger voxel size");
-  Mesh out;
-  out.V.resize(Eigen::Index(wrap.number_of_vertices()), 3);
-  std::vector<int> index(wrap.num_vertices(), -1);
-  int n = 0;
-  for (auto v : wrap.vertices()) {
-    const Point& p = wrap.point(v);
-    out.V.row(n) << p.x(), p.y(), p.z();
-    index[v.idx()] = n++;
-  }
-  out.F.resize(Eigen::Index(wrap.number_of_faces()), 3);
-  int f = 0;
-  for (auto face : wrap.faces()) {
-    int k = 0;
-    for (auto v : vertices_around_face(wrap.halfedge(face), wrap)) out.F(f, k++) = index[v.idx()];
-    ++f;
-  }
-  return out;
+    throw Error("the alpha wrap of the model is empty or open");
+  return from_surface_mesh(wrap);
 }
 
 }  // namespace cagekit
