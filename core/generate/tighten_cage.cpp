@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 #include <vector>
 
 #include "core/generate/cage_editing.hpp"
@@ -54,44 +53,58 @@ bool move_inward(OMesh& m, SafeCageEditor& editor, VH v, const Vec3& dir, double
   return true;
 }
 
-// A uniform hash grid of the model's vertices, for the points under a fan.
+// A uniform grid of the model's vertices over their bounding box (cells in one array, points
+// sorted by cell), for the points under a fan. Keeps at most `per_cell` points of each cell: a
+// dense model's points say the same thing. At most 256 cells along an axis (larger cells then).
 class PointGrid {
  public:
-  // Keeps at most `per_cell` points of each cell (a dense model's points say the same thing).
-  PointGrid(const Points& p, double cell, size_t per_cell) : p_(p), inv_(1.0 / cell) {
+  PointGrid(const Points& p, double cell, int per_cell) {
+    lo_ = p.colwise().minCoeff().transpose();
+    const Vec3 extent = p.colwise().maxCoeff().transpose() - lo_;
+    cell = std::max({cell, extent.maxCoeff() / 255.0, 1e-300});
+    inv_ = 1.0 / cell;
+    for (int k = 0; k < 3; ++k) dims_[k] = int(extent[k] * inv_) + 1;
+    std::vector<int> count(size_t(dims_[0]) * dims_[1] * dims_[2] + 1, 0), cell_of(size_t(p.rows()));
     for (Eigen::Index i = 0; i < p.rows(); ++i) {
-      std::vector<int>& c = cells_[key(p.row(i).transpose())];
-      if (c.size() < per_cell) c.push_back(int(i));
+      const size_t c = index(clamped(p.row(i).transpose()));
+      cell_of[size_t(i)] = int(c);
+      if (count[c + 1] < per_cell) ++count[c + 1];
+      else cell_of[size_t(i)] = -1;
     }
+    for (size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+    start_ = count;
+    points_.resize(size_t(count.back()));
+    for (Eigen::Index i = 0; i < p.rows(); ++i)
+      if (cell_of[size_t(i)] >= 0) points_[size_t(count[size_t(cell_of[size_t(i)])]++)] = p.row(i).transpose();
   }
+
+  // Calls visit(q) for every kept point q in the box [lo, hi].
   template <class Visit>
   void for_each_in(const Vec3& lo, const Vec3& hi, Visit visit) const {
-    const Eigen::Vector3i a = cell(lo), b = cell(hi);
-    if ((b - a).cast<long>().prod() > 4096) return;  // a box far larger than the fan's: none
+    const Eigen::Vector3i a = clamped(lo), b = clamped(hi);
     for (int z = a.z(); z <= b.z(); ++z)
-      for (int y = a.y(); y <= b.y(); ++y)
-        for (int x = a.x(); x <= b.x(); ++x) {
-          auto it = cells_.find(pack(x, y, z));
-          if (it == cells_.end()) continue;
-          for (int i : it->second) {
-            const Vec3 q = p_.row(i).transpose();
-            if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) visit(q);
-          }
+      for (int y = a.y(); y <= b.y(); ++y) {
+        const size_t row = index({a.x(), y, z});
+        for (int i = start_[row]; i < start_[row + size_t(b.x() - a.x()) + 1]; ++i) {
+          const Vec3& q = points_[size_t(i)];
+          if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) visit(q);
         }
+      }
   }
 
  private:
-  Eigen::Vector3i cell(const Vec3& q) const { return (q * inv_).array().floor().cast<int>(); }
-  static uint64_t pack(int x, int y, int z) {
-    return (uint64_t(uint32_t(x) & 0x1fffff) << 42) | (uint64_t(uint32_t(y) & 0x1fffff) << 21) | uint64_t(uint32_t(z) & 0x1fffff);
+  Eigen::Vector3i clamped(const Vec3& q) const {
+    Eigen::Vector3i c;
+    for (int k = 0; k < 3; ++k) c[k] = int(std::clamp(std::floor((q[k] - lo_[k]) * inv_), 0.0, double(dims_[k] - 1)));
+    return c;
   }
-  uint64_t key(const Vec3& q) const {
-    const Eigen::Vector3i c = cell(q);
-    return pack(c.x(), c.y(), c.z());
-  }
-  const Points& p_;
-  double inv_;
-  std::unordered_map<uint64_t, std::vector<int>> cells_;
+  size_t index(const Eigen::Vector3i& c) const { return (size_t(c.z()) * dims_[1] + c.y()) * dims_[0] + c.x(); }
+
+  Vec3 lo_;
+  double inv_ = 1.0;
+  int dims_[3] = {1, 1, 1};
+  std::vector<int> start_;  // per cell (x fastest): where its points begin in points_
+  std::vector<Vec3> points_;
 };
 
 using FanEdges = std::vector<std::array<Vec3, 2>>;  // faces (p, a, b) around a point p, as (a, b)
@@ -207,21 +220,24 @@ Placement place_collapse(const OMesh& m, HH h, std::vector<double>& rows, std::v
   return p;
 }
 
-// Moves v towards `goal`, as far along the segment as the editor allows (the whole way, or
-// the farthest of halvings, or not at all). Returns whether v moved.
+// Moves v towards `goal`, as far along the segment as the editor allows: the whole way, or the
+// farthest of its halvings down to a sixteenth, or not at all. The shortest step is tested first:
+// where it is refused (a vertex resting on the model, the common case late on) the longer ones
+// almost always are too, so such a vertex costs one test. Returns whether v moved.
 bool move_toward(OMesh& m, SafeCageEditor& editor, VH v, const Vec3& goal, double margin) {
   const Vec3 p0 = pos(m, v);
   const double len = (goal - p0).norm();
   if (!(len > 1e-3 * margin)) return false;
-  for (double t = 1.0; t >= 1.0 / 16; t *= 0.5) {
-    const Vec3 target = p0 + t * (goal - p0);
-    if (!editor.allows(v, target, HH(), (t * len + margin) / (t * len))) continue;
-    editor.before_change(v);
-    m.set_point(v, {target.x(), target.y(), target.z()});
-    editor.after_change(v);
-    return true;
-  }
-  return false;
+  auto allowed = [&](double t) { return editor.allows(v, p0 + t * (goal - p0), HH(), (t * len + margin) / (t * len)); };
+  constexpr double kShortest = 1.0 / 16;
+  if (!allowed(kShortest)) return false;
+  double t = 1.0;
+  while (t > kShortest && !allowed(t)) t *= 0.5;
+  const Vec3 target = p0 + t * (goal - p0);
+  editor.before_change(v);
+  m.set_point(v, {target.x(), target.y(), target.z()});
+  editor.after_change(v);
+  return true;
 }
 
 // Signed volume the flip of e adds: the tetrahedron (a, b, c, d) of its two faces.
@@ -282,7 +298,7 @@ void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen
   // The model's vertices for relocating merged vertices, gridded as for the edges at the target
   // count (edge lengths grow with the square root of the vertex ratio).
   const double target_edge = mean_edge_length(m) * std::sqrt(double(vertices) / double(std::max<Eigen::Index>(target, 4)));
-  const PointGrid grid(model_vertices, std::max(0.25 * target_edge, 1e-9), 4);
+  const PointGrid grid(model_vertices, 0.5 * target_edge, 16);
   s.collapses += queue_collapse(
       m, std::numeric_limits<double>::max(), volume_step,
       [&](HH h) {
@@ -312,9 +328,9 @@ void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen
 void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int sweeps, double volume_step,
            const TightenOptions& opt, TightenStats& s) {
   const Stopwatch clock(s.sweep_ms);
-  // A few model vertices per cell of a quarter edge: a dense model's vertices say the same
-  // thing, and the exact tests see every triangle.
-  const PointGrid grid(model_vertices, std::max(0.25 * mean_edge_length(m), 1e-9), 4);
+  // Up to 16 model vertices per cell of half an edge (about one per quarter edge on a surface):
+  // a dense model's vertices say the same thing, and the exact tests see every triangle.
+  const PointGrid grid(model_vertices, 0.5 * mean_edge_length(m), 16);
   std::vector<double> rows, rhs;
   std::vector<uint8_t> active(m.n_vertices(), 1), next(m.n_vertices(), 0);
   auto touch = [&](VH v) {
