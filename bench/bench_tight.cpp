@@ -3,8 +3,10 @@
 // volume ratio and time; cagekit's (`generate --max-vertices N`) at that count, timed without
 // the verification (the stock recipe verifies nothing); cagekit at budgets 40, 65, 100, 150 and
 // at --auto; then the paper's Table 1 sizes with the volume ratios its E_c allows (S <= 1).
-// Usage: cagekit-bench-tight [MODEL ...]   (names in the CGAL data, or paths)
+// Usage: cagekit-bench-tight [--sweeps N] [--wrap-alpha A] [--wrap-offset O] [MODEL ...]
+// (names in the CGAL data, or paths; the options set GenerateOptions' tightening, to compare).
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -39,8 +41,10 @@ Run measure(const Mesh& cage, const Mesh& model, const ModelMeasure& measured, d
   return r;
 }
 
+GenerateOptions g_options;  // --sweeps, --wrap-alpha, --wrap-offset change its tightening
+
 Run cagekit_run(const Mesh& model, const ModelMeasure& measured, int budget) {
-  GenerateOptions opt;
+  GenerateOptions opt = g_options;
   opt.max_cage_vertices = budget;
   opt.evaluate = false;
   const double t0 = now_ms();
@@ -59,12 +63,15 @@ std::string path_of(const std::string& name) {
 int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] == '-') {
-      std::fprintf(stderr, "usage: cagekit-bench-tight [MODEL ...]\n"
+    const std::string a = argv[i];
+    if (i + 1 < argc && a == "--sweeps") g_options.tighten_sweeps = std::atoi(argv[++i]);
+    else if (i + 1 < argc && a == "--wrap-alpha") g_options.wrap_alpha = std::atof(argv[++i]);
+    else if (i + 1 < argc && a == "--wrap-offset") g_options.wrap_offset = std::atof(argv[++i]);
+    else if (a[0] == '-') {
+      std::fprintf(stderr, "usage: cagekit-bench-tight [--sweeps N] [--wrap-alpha A] [--wrap-offset O] [MODEL ...]\n"
                            "  default: cow armadillo dino elephant camel bunny00 hand (CGAL data)\n");
-      return std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h" ? 0 : 2;
-    }
-    names.push_back(argv[i]);
+      return a == "--help" || a == "-h" ? 0 : 2;
+    } else names.push_back(a);
   }
   if (names.empty()) names = {"cow", "armadillo", "dino", "elephant", "camel", "bunny00", "hand"};
   std::printf("| model | stock V | stock ratio | stock ms | cagekit V | ratio | ms | excess / stock | time / stock "
