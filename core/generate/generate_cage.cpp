@@ -292,7 +292,8 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
 
   // Tightening: with a budget, beside the method from the start (its target is known); without
   // one, after it. Stopped (Cancelled inside) when the method fails or is cancelled.
-  const bool tighten = opt.tighten && opt.refine && (model.F.rows() == 0 || loose_vertices(model).empty());
+  const bool tighten = opt.tighten && opt.refine && (model.F.rows() == 0 || loose_vertices(model).empty()) &&
+                       (opt.max_cage_vertices > 0 || model.F.rows() <= opt.tighten_max_faces_without_budget);
   std::atomic<bool> stop_tight{false};
   const auto tight_keep_going = [&stop_tight] { return !stop_tight.load(); };
   std::future<TightCandidate> tight_run;
@@ -425,8 +426,13 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
       r.tightened_volume = std::abs(signed_volume(tight.cage));
       const bool method_over = r.cage.V.rows() > r.tighten_target;  // the unrefined union beside a budget
       const bool tight_over = tight.cage.V.rows() > r.tighten_target;
-      if ((method_over && !tight_over) ||
-          (method_over == tight_over && (r.method_volume == 0.0 || r.tightened_volume < r.method_volume))) {
+      // Within the target beats over it; both over (a missed budget), fewer vertices win.
+      const bool tight_wins =
+          method_over != tight_over ? !tight_over
+          : method_over && tight.cage.V.rows() != r.cage.V.rows()
+              ? tight.cage.V.rows() < r.cage.V.rows()
+              : r.method_volume == 0.0 || r.tightened_volume < r.method_volume;
+      if (tight_wins) {
         r.cage = std::move(tight.cage);
         r.cage_source = "tightened wrap";
       }

@@ -41,6 +41,9 @@ struct GenerateOptions {
   // and refines only when the tightening gives no cage within the budget. Needs refine; skipped
   // for a model with loose vertices (the wrap of its triangles would not hold them).
   bool tighten = true;
+  // Without a budget, models with more triangles keep the method's cage (a large scan's wrap
+  // and exact tests take seconds: armadillo x16, 832k triangles, 3.2 s and 2.5 s here).
+  int tighten_max_faces_without_budget = 300000;
   double wrap_alpha = 0.05;   // the wrap's alpha, as a fraction of the model box's diagonal
   double wrap_offset = 0.01;  // the wrap's distance from the model, the same way
   int tighten_sweeps = 3;     // rounds of vertex moves and flips at the end
