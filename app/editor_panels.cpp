@@ -646,10 +646,12 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) cancel_generation(s);
   } else if (s.result) {
+    ImGui::PushTextWrapPos(0.0f);  // wraps at the panel's edge (TextColored alone runs past it)
     ImGui::TextColored(s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1),
                        "%s: %d vertices, volume ratio %.3f, E_c %.3f",
                        deform_bound(s) && s.deform.source != "generated" ? "generated cage" : "cage ready",
                        int(s.result->cage.V.rows()), s.result->evaluation.volume_ratio, s.result->evaluation.quality);
+    ImGui::PopTextWrapPos();
   }
   if (deform_bound(s) && s.deform.source != "generated")
     ImGui::TextWrapped("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));
