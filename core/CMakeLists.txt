@@ -5,6 +5,7 @@ add_library(core STATIC
   mesh/icosphere.cpp
   mesh/mesh_io.cpp
   mesh/mesh_topology.cpp
+  mesh/subdivide.cpp
   mesh/cage_checks.cpp         # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)
   mesh/model_clearance.cpp     # CGAL (AABB tree, exact predicates)
   # generate/: the method, voxels to refined cage, then tightening

@@ -179,3 +179,17 @@ TEST(TightBudget, RigidPosesGiveCagesWithinTenPercent) {
   const double ra = a.evaluation.volume_ratio, rb = b.evaluation.volume_ratio;
   EXPECT_LE(std::abs(ra - rb), 0.1 * std::max(ra, rb));
 }
+
+TEST(TightBudget, ABudgetAboveTheWrapsVertexCountIsUsed) {
+  // hand's wrap has about 320 vertices: it is subdivided, so 400 vertices are there to place.
+  const Mesh model = load_mesh(cgal_model("hand.off"));
+  GenerateOptions opt;
+  opt.max_cage_vertices = 150;
+  const CageResult coarse = generate_cage(model, opt);
+  opt.max_cage_vertices = 400;
+  const CageResult fine = generate_cage(model, opt);
+  EXPECT_TRUE(fine.evaluation.checks.encloses) << fine.evaluation.checks.failures();
+  EXPECT_LE(fine.cage.V.rows(), 400);
+  EXPECT_GE(fine.cage.V.rows(), 360);
+  EXPECT_LT(fine.evaluation.cage_volume, coarse.evaluation.cage_volume);
+}

@@ -7,6 +7,7 @@
 
 #include "core/generate/cage_editing.hpp"
 #include "core/generate/linear_program.hpp"
+#include "core/mesh/subdivide.hpp"
 
 namespace cagekit {
 namespace {
@@ -358,8 +359,12 @@ void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int s
 
 }  // namespace
 
-Mesh tighten_cage(const Mesh& cage, const Points& model_vertices, const ModelClearance& model,
+Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelClearance& model,
                   const TightenOptions& opt, TightenStats* stats) {
+  // A start with few vertices for the budget is subdivided (the same surface) until it has
+  // three times the budget: the stages below need vertices to take away.
+  Mesh cage = start;
+  while (opt.max_vertices > 0 && cage.V.rows() < 3 * Eigen::Index(opt.max_vertices)) cage = subdivide_midpoints(cage);
   OMesh m = to_openmesh(cage);
   const double diag = bounding_diagonal(cage.V);
   const double volume_step = 1e-12 * diag * diag * diag;  // volumes below this are ties
