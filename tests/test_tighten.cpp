@@ -181,7 +181,8 @@ TEST(TightBudget, RigidPosesGiveCagesWithinTenPercent) {
 }
 
 TEST(TightBudget, ABudgetAboveTheWrapsVertexCountIsUsed) {
-  // hand's wrap has about 320 vertices: it is subdivided, so 400 vertices are there to place.
+  // hand's wrap has about 320 vertices, under twice the budget: it is subdivided, so 400
+  // vertices are there to place.
   const Mesh model = load_mesh(cgal_model("hand.off"));
   GenerateOptions opt;
   opt.max_cage_vertices = 150;

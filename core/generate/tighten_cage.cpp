@@ -361,10 +361,11 @@ void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int s
 
 Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelClearance& model,
                   const TightenOptions& opt, TightenStats* stats) {
-  // A start with few vertices for the budget is subdivided (the same surface) until it has
-  // three times the budget: the stages below need vertices to take away.
+  // A start with fewer vertices than twice the budget is subdivided (the same surface) until it
+  // has more: the stages below need vertices to take away (a budget above the start's count is
+  // used, not left).
   Mesh cage = start;
-  while (opt.max_vertices > 0 && cage.V.rows() < 3 * Eigen::Index(opt.max_vertices)) cage = subdivide_midpoints(cage);
+  while (opt.max_vertices > 0 && cage.V.rows() < 2 * Eigen::Index(opt.max_vertices)) cage = subdivide_midpoints(cage);
   OMesh m = to_openmesh(cage);
   const double diag = bounding_diagonal(cage.V);
   const double volume_step = 1e-12 * diag * diag * diag;  // volumes below this are ties
