@@ -1,15 +1,19 @@
 // Tightening: the enclosing cage with the least volume the project can make at a vertex budget.
-// Three kinds of edits, each accepted only when it keeps the cage closed, 2-manifold, free of
-// self-intersections and strictly around the model (the exact tests of refinement):
-// The cage goes down to twice, then 1.4 times the budget, tightened at each, then to the budget.
+// A start with fewer than twice the budget's vertices is subdivided first (the same surface).
+// The cage then goes down to twice, then 1.4 times the budget, tightened at each, then to the
+// budget, with three kinds of edits, each accepted only when it keeps the cage closed,
+// 2-manifold, free of self-intersections and strictly around the model (the exact tests of
+// refinement):
 // 1. Volume-optimal collapses (after Sander et al. 2000, "Silhouette clipping", progressive
 //    hulls): each edge collapse places the merged vertex by a small linear program that
 //    minimises the volume the collapse adds, outside the planes of the faces around both
-//    endpoints; the collapse adding the least volume goes first, down to the budget.
+//    endpoints; the collapse adding the least volume goes first; the merged vertex then moves
+//    as in 2.
 // 2. Vertex moves: each vertex goes where it removes the most volume with its neighbours fixed
 //    while the model's vertices stay behind its faces (a linear program: the plane of a face
 //    through two fixed corners is linear in the third), or as far towards there as the exact
 //    tests allow (halving), or else against its volume gradient (bisection), keeping a margin.
+//    A move never adds volume.
 // 3. Edge flips that remove volume (the tetrahedron between the two diagonals).
 // No edit makes a face with an angle below min_angle_degrees (tightness must not come from slivers).
 #pragma once
@@ -23,7 +27,7 @@ namespace cagekit {
 struct TightenOptions {
   int max_vertices = 0;            // collapse down to this many vertices (0: no collapses)
   int sweeps = 3;                  // rounds of inward moves and flips after the collapses
-  double min_angle_degrees = 6.0;  // no edited face gets a smaller angle
+  double min_angle_degrees = 7.5;  // no edited face gets a smaller angle
   double margin = 1e-3;            // model units: inward moves keep about this far from the model
   std::function<bool()> keep_going;  // if set, asked often; false: tighten_cage throws Cancelled
 };
@@ -33,12 +37,12 @@ struct TightenStats {
   double collapse_ms = 0.0, sweep_ms = 0.0;
 };
 
-// cage: closed, 2-manifold, oriented outward, free of self-intersections, strictly enclosing the
-// model that `model` was built from (same coordinates). Returns a cage with the same guarantees,
+// start: closed, 2-manifold, oriented outward, free of self-intersections, strictly enclosing
+// the model that `model` was built from (same coordinates). Returns a cage with the same guarantees,
 // at most max_vertices vertices when the model allows it (collapses stop where every one left
 // would break a guarantee), and no larger volume. Throws Error for a non-manifold cage.
 // model_vertices: the model's vertices (they guide where vertices move; the exact tests decide).
-Mesh tighten_cage(const Mesh& cage, const Points& model_vertices, const ModelClearance& model,
+Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelClearance& model,
                   const TightenOptions& options, TightenStats* stats = nullptr);
 
 }  // namespace cagekit
