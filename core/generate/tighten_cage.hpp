@@ -38,10 +38,11 @@ struct TightenStats {
 };
 
 // start: closed, 2-manifold, oriented outward, free of self-intersections, strictly enclosing
-// the model that `model` was built from (same coordinates). Returns a cage with the same guarantees,
-// at most max_vertices vertices when the model allows it (collapses stop where every one left
-// would break a guarantee), and no larger volume. Throws Error for a non-manifold cage.
-// model_vertices: the model's vertices (they guide where vertices move; the exact tests decide).
+// the model that `model` was built from (same coordinates). Returns a cage with the same
+// guarantees and at most max_vertices vertices when the model allows it (collapses stop where
+// every one left would break a guarantee); without collapses (max_vertices 0) its volume is no
+// larger than the start's. Throws Error for a non-manifold start, Cancelled when keep_going
+// says so. model_vertices: the model's vertices (they guide the moves; the exact tests decide).
 Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelClearance& model,
                   const TightenOptions& options, TightenStats* stats = nullptr);
 
