@@ -385,6 +385,7 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n", bind_word(s),
           d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
           ImGui::GetIO().WantTextInput ? 1 : 0);
+  appendf(out, "mu0_field %d %d\nmu0 %.2f\n", int(ui.mu0_x), int(ui.mu0_y), s.params.mu0);
   if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
   if (deform_bound(s)) {
     // Whether the cage on screen (and the "generated cage" export) is the one the model is bound to.

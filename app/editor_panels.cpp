@@ -251,6 +251,26 @@ void layers_section(EditorState& s) {
   ImGui::SliderFloat("voxel gap", &s.voxel_shrink, 0.5f, 1.0f, "%.2f");
 }
 
+// A number field that a click (press and release without dragging) opens for typing, as number
+// fields elsewhere do; dragging still drags. (Dear ImGui 1.86 types into a drag field only after
+// a double-click or Ctrl+click, and keys typed after a single click went to the viewport:
+// issue 18, bug 3.) Returns what DragFloat returns.
+bool number_field(PanelsUi& ui, const char* label, float* v, float speed, float lo, float hi, const char* format,
+                  ImGuiSliderFlags flags = 0) {
+  const ImGuiID id = ImGui::GetID(label);
+  if (ui.type_into == id) {
+    ImGui::SetKeyboardFocusHere();  // focused by code, a drag field turns into its text field
+    ui.type_into = 0;
+  }
+  const bool changed = ImGui::DragFloat(label, v, speed, lo, hi, format, flags);
+  const ImGuiIO& io = ImGui::GetIO();
+  const float still = io.MouseDragThreshold;
+  if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < still * still)
+    ui.type_into = id;
+  return changed;
+}
+
 void cage_section(EditorState& s, PanelsUi& ui) {
   CageParams& p = s.params;
   if (!s.model) {
@@ -331,19 +351,21 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     mu_help += text;
   }
   ImGui::SetNextItemWidth(100);
-  ImGui::DragFloat("mu0", &p.mu0, 0.01f, 0.05f, p.mu1, "%.2f", ImGuiSliderFlags_AlwaysClamp);  // typed too
+  number_field(ui, "mu0", &p.mu0, 0.01f, 0.05f, p.mu1, "%.2f", ImGuiSliderFlags_AlwaysClamp);  // typed too
+  ui.mu0_x = 0.5f * (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x);
+  ui.mu0_y = 0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y);
   wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(100);
-  ImGui::DragFloat("mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+  number_field(ui, "mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
   if (ImGui::Checkbox("delta = voxel size", &p.delta_is_voxel)) request_generation(s);
   if (!p.delta_is_voxel) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
-    ImGui::DragFloat("delta", &p.delta, float(s.model_extent) * 0.002f, 0.0f, float(s.model_extent) * 0.5f, "%.4g");
+    number_field(ui, "delta", &p.delta, float(s.model_extent) * 0.002f, 0.0f, float(s.model_extent) * 0.5f, "%.4g");
     if (ImGui::IsItemDeactivatedAfterEdit()) request_generation(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: no close-vertex merge");
   }

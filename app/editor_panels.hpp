@@ -42,6 +42,8 @@ struct PanelsUi {
   float panel_width = 370.0f;
   float top = 0.0f;  // menu bar height
   float slider_x0 = 0, slider_x1 = 0, slider_y = 0;  // voxel-size slider
+  float mu0_x = 0, mu0_y = 0;   // the mu0 field's centre
+  unsigned type_into = 0;       // ImGuiID of a number field clicked last frame: it opens for typing
   double voxel_size_on_activation = 0.0;  // the slider's value when it was grabbed or typed into
   bool slider_seen = false;
   std::string dialog;  // the open dialog this frame: open, export, screenshot, shortcuts, discard; "" none

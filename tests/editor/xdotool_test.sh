@@ -68,6 +68,21 @@ wait_state status ready 40
 (( $(state previews) > PREVIEWS )) || fail "the slider drag produced no live preview"
 snap 3-after-drag
 
+# Regression (issue 18, bug 3): one click on a number field opens it for typing, and the keys
+# typed go to it, not to the viewport ("3" switched to the side view).
+echo "one click on mu0, type 0.73 and Enter"
+read -r MX MY <<< "$(state mu0_field)"
+xdotool mousemove --window "$WIN" "$MX" "$MY"
+sleep 0.15
+xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
+wait_state text_input 1 10
+press ctrl+a
+xdotool type --delay 30 "0.73"
+sleep 0.1
+press Return
+wait_state text_input 0 10
+[[ "$(state mu0)" == 0.73 ]] || fail "typing after one click on mu0 gave mu0 $(state mu0), not 0.73"
+
 echo "export the cage (Ctrl+E), typed fast: key presses shorter than a frame count too"
 xdotool mousemove --window "$WIN" 800 400
 xdotool key ctrl+e
