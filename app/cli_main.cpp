@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/deform/cage_deformer.hpp"
+#include "core/deform/cage_folds.hpp"
 #include "core/evaluate/evaluate.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -217,16 +218,29 @@ int run_deform(int argc, char** argv) {
   Mesh out = model.mesh;
   out.V = deformer.deform(moved.mesh.V);
   const double t2 = now_ms();
+  const CageFolds folds = find_cage_folds(cage.mesh, moved.mesh.V);
   save_mesh(out, out_path);
   if (!report_path.empty()) {
+    auto list = [](const std::vector<int>& faces) {
+      std::string s = "[";
+      for (size_t i = 0; i < faces.size(); ++i) s += (i ? ", " : "") + std::to_string(faces[i]);
+      return s + "]";
+    };
     std::ostringstream j;
     j << "{\"model\": {\"vertices\": " << model.info.vertices << ", \"faces\": " << model.info.faces
       << "}, \"cage\": {\"vertices\": " << cage.info.vertices << ", \"faces\": " << cage.info.faces
       << "}, \"encloses\": " << (deformer.encloses() ? "true" : "false")
       << ", \"weights_bytes\": " << int64_t(deformer.weights().size()) * 4
+      << ", \"deformed_cage\": {\"self_intersecting\": " << (folds.self_intersecting ? "true" : "false")
+      << ", \"intersecting_faces\": " << list(folds.intersecting_faces)
+      << ", \"inverted_faces\": " << list(folds.inverted_faces) << "}"
       << ", \"timings_ms\": {\"bind\": " << t1 - t0 << ", \"deform\": " << t2 - t1 << "}}\n";
     write_file_atomically(report_path, j.str());
   }
+  if (folds.folded_faces() > 0)
+    std::fprintf(stderr, "cagekit-cli: warning: the deformed cage folds: %d faces meet other faces, %d are turned "
+                         "over; the model follows it less predictably there\n",
+                 int(folds.intersecting_faces.size()), int(folds.inverted_faces.size()));
   if (!deformer.encloses())
     std::fprintf(stderr, "cagekit-cli: warning: the cage does not enclose every model vertex; "
                          "those vertices follow the cage less predictably\n");

@@ -280,6 +280,7 @@ void collect_bind(EditorState& s) {
     d.source = d.binding_source;
     d.binding.reset();
     d.cage = d.rest->V;
+    d.folds = CageFolds{};
     d.applied = d.cage.cast<float>();
     d.model.resize(d.deformer->model_points(), 3);
     d.deformer->deform_into(d.applied, d.model);
@@ -364,6 +365,8 @@ void set_cage_positions(EditorState& s, const Points& cage, bool full) {
     d.deformer->deform_into(d.applied, d.model);
   }
   d.stats.frame_update_ms += ms_since(t0);
+  // The fold check runs on every change (a few hundred faces: about a millisecond).
+  if (d.rest && (full || !moved.empty())) d.folds = find_cage_folds(*d.rest, d.cage);
   if (!d.stats.last_update_columns && !full) d.stats.columns = false;
   d.model_dirty = true;
   s.cage_dirty = true;

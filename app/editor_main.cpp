@@ -389,6 +389,7 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
   if (deform_bound(s)) {
     // Whether the cage on screen (and the "generated cage" export) is the one the model is bound to.
+    appendf(out, "folds %d\n", d.folds.folded_faces());
     appendf(out, "bound_vertices %d\nresult_is_bound %d\n", int(d.rest->V.rows()),
             s.result && s.result->cage.V.rows() == d.rest->V.rows() && s.result->cage.V == d.rest->V ? 1 : 0);
     // A cage vertex the test can grab: well apart from the others on screen.

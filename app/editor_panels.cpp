@@ -515,6 +515,14 @@ void deform_section(EditorState& s, PanelsUi& ui) {
       if (ImGui::SmallButton("Bind new")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
     }
     ImGui::Text("bind: %d model vertices in %.0f ms", d.stats.bind_points, d.stats.bind_ms);
+    if (const int folded = d.folds.folded_faces(); folded > 0) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.2f, 1), "the cage folds: %d faces (%d meet other faces, %d turned over)",
+                         folded, int(d.folds.intersecting_faces.size()), int(d.folds.inverted_faces.size()));
+      ImGui::PopTextWrapPos();
+      wrapped_tooltip("The edited cage meets itself or has faces turned over: the model follows it less predictably "
+                      "there. Undo, or move the vertices back out of the fold.");
+    }
   } else if (s.model) {
     ImGui::TextDisabled("not bound");
     if (s.result && s.result->cage.F.rows() > 0) {

@@ -9,6 +9,7 @@
 
 #include "app/editor_jobs.hpp"
 #include "core/deform/cage_deformer.hpp"
+#include "core/deform/cage_folds.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "render/orbit_camera.hpp"
 
@@ -112,6 +113,7 @@ struct DeformState {
   std::string warning;                           // the cage does not enclose the model, ...
 
   Points cage;                 // current cage positions (#cage x 3)
+  CageFolds folds;             // where `cage` folds (self-intersections, turned faces), kept current
   Points exported_cage;        // the cage positions of the last export of the deformed model or
   std::string exported_to;     // cage, and its path (the discard prompt says they are kept)
   Eigen::MatrixXf applied;     // cage positions the model currently reflects (#cage x 3)

@@ -30,6 +30,7 @@ add_library(core STATIC
   # deform/: mean value coordinates and the deformer
   deform/mean_value_coordinates.cpp
   deform/cage_deformer.cpp
+  deform/cage_folds.cpp
   deform/mvc_kernel.cpp
   deform/mvc_kernel_avx2.cpp
   deform/mvc_kernel_generic.cpp

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/mesh/mesh_io.hpp"
@@ -165,4 +166,47 @@ TEST(Cli, BudgetPicksTheFinalistWithinItAndSaysWhyWhenRefinementIsOff) {
   EXPECT_LE(cagekit::load_mesh(cage.string()).V.rows(), 45) << err;
   ASSERT_EQ(run("generate " + hand + " -o " + cage.string() + " --no-refine --max-vertices 20", &err), 0);
   EXPECT_NE(err.find("refinement is off"), std::string::npos) << err;
+}
+
+// deform --report says whether the deformed cage folds (issue 18): a mild edit does not; one
+// vertex pulled through the far side of the cage makes its faces cross others and turn over.
+TEST(Cli, DeformReportSaysWhenTheDeformedCageFolds) {
+  const cagekit::Mesh ball = cagekit::test::sphere({0, 0, 0}, 1.0, 2);
+  const cagekit::Mesh cage = cagekit::test::sphere({0, 0, 0}, 1.3, 1);
+  const fs::path model_path = scratch() / "fold-ball.off", cage_path = scratch() / "fold-cage.off",
+                 moved_path = scratch() / "fold-moved.off", out = scratch() / "fold-out.off",
+                 report = scratch() / "fold.json";
+  cagekit::save_mesh(ball, model_path.string());
+  cagekit::save_mesh(cage, cage_path.string());
+  auto deform_with = [&](const cagekit::Mesh& moved, std::string* err) {
+    cagekit::save_mesh(moved, moved_path.string());
+    EXPECT_EQ(run("deform " + model_path.string() + " " + cage_path.string() + " " + moved_path.string() + " -o " +
+                      out.string() + " --report " + report.string(),
+                  err),
+              0);
+    return slurp(report);
+  };
+  cagekit::Mesh mild = cage;
+  mild.V.row(0) *= 1.1;  // a little outwards
+  std::string err;
+  std::string json = deform_with(mild, &err);
+  EXPECT_NE(json.find("\"deformed_cage\": {\"self_intersecting\": false, \"intersecting_faces\": [], "
+                      "\"inverted_faces\": []}"),
+            std::string::npos)
+      << json;
+  EXPECT_EQ(err.find("folds"), std::string::npos) << err;
+  cagekit::Mesh through = cage;
+  through.V.row(0) = -1.5 * cage.V.row(0);  // through the centre, out beyond the far side
+  json = deform_with(through, &err);
+  EXPECT_NE(json.find("\"self_intersecting\": true"), std::string::npos) << json;
+  EXPECT_EQ(json.find("\"intersecting_faces\": []"), std::string::npos) << json;
+  EXPECT_EQ(json.find("\"inverted_faces\": []"), std::string::npos) << json;
+  // Every face around the moved vertex is listed as turned over.
+  const size_t from = json.find("\"inverted_faces\": [") + std::string("\"inverted_faces\": [").size();
+  std::istringstream list(json.substr(from, json.find(']', from) - from));
+  std::set<int> inverted;
+  for (std::string id; std::getline(list, id, ',');) inverted.insert(std::stoi(id));
+  for (Eigen::Index f = 0; f < cage.F.rows(); ++f)
+    if (cage.F(f, 0) == 0 || cage.F(f, 1) == 0 || cage.F(f, 2) == 0) EXPECT_EQ(inverted.count(int(f)), 1u) << "face " << f;
+  EXPECT_NE(err.find("the deformed cage folds"), std::string::npos) << err;
 }

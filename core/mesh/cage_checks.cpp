@@ -2,6 +2,7 @@
 
 #ifdef _OPENMP
 #include <omp.h>
+#include <algorithm>
 #endif
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -109,6 +110,17 @@ std::string CageChecks::failures() const {
 
 bool self_intersects(const Mesh& closed_mesh) {
   return CGAL::Polygon_mesh_processing::does_self_intersect(to_surface_mesh(closed_mesh));
+}
+
+std::vector<int> self_intersecting_faces(const Mesh& closed_mesh) {
+  const SurfaceMesh sm = to_surface_mesh(closed_mesh);
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(sm, std::back_inserter(pairs));
+  std::vector<int> faces;
+  for (const auto& [a, b] : pairs) faces.push_back(int(a.idx())), faces.push_back(int(b.idx()));
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
 }
 
 CageChecks check_cage(const Mesh& cage, const Mesh& model) {

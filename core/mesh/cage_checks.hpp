@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/mesh/mesh.hpp"
 
@@ -29,6 +30,10 @@ CageChecks check_cage(const Mesh& cage, const Mesh& model);
 // The closed triangle mesh meets itself anywhere but in shared corners and edges
 // (PMP::does_self_intersect, as the check above).
 bool self_intersects(const Mesh& closed_mesh);
+
+// The faces (indices, ascending, each once) that meet another face of the mesh anywhere but in
+// shared corners and edges (PMP::self_intersections): empty when self_intersects is false.
+std::vector<int> self_intersecting_faces(const Mesh& closed_mesh);
 
 // The model with its faces oriented consistently and outward, component by component (CGAL
 // orient_polygon_soup and orient_to_bound_a_volume), for volumes and moments of files whose faces

@@ -78,11 +78,33 @@ wait_state undo 1 10
 [[ "$(state selected)" == 1 ]] || fail "the drag did not select exactly the grabbed vertex"
 import -window root "$SHOT"
 export_deformed "$MOVED"
+MILD=$(state folds)  # a 70-pixel drag may turn a few small faces over already
+
+# The fold warning (issue 18): a vertex dragged through the cage to the far side folds it; undo
+# clears the warning.
+echo "drag the vertex through the cage: the fold is reported; undo"
+read -r V2 X2 Y2 _ <<< "$(state target_vertex)"
+FX=$(( 2 * 825 - X2 )) FY=$(( 2 * 410 - Y2 ))
+xdotool mousemove --window "$WIN" "$X2" "$Y2"
+sleep 0.15
+xdotool mousedown 1 mousemove --window "$WIN" $(( X2 + (FX - X2) / 8 )) $(( Y2 + (FY - Y2) / 8 ))
+for i in 2 3 4 5 6 7 8; do
+  xdotool mousemove --window "$WIN" $(( X2 + (FX - X2) * i / 8 )) $(( Y2 + (FY - Y2) * i / 8 )); sleep 0.1
+done
+sleep 0.2
+xdotool mouseup 1
+wait_state undo 2 10
+F=$(state folds)
+(( F > MILD )) || fail "a vertex dragged through the cage reports $F folded faces, no more than before ($MILD)"
+snap 2b-folded
+press ctrl+z
+wait_state undo 1 10
+[[ "$(state folds)" == "$MILD" ]] || fail "undo left $(state folds) folded faces, not $MILD"
 
 echo "undo (Ctrl+Z), export again"
 press ctrl+z
 wait_state undo 0 10
-wait_state redo 1 10
+wait_state redo 2 10  # the first drag and the fold drag
 export_deformed "$UNDONE"
 snap 3-undone
 

@@ -1,0 +1,36 @@
+#include "core/deform/cage_folds.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+#include "core/mesh/cage_checks.hpp"
+
+namespace cagekit {
+
+int CageFolds::folded_faces() const {
+  std::vector<int> both;
+  std::set_union(intersecting_faces.begin(), intersecting_faces.end(), inverted_faces.begin(), inverted_faces.end(),
+                 std::back_inserter(both));
+  return int(both.size());
+}
+
+CageFolds find_cage_folds(const Mesh& rest, const Points& deformed) {
+  if (deformed.rows() != rest.V.rows())
+    throw Error("the deformed cage has " + std::to_string(deformed.rows()) + " vertices, the cage " +
+                std::to_string(rest.V.rows()));
+  CageFolds folds;
+  Mesh moved{deformed, rest.F};
+  folds.intersecting_faces = self_intersecting_faces(moved);
+  folds.self_intersecting = !folds.intersecting_faces.empty();
+  for (Eigen::Index f = 0; f < rest.F.rows(); ++f) {
+    auto normal = [&](const Points& V) {
+      const Vec3 a = V.row(rest.F(f, 0)).transpose(), b = V.row(rest.F(f, 1)).transpose(),
+                 c = V.row(rest.F(f, 2)).transpose();
+      return Vec3((b - a).cross(c - a));
+    };
+    if (!(normal(rest.V).dot(normal(deformed)) > 0.0)) folds.inverted_faces.push_back(int(f));
+  }
+  return folds;
+}
+
+}  // namespace cagekit
