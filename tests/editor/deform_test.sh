@@ -163,7 +163,7 @@ xdotool mousemove --window "$WIN" $(( SX0 + (SX1 - SX0) / 5 )) "$SY"
 sleep 0.15
 xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
 xdotool mousemove --window "$WIN" 820 120
-xdotool key ctrl+shift+z  # the edit back while the cage is generated
+press ctrl+shift+z  # the edit back while the cage is generated
 wait_state undo 1 10
 [[ "$(state status)" != ready ]] || fail "the generation ended before the edit: no cage arrived over it"
 wait_state dialog discard 60
