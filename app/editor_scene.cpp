@@ -1,5 +1,8 @@
 #include "app/editor_scene.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include "app/editor_deform.hpp"
 #include "render/layer_data.hpp"
 
@@ -152,6 +155,17 @@ void EditorScene::upload_cage(const EditorState& s) {
   } else {
     cage_faces_.clear();
   }
+  fold_faces_.clear();
+  if (deform_bound(s) && d.folds.folded_faces() > 0) {
+    std::vector<int> folded;
+    std::set_union(d.folds.intersecting_faces.begin(), d.folds.intersecting_faces.end(),
+                   d.folds.inverted_faces.begin(), d.folds.inverted_faces.end(), std::back_inserter(folded));
+    Mesh faces;
+    faces.V = shown.V;
+    faces.F.resize(Eigen::Index(folded.size()), 3);
+    for (size_t i = 0; i < folded.size(); ++i) faces.F.row(Eigen::Index(i)) = shown.F.row(folded[i]);
+    fold_faces_.upload_flat(faces, legend::kCageFold);
+  }
   initial_edges_.upload(initial.points, initial.colors);
   cage_edges_.upload(edges.points, edges.colors);
   cage_vertices_.upload(verts.points, verts.colors);
@@ -193,6 +207,7 @@ void EditorScene::draw(const EditorState& s, float aspect) {
   if (l.voxels && l.voxels_outer) renderer_.draw_voxels(voxels_outer_, frame_, slice, s.voxel_shrink, 0.25f);
   if (deformed && s.deform.ghost) renderer_.draw_ghost(model_, legend::kGhost);
   if (l.cage && l.cage_faces) renderer_.draw_shaded(cage_faces_, s.cage_alpha);
+  if (l.cage && !fold_faces_.empty()) renderer_.draw_shaded(fold_faces_, 0.8f);  // a warning: drawn even without faces
 }
 
 }  // namespace cagekit::editor

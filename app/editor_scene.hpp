@@ -19,6 +19,7 @@ inline const glm::vec4 kOuter{0.65f, 0.68f, 0.72f, 0.35f};
 inline const glm::vec4 kBroadPartVertex{0.62f, 0.62f, 0.62f, 1.0f};
 inline const glm::vec4 kInitialCage{0.95f, 0.45f, 0.10f, 1.0f};
 inline const glm::vec4 kCageFace{0.30f, 0.70f, 0.45f, 1.0f};
+inline const glm::vec4 kCageFold{1.00f, 0.45f, 0.10f, 1.0f};  // faces of an edited cage that fold
 inline const glm::vec4 kCageEdge{0.05f, 0.35f, 0.15f, 1.0f};
 inline const glm::vec4 kCageVertex{0.85f, 0.10f, 0.10f, 1.0f};
 inline const glm::vec4 kCageSelected{1.00f, 0.85f, 0.15f, 1.0f};
@@ -53,6 +54,7 @@ class EditorScene {
   VoxelFrame frame_;
   render::LineBatch initial_edges_;
   render::TriangleBatch cage_faces_;
+  render::TriangleBatch fold_faces_;  // the edited cage's folded faces (DeformState::folds)
   render::LineBatch cage_edges_, cage_vertices_;
   render::TriangleBatch deformed_;  // the model as the cage moves it
   const CageDeformer* uploaded_deformer_ = nullptr;
