@@ -282,29 +282,38 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     }
     if (s.deform.mode && deform_key(s, k.key, k.mods)) continue;
     LayerToggles& l = s.layers;
-    switch (k.key) {
-      case GLFW_KEY_F: frame_model(s); break;
-      case GLFW_KEY_1: s.camera.set_view(render::ViewPreset::Front); break;
-      case GLFW_KEY_3: s.camera.set_view(render::ViewPreset::Side); break;
-      case GLFW_KEY_7: s.camera.set_view(render::ViewPreset::Top); break;
-      case GLFW_KEY_M: l.model = !l.model; break;
-      case GLFW_KEY_W: l.wireframe = !l.wireframe; break;
-      case GLFW_KEY_V: l.voxels = !l.voxels, s.voxels_dirty = true; break;
-      case GLFW_KEY_G: l.inner_groups = !l.inner_groups, groups_layer_changed(s); break;
-      case GLFW_KEY_B: l.broad_groups = !l.broad_groups, groups_layer_changed(s); break;
-      case GLFW_KEY_N: l.narrow_parts = !l.narrow_parts; s.model_dirty = true; break;
-      case GLFW_KEY_O: l.obbs = !l.obbs; break;
-      case GLFW_KEY_I: l.initial_cage = !l.initial_cage; break;
-      case GLFW_KEY_C: l.cage = !l.cage; break;
-      case GLFW_KEY_A:
-        if (s.model) s.params.auto_size = true, request_generation(s);
-        break;
-      case GLFW_KEY_ESCAPE: cancel_generation(s); break;
-      default: break;
+    // One meaning per key in both modes: the letters deform mode uses (G, R, S, A, X, ...) are
+    // never layer keys; layers are Alt+letter, the side panel N (as Blender's sidebar).
+    if (alt) {
+      switch (k.key) {
+        case GLFW_KEY_M: l.model = !l.model; break;
+        case GLFW_KEY_W: l.wireframe = !l.wireframe; break;
+        case GLFW_KEY_V: l.voxels = !l.voxels, s.voxels_dirty = true; break;
+        case GLFW_KEY_G: l.inner_groups = !l.inner_groups, groups_layer_changed(s); break;
+        case GLFW_KEY_B: l.broad_groups = !l.broad_groups, groups_layer_changed(s); break;
+        case GLFW_KEY_N: l.narrow_parts = !l.narrow_parts; s.model_dirty = true; break;
+        case GLFW_KEY_O: l.obbs = !l.obbs; break;
+        case GLFW_KEY_I: l.initial_cage = !l.initial_cage; break;
+        case GLFW_KEY_C: l.cage = !l.cage; break;
+        case GLFW_KEY_A:
+          if (s.model) s.params.auto_size = true, request_generation(s);
+          break;
+        default: break;
+      }
+    } else {
+      switch (k.key) {
+        case GLFW_KEY_F: frame_model(s); break;
+        case GLFW_KEY_1: s.camera.set_view(render::ViewPreset::Front); break;
+        case GLFW_KEY_3: s.camera.set_view(render::ViewPreset::Side); break;
+        case GLFW_KEY_7: s.camera.set_view(render::ViewPreset::Top); break;
+        case GLFW_KEY_N: ui.panel_hidden = !ui.panel_hidden; break;
+        case GLFW_KEY_ESCAPE: cancel_generation(s); break;
+        default: break;
+      }
     }
     const VoxelGrid* g = EditorScene::shown_grid(s);
     if (!g) continue;
-    if (k.key == GLFW_KEY_X) {
+    if (alt && k.key == GLFW_KEY_X) {
       s.slice.axis = s.slice.axis >= 2 ? -1 : s.slice.axis + 1;
       if (s.slice.axis >= 0) s.slice.lo = 0, s.slice.hi = g->frame.dims[s.slice.axis] - 1;
     }
@@ -385,7 +394,9 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n", bind_word(s),
           d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
           ImGui::GetIO().WantTextInput ? 1 : 0);
-  appendf(out, "mu0_field %d %d\nmu0 %.2f\n", int(ui.mu0_x), int(ui.mu0_y), s.params.mu0);
+  appendf(out, "mu0_field %d %d\nmu0 %.2f\npanel %d\nlayers %d%d%d%d\n", int(ui.mu0_x), int(ui.mu0_y), s.params.mu0,
+          ui.panel_hidden ? 0 : 1, s.layers.model ? 1 : 0, s.layers.voxels ? 1 : 0, s.layers.inner_groups ? 1 : 0,
+          s.layers.obbs ? 1 : 0);
   if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
   if (deform_bound(s)) {
     // Whether the cage on screen (and the "generated cage" export) is the one the model is bound to.
@@ -569,13 +580,14 @@ int main(int argc, char** argv) {
       glfwGetWindowSize(window, &win_w, &win_h);
       const float sx = win_w > 0 ? float(fb_w) / float(win_w) : 1.0f;
       const float sy = win_h > 0 ? float(fb_h) / float(win_h) : 1.0f;
-      const int vx = int(ui.panel_width * sx), vw = std::max(1, fb_w - vx);
+      const float panel_w = ui.shown_panel_width();
+      const int vx = int(panel_w * sx), vw = std::max(1, fb_w - vx);
       const int vh = std::max(1, fb_h - int(ui.top * sy));
       {
         ViewportInfo& v = s.deform.viewport;
-        v.x0 = ui.panel_width;
+        v.x0 = panel_w;
         v.y0 = ui.top;
-        v.w = std::max(1.0f, float(win_w) - ui.panel_width);
+        v.w = std::max(1.0f, float(win_w) - panel_w);
         v.h = std::max(1.0f, float(win_h) - ui.top);
         v.view = s.camera.view();
         v.proj = s.camera.projection(float(vw) / float(vh));

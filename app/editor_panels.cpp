@@ -24,13 +24,13 @@ const char* kShortcutsText =
     "F12: save a screenshot of the viewport\n"
     "Ctrl+Q: quit\n"
     "Esc: cancel the running generation or bind\n"
-    "F: frame the model\n"
+    "F: frame the model    N: hide / show the side panel\n"
     "1 / 3 / 7: front / side / top view (Ctrl: back / other side / bottom)\n"
     "Left drag: orbit    Middle or Shift+left drag: pan    Wheel: zoom\n"
-    "M: model    W: wireframe    V: voxels    G: inner groups    B: dilated groups\n"
-    "N: narrow parts    O: OBBs    I: initial cage    C: cage\n"
-    "X: slice axis (off, i, j, k)    [ / ]: lower / raise the slice's upper bound\n"
-    "A: auto voxel size\n"
+    "Layers, in both modes: Alt+M model    Alt+W wireframe    Alt+V voxels    Alt+G inner groups\n"
+    "  Alt+B dilated groups    Alt+N narrow parts    Alt+O OBBs    Alt+I initial cage    Alt+C cage\n"
+    "Alt+X: slice axis (off, i, j, k)    [ / ]: lower / raise the slice's upper bound\n"
+    "Alt+A: auto voxel size\n"
     "\n"
     "Deformation (the model is bound to the cage after each generation or File > Load cage):\n"
     "Tab: deform mode on / off\n"
@@ -190,11 +190,11 @@ void layers_section(EditorState& s) {
   LayerToggles& l = s.layers;
   bool model_colors = false, voxels = false;
   swatch("model", legend::kModel);
-  ImGui::Checkbox("Model (M)", &l.model);
+  ImGui::Checkbox("Model (Alt+M)", &l.model);
   ImGui::SameLine(200);
-  ImGui::Checkbox("Wireframe (W)", &l.wireframe);
+  ImGui::Checkbox("Wireframe (Alt+W)", &l.wireframe);
   swatch("voxels", legend::kSurface);
-  voxels |= ImGui::Checkbox("Voxels (V)", &l.voxels);
+  voxels |= ImGui::Checkbox("Voxels (Alt+V)", &l.voxels);
   ImGui::Indent(22);
   swatch("surface", legend::kSurface);
   ImGui::Checkbox("surface", &l.voxels_surface);
@@ -206,17 +206,17 @@ void layers_section(EditorState& s) {
   voxels |= ImGui::Checkbox("outer", &l.voxels_outer);
   ImGui::Unindent(22);
   palette_swatches("groups", 6, 0);
-  if (ImGui::Checkbox("Inner groups (G)", &l.inner_groups)) groups_layer_changed(s);
+  if (ImGui::Checkbox("Inner groups (Alt+G)", &l.inner_groups)) groups_layer_changed(s);
   palette_swatches("broad", 6, 7);
-  if (ImGui::Checkbox("Dilated groups (B)", &l.broad_groups)) groups_layer_changed(s);
+  if (ImGui::Checkbox("Dilated groups (Alt+B)", &l.broad_groups)) groups_layer_changed(s);
   palette_swatches("narrow", 6, 0);
-  model_colors |= ImGui::Checkbox("Narrow parts (N)", &l.narrow_parts);
+  model_colors |= ImGui::Checkbox("Narrow parts (Alt+N)", &l.narrow_parts);
   palette_swatches("obbs", 6, 0);
-  ImGui::Checkbox("OBBs (O)", &l.obbs);
+  ImGui::Checkbox("OBBs (Alt+O)", &l.obbs);
   swatch("initial", legend::kInitialCage);
-  ImGui::Checkbox("Initial cage (I)", &l.initial_cage);
+  ImGui::Checkbox("Initial cage (Alt+I)", &l.initial_cage);
   swatch("cage", legend::kCageFace);
-  ImGui::Checkbox("Cage (C)", &l.cage);
+  ImGui::Checkbox("Cage (Alt+C)", &l.cage);
   ImGui::Indent(22);
   ImGui::Checkbox("faces", &l.cage_faces);
   ImGui::SameLine();
@@ -327,7 +327,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
       s.error = e.what();
     }
   }
-  if (ImGui::Button(p.auto_size ? "Auto size (on)" : "Auto size (A)")) {
+  if (ImGui::Button(p.auto_size ? "Auto size (on)" : "Auto size (Alt+A)")) {
     p.auto_size = true;
     request_generation(s);
   }
@@ -988,7 +988,7 @@ void shortcuts_window(PanelsUi& ui) {
 void draw_panels(EditorState& s, PanelsUi& ui) {
   ui.dialog.clear();
   menu_bar(s, ui);
-  side_panel(s, ui);
+  if (!ui.panel_hidden) side_panel(s, ui);
   open_dialog(s, ui);
   export_dialog(s, ui);
   screenshot_dialog(ui);

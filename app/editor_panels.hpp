@@ -40,6 +40,8 @@ struct PanelsUi {
   bool screenshot_request_panels = false;
   // Layout, in window coordinates (for the viewport and the test hook)
   float panel_width = 370.0f;
+  bool panel_hidden = false;  // N: the viewport takes the window
+  float shown_panel_width() const { return panel_hidden ? 0.0f : panel_width; }
   float top = 0.0f;  // menu bar height
   float slider_x0 = 0, slider_x1 = 0, slider_y = 0;  // voxel-size slider
   float mu0_x = 0, mu0_y = 0;   // the mu0 field's centre

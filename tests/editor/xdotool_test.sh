@@ -50,8 +50,17 @@ wait_state dialog none 10
 wait_state status ready 40
 snap 1-open
 
-echo "toggle layers by key: voxels, OBBs, model off and on"
-for k in v o m m; do press "$k"; done
+echo "toggle layers by key (Alt+letter): voxels, OBBs, model off and on; plain G and N are no layer keys"
+[[ "$(state layers)" == 1000 ]] || fail "the layers start as $(state layers), not model only (1000)"
+for k in alt+v alt+o alt+m alt+m; do press "$k"; done
+[[ "$(state layers)" == 1101 ]] || fail "Alt+V, Alt+O, Alt+M twice left layers $(state layers), not 1101"
+press g
+[[ "$(state layers)" == 1101 ]] || fail "a plain G outside deform mode toggled a layer ($(state layers))"
+echo "N hides the side panel and shows it again"
+press n
+wait_state panel 0 10
+press n
+wait_state panel 1 10
 
 echo "drag the voxel-size slider"
 read -r X0 X1 Y <<< "$(state voxel_slider)"
