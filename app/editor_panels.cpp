@@ -168,6 +168,8 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     if (ImGui::MenuItem("Front", "1")) s.camera.set_view(render::ViewPreset::Front);
     if (ImGui::MenuItem("Side", "3")) s.camera.set_view(render::ViewPreset::Side);
     if (ImGui::MenuItem("Top", "7")) s.camera.set_view(render::ViewPreset::Top);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Side panel", "N", !ui.panel_hidden)) ui.panel_hidden = !ui.panel_hidden;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
