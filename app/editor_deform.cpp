@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -79,6 +80,14 @@ struct ToolMotion {
   double angle = 0.0, factor = 1.0;
 };
 
+// The value typed during a tool, if it reads as a number (Blender's "G X 10").
+bool typed_value(const DeformState& d, double* value) {
+  if (d.typed.empty() || d.typed == "-" || d.typed == "." || d.typed == "-.") return false;
+  char* end = nullptr;
+  *value = std::strtod(d.typed.c_str(), &end);
+  return end && *end == '\0' && std::isfinite(*value);
+}
+
 ToolMotion tool_motion(const EditorState& s, glm::vec2 pos) {
   const DeformState& d = s.deform;
   const ViewportInfo& v = d.viewport;
@@ -86,6 +95,21 @@ ToolMotion tool_motion(const EditorState& s, glm::vec2 pos) {
   ToolMotion tm;
   Mat3& m = tm.m;
   Vec3& t = tm.t;
+  // A typed value replaces the mouse: a distance along the axis (X when none is locked),
+  // degrees about it (the view axis when none), or a scale factor (uniform when none).
+  if (double value; typed_value(d, &value)) {
+    if (d.tool == CageTool::Grab) {
+      t = axis_vector(std::max(d.axis, 0)) * value;
+    } else if (d.tool == CageTool::Rotate) {
+      tm.angle = value * M_PI / 180.0;
+      m = Eigen::AngleAxisd(tm.angle, d.axis >= 0 ? axis_vector(d.axis) : v3(toward_camera(v))).toRotationMatrix();
+    } else {
+      tm.factor = value;
+      if (d.axis < 0) m *= value;
+      else m(d.axis, d.axis) = value;
+    }
+    return tm;
+  }
   if (d.tool == CageTool::Grab) {
     if (d.axis < 0) {
       t = v3(on_view_plane(v, pos, g3(c)) - on_view_plane(v, d.mouse_start, g3(c)));
@@ -155,6 +179,7 @@ void end_tool(EditorState& s, bool confirm) {
   }
   d.tool = CageTool::None;
   d.axis = -1;
+  d.typed.clear();
 }
 
 void select_only(DeformState& d, int v) {
@@ -516,8 +541,24 @@ bool deform_key(EditorState& s, int key, int mods) {
     else set_cage_positions(s, d.start);  // switching tools starts over
     d.tool = t;
     d.axis = -1;
+    d.typed.clear();
     set_cage_positions(s, tool_positions(s, d.mouse));
   };
+  // Typing a value during a tool: digits, '.', '-' (Blender's "G X 10 Enter"); Backspace edits.
+  if (d.tool != CageTool::None) {
+    char c = 0;
+    if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) c = char('0' + key - GLFW_KEY_0);
+    else if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9) c = char('0' + key - GLFW_KEY_KP_0);
+    else if (key == GLFW_KEY_PERIOD || key == GLFW_KEY_KP_DECIMAL) c = '.';
+    else if (key == GLFW_KEY_MINUS || key == GLFW_KEY_KP_SUBTRACT) c = '-';
+    if (c != 0 || key == GLFW_KEY_BACKSPACE) {
+      if (c == '-') d.typed = d.typed.rfind('-', 0) == 0 ? d.typed.substr(1) : "-" + d.typed;  // the sign toggles
+      else if (c != 0) d.typed += c;
+      else if (!d.typed.empty()) d.typed.pop_back();
+      set_cage_positions(s, tool_positions(s, d.mouse));
+      return true;
+    }
+  }
   switch (key) {
     case GLFW_KEY_G: start_tool(CageTool::Grab); return true;
     case GLFW_KEY_R: start_tool(CageTool::Rotate); return true;
@@ -672,7 +713,14 @@ void deform_overlay(const EditorState& s) {
     if (d.tool == CageTool::Grab) std::snprintf(amount, sizeof amount, "by (%.4g, %.4g, %.4g)", tm.t.x(), tm.t.y(), tm.t.z());
     else if (d.tool == CageTool::Rotate) std::snprintf(amount, sizeof amount, "by %.1f degrees", tm.angle * 180.0 / M_PI);
     else std::snprintf(amount, sizeof amount, "by %.3f", tm.factor);
-    std::snprintf(hint, sizeof hint, "%s%s %s   X/Y/Z axis, Enter or click confirms, Esc or right click cancels",
+    if (!d.typed.empty()) {
+      const char* unit = d.tool == CageTool::Grab ? "" : d.tool == CageTool::Rotate ? " degrees" : "x";
+      char typed[64];
+      std::snprintf(typed, sizeof typed, "[%s%s] ", d.typed.c_str(), unit);
+      std::string a = std::string(typed) + amount;
+      std::snprintf(amount, sizeof amount, "%s", a.c_str());
+    }
+    std::snprintf(hint, sizeof hint, "%s%s %s   X/Y/Z axis, type a value, Enter or click confirms, Esc or right click cancels",
                   names[int(d.tool)], d.axis >= 0 ? axes[d.axis] : "", amount);
     if (d.axis >= 0) {
       const Vec3 c = selection_centroid(d, d.start);

@@ -41,6 +41,8 @@ const char* kShortcutsText =
     "  Click: select a cage vertex    Shift+click: add / remove    Drag on empty space: box select\n"
     "  Drag a vertex: move the selection in the view plane    A: select all (again: none)\n"
     "  G / R / S: grab / rotate / scale the selection    X / Y / Z: lock to that axis (again: free)\n"
+    "  Then type a value: G X 10 moves 10 along X, R Z 90 turns 90 degrees, S 0.5 halves\n"
+    "  (- flips the sign, Backspace edits; G without an axis moves along X)\n"
     "  Enter or left click: confirm    Esc or right click: cancel\n"
     "  Alt+left drag: orbit    Middle or Alt+Shift+left drag: pan    Wheel: zoom\n"
     "  H: rest model ghost    I: colour the model by the selected vertex's influence\n";

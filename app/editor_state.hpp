@@ -124,6 +124,7 @@ struct DeformState {
   // Transform in progress (tool) or left-button gesture
   CageTool tool = CageTool::None;
   int axis = -1;                       // -1 free, 0..2 world X, Y, Z
+  std::string typed;                   // a value typed during G/R/S (units, degrees, factor); "" none
   Points start;                        // cage positions when the transform or drag began
   glm::vec2 mouse_start{0.0f};         // window pixels
   glm::vec2 press{0.0f};               // where the left button went down

@@ -143,6 +143,21 @@ press ctrl+z
 wait_state tool none 10
 [[ "$(state undo)" == 1 ]] || fail "Ctrl+Z in a grab also undid the edit before it (undo $(state undo))"
 [[ "$(state selected_position)" == "$QX $QY $QZ" ]] || fail "Ctrl+Z in a grab did not put the vertex back"
+# Typed values (issue 18): G X 0.25 Enter moves the selection by exactly 0.25 along X; the digit
+# keys go to the value, not to the views (3 is the side view).
+echo "G X 0.25 Enter: a typed move"
+press g
+press x
+for k in 0 period 2 5; do press "$k"; done
+press Return
+wait_state tool none 10
+wait_state undo 2 10
+read -r TX TY TZ <<< "$(state selected_position)"
+python3 -c "import sys; x, y, z, a, b, c = map(float, sys.argv[1:]); sys.exit(0 if abs(a - x - 0.25) < 1e-6 and abs(b - y) < 1e-9 and abs(c - z) < 1e-9 else 1)" \
+  "$QX" "$QY" "$QZ" "$TX" "$TY" "$TZ" || fail "G X 0.25 moved the vertex from ($QX $QY $QZ) to ($TX $TY $TZ)"
+press ctrl+z
+wait_state undo 1 10
+[[ "$(state selected_position)" == "$QX $QY $QZ" ]] || fail "undo did not take the typed move back"
 press ctrl+z
 wait_state undo 0 10
 [[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "undo did not restore the vertex"
