@@ -734,7 +734,7 @@ void deform_overlay(const EditorState& s) {
       dl->PopClipRect();
     }
   } else if (!s.layers.cage) {
-    std::snprintf(hint, sizeof hint, "Deform mode (Tab): the cage is hidden; show it (C) to pick its vertices");
+    std::snprintf(hint, sizeof hint, "Deform mode (Tab): the cage is hidden; show it (Alt+C) to pick its vertices");
   } else {
     std::snprintf(hint, sizeof hint, "Deform mode (Tab): %d of %d cage vertices selected   G/R/S transform, A all",
                   selected_count(s), int(d.cage.rows()));
