@@ -72,6 +72,26 @@ void save_recent_files(const std::vector<std::string>& recent) {
   }
 }
 
+bool load_z_up() {
+  const fs::path dir = config_dir();
+  if (dir.empty()) return false;
+  std::ifstream in(dir / "up-axis.txt");
+  std::string word;
+  return (in >> word) && word == "z";
+}
+
+void save_z_up(bool z_up) {
+  const fs::path dir = config_dir();
+  if (dir.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  try {
+    write_file_atomically((dir / "up-axis.txt").string(), z_up ? "z\n" : "y\n");
+  } catch (const std::exception&) {
+    // A preference; a read-only home must not stop the editor.
+  }
+}
+
 void remember_recent(std::vector<std::string>& recent, const std::string& path) {
   const std::string abs = absolute_path(path);
   recent.erase(std::remove(recent.begin(), recent.end(), abs), recent.end());

@@ -15,6 +15,10 @@ void save_recent_files(const std::vector<std::string>& recent);
 // Moves `path` (made absolute) to the front, keeps at most 10 entries.
 void remember_recent(std::vector<std::string>& recent, const std::string& path);
 
+// ~/.config/cagekit/up-axis.txt: "z" when models are Z-up (the editor's View > Z up), else Y-up.
+bool load_z_up();
+void save_z_up(bool z_up);
+
 struct DirEntry {
   std::string name;
   bool is_dir = false;

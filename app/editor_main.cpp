@@ -394,6 +394,8 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n", bind_word(s),
           d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
           ImGui::GetIO().WantTextInput ? 1 : 0);
+  const glm::vec3 eye_dir = glm::normalize(s.camera.eye() - s.camera.target);
+  appendf(out, "up %s\neye_dir %.3f %.3f %.3f\n", s.camera.z_up ? "z" : "y", eye_dir.x, eye_dir.y, eye_dir.z);
   appendf(out, "mu0_field %d %d\nmu0 %.2f\npanel %d\nlayers %d%d%d%d\n", int(ui.mu0_x), int(ui.mu0_y), s.params.mu0,
           ui.panel_hidden ? 0 : 1, s.layers.model ? 1 : 0, s.layers.voxels ? 1 : 0, s.layers.inner_groups ? 1 : 0,
           s.layers.obbs ? 1 : 0);
@@ -485,6 +487,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     s.recent = load_recent_files();
+    s.camera.z_up = load_z_up();
     if (!opt.layers.empty()) {
       const std::string bad = apply_layer_list(s.layers, opt.layers);
       if (!bad.empty()) {

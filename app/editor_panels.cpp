@@ -24,7 +24,7 @@ const char* kShortcutsText =
     "F12: save a screenshot of the viewport\n"
     "Ctrl+Q: quit\n"
     "Esc: cancel the running generation or bind\n"
-    "F: frame the model    N: hide / show the side panel\n"
+    "F: frame the model    N: hide / show the side panel    View > Z up: for Z-up models (remembered)\n"
     "1 / 3 / 7: front / side / top view (Ctrl: back / other side / bottom)\n"
     "Left drag: orbit    Middle or Shift+left drag: pan    Wheel: zoom\n"
     "Layers, in both modes: Alt+M model    Alt+W wireframe    Alt+V voxels    Alt+G inner groups\n"
@@ -171,6 +171,10 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     if (ImGui::MenuItem("Side", "3")) s.camera.set_view(render::ViewPreset::Side);
     if (ImGui::MenuItem("Top", "7")) s.camera.set_view(render::ViewPreset::Top);
     ImGui::Separator();
+    if (ImGui::MenuItem("Z up (remembered)", nullptr, s.camera.z_up)) {
+      s.camera.z_up = !s.camera.z_up;  // the view keeps its angles about the new up axis
+      save_z_up(s.camera.z_up);
+    }
     if (ImGui::MenuItem("Side panel", "N", !ui.panel_hidden)) ui.panel_hidden = !ui.panel_hidden;
     ImGui::EndMenu();
   }

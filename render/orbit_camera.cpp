@@ -8,10 +8,11 @@ namespace cagekit::render {
 
 glm::vec3 OrbitCamera::eye() const {
   const glm::vec3 dir(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-  return target + distance * dir;
+  // Z up: the Y-up direction turned so that its up is +Z and its front (+Z) is -Y.
+  return target + distance * (z_up ? glm::vec3(dir.x, -dir.z, dir.y) : dir);
 }
 
-glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 1, 0)); }
+glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target, z_up ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0)); }
 
 glm::mat4 OrbitCamera::projection(float aspect) const {
   const float r = std::max(scene_radius, 1e-6f);

@@ -50,6 +50,12 @@ wait_state dialog none 10
 wait_state status ready 40
 snap 1-open
 
+[[ "$(state up)" == y ]] || fail "the up axis starts as $(state up), not y"
+press 1
+read -r EX EY EZ <<< "$(state eye_dir)"
+python3 -c "import sys; x, y, z = map(float, sys.argv[1:]); sys.exit(0 if abs(x) < 1e-3 and abs(y) < 1e-3 and z > 0.999 else 1)" \
+  "$EX" "$EY" "$EZ" || fail "Y up: the front view looks from ($EX $EY $EZ), not from +Z"
+
 echo "toggle layers by key (Alt+letter): voxels, OBBs, model off and on; plain G and N are no layer keys"
 [[ "$(state layers)" == 1000 ]] || fail "the layers start as $(state layers), not model only (1000)"
 for k in alt+v alt+o alt+m alt+m; do press "$k"; done
@@ -125,6 +131,30 @@ press ctrl+q
 for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
 kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
 wait "$PID" || fail "the editor exited with status $?"
+PID=
+
+# Up axis (issue 18): with Z up remembered, the front view (1) looks along +Y from -Y and the
+# top view (7) from +Z; with Y up (the default, seen above) front looks from +Z.
+echo "Z up, remembered: the front view looks from -Y"
+mkdir -p "$XDG_CONFIG_HOME/cagekit"
+echo z > "$XDG_CONFIG_HOME/cagekit/up-axis.txt"
+"$EDITOR" "$MODEL" --ui-state "$STATE" >>"$LOG" 2>&1 &
+PID=$!
+WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"
+xdotool mousemove --window "$WIN" 800 400
+wait_state status ready 40
+wait_state up z 10
+press 1
+read -r EX EY EZ <<< "$(state eye_dir)"
+python3 -c "import sys; x, y, z = map(float, sys.argv[1:]); sys.exit(0 if abs(x) < 1e-3 and y < -0.999 and abs(z) < 1e-3 else 1)" \
+  "$EX" "$EY" "$EZ" || fail "Z up: the front view looks from ($EX $EY $EZ), not from -Y"
+press 7
+read -r EX EY EZ <<< "$(state eye_dir)"
+python3 -c "import sys; x, y, z = map(float, sys.argv[1:]); sys.exit(0 if z > 0.99 else 1)" "$EX" "$EY" "$EZ" ||
+  fail "Z up: the top view looks from ($EX $EY $EZ), not from +Z"
+press ctrl+q
+for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
+kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
 PID=
 
 echo "check the exported cage and the screenshot"
