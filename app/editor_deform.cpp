@@ -78,7 +78,9 @@ struct ToolMotion {
   Mat3 m = Mat3::Identity();
   Vec3 t = Vec3::Zero();
   double angle = 0.0, factor = 1.0;
+  Vec3 axis = Vec3::UnitZ();  // a rotation's axis (m turns by angle about it)
 };
+
 
 // The value typed during a tool, if it reads as a number (Blender's "G X 10").
 bool typed_value(const DeformState& d, double* value) {
@@ -141,8 +143,37 @@ ToolMotion tool_motion(const EditorState& s, glm::vec2 pos) {
       }
       m = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
       tm.angle = angle;
+      tm.axis = axis;
     } else {
       const double f = std::max(glm::length(b), 1.0f) / std::max(glm::length(a), 1.0f);
+      if (d.axis < 0) m *= f;
+      else m(d.axis, d.axis) = f;
+      tm.factor = f;
+    }
+  }
+  // Ctrl snaps (grid step, 5 degrees, 0.1 of scale); Shift gives a tenth of the mouse's motion.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (d.tool == CageTool::Grab) {
+    if (io.KeyShift) t *= 0.1;
+    if (io.KeyCtrl) {
+      const double step = grab_grid_step(s);
+      for (int k = 0; k < 3; ++k) t[k] = std::round(t[k] / step) * step;
+    }
+  } else if (d.tool == CageTool::Rotate) {
+    const double mouse_angle = tm.angle;
+    double angle = mouse_angle;
+    if (io.KeyShift) angle *= 0.1;
+    if (io.KeyCtrl) angle = std::round(angle / (5.0 * M_PI / 180.0)) * (5.0 * M_PI / 180.0);
+    if (angle != mouse_angle) {
+      m = Eigen::AngleAxisd(angle, tm.axis).toRotationMatrix();
+      tm.angle = angle;
+    }
+  } else {
+    double f = tm.factor;
+    if (io.KeyShift) f = 1.0 + 0.1 * (f - 1.0);
+    if (io.KeyCtrl) f = std::round(f / 0.1) * 0.1;
+    if (f != tm.factor) {
+      m = Mat3::Identity();
       if (d.axis < 0) m *= f;
       else m(d.axis, d.axis) = f;
       tm.factor = f;
@@ -190,6 +221,10 @@ void select_only(DeformState& d, int v) {
 }  // namespace
 
 void cancel_cage_transform(EditorState& s) { end_tool(s, false); }
+
+double grab_grid_step(const EditorState& s) {
+  return std::pow(10.0, std::floor(std::log10(std::max(s.model_extent, 1e-12))) - 1.0);
+}
 
 bool project_to_window(const ViewportInfo& v, const Vec3& p, glm::vec2& out, float* depth) {
   const glm::vec4 c = v.proj * v.view * glm::vec4(g3(p), 1.0f);

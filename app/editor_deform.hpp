@@ -69,4 +69,7 @@ void deform_overlay(const EditorState& s);
 void record_drag_frame(EditorState& s, double frame_ms, double upload_ms);
 bool deform_dragging(const EditorState& s);
 
+// The step Ctrl snaps a grab to: a power of ten, about a tenth of the model's size.
+double grab_grid_step(const EditorState& s);
+
 }  // namespace cagekit::editor

@@ -413,6 +413,7 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
               d.cage(v, 0), d.cage(v, 1), d.cage(v, 2));
     if (const int f = first_selected(s); f >= 0)
       appendf(out, "selected_position %.9g %.9g %.9g\n", d.cage(f, 0), d.cage(f, 1), d.cage(f, 2));
+    appendf(out, "grid_step %.9g\n", grab_grid_step(s));
     appendf(out, "tool %s\n",
             d.tool == CageTool::Grab     ? "grab"
             : d.tool == CageTool::Rotate ? "rotate"

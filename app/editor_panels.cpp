@@ -43,6 +43,7 @@ const char* kShortcutsText =
     "  G / R / S: grab / rotate / scale the selection    X / Y / Z: lock to that axis (again: free)\n"
     "  Then type a value: G X 10 moves 10 along X, R Z 90 turns 90 degrees, S 0.5 halves\n"
     "  (- flips the sign, Backspace edits; G without an axis moves along X)\n"
+    "  Hold Ctrl to snap (grid step, 5 degrees, 0.1 scale), Shift for a tenth of the motion\n"
     "  Enter or left click: confirm    Esc or right click: cancel\n"
     "  Alt+left drag: orbit    Middle or Alt+Shift+left drag: pan    Wheel: zoom\n"
     "  H: rest model ghost    I: colour the model by the selected vertex's influence\n";

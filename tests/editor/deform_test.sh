@@ -158,6 +158,25 @@ python3 -c "import sys; x, y, z, a, b, c = map(float, sys.argv[1:]); sys.exit(0 
 press ctrl+z
 wait_state undo 1 10
 [[ "$(state selected_position)" == "$QX $QY $QZ" ]] || fail "undo did not take the typed move back"
+
+# Ctrl snaps a grab to the grid step (issue 18); Escape cancels it.
+echo "G with Ctrl held: the move snaps to the grid step"
+STEP=$(state grid_step)
+press g
+xdotool keydown ctrl
+for i in 1 2 3; do xdotool mousemove --window "$WIN" $(( X + 25 * i )) $(( Y - 20 * i )); sleep 0.12; done
+sleep 0.3
+read -r SX SY SZ <<< "$(state selected_position)"
+xdotool keyup ctrl
+python3 -c "
+import sys
+q = list(map(float, sys.argv[1:4])); p = list(map(float, sys.argv[4:7])); step = float(sys.argv[7])
+k = [(b - a) / step for a, b in zip(q, p)]
+sys.exit(0 if all(abs(x - round(x)) < 1e-3 for x in k) and any(abs(x) > 0.5 for x in k) else 1)" \
+  "$QX" "$QY" "$QZ" "$SX" "$SY" "$SZ" "$STEP" || fail "Ctrl did not snap the grab to $STEP: ($QX $QY $QZ) -> ($SX $SY $SZ)"
+press Escape
+wait_state tool none 10
+[[ "$(state selected_position)" == "$QX $QY $QZ" ]] || fail "Escape did not cancel the snapped grab"
 press ctrl+z
 wait_state undo 0 10
 [[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "undo did not restore the vertex"
