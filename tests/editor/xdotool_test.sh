@@ -18,6 +18,7 @@ fi
 
 mkdir -p "$WORK"
 export XDG_CONFIG_HOME="$WORK/config"   # keep the user's recent files out of it
+rm -f "$XDG_CONFIG_HOME/cagekit/up-axis.txt"  # an earlier run leaves Z up remembered
 STATE="$WORK/ui-state.txt" CAGE="$WORK/cage.obj" SHOT="$WORK/shot.png" LOG="$WORK/editor.log"
 rm -f "$STATE" "$CAGE" "$SHOT" "$WORK"/step-*.png
 MODEL=$(realpath "$MODEL")
