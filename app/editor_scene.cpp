@@ -1,8 +1,5 @@
 #include "app/editor_scene.hpp"
 
-#include <algorithm>
-#include <iterator>
-
 #include "app/editor_deform.hpp"
 #include "render/layer_data.hpp"
 
@@ -157,9 +154,7 @@ void EditorScene::upload_cage(const EditorState& s) {
   }
   fold_faces_.clear();
   if (deform_bound(s) && d.folds.folded_faces() > 0) {
-    std::vector<int> folded;
-    std::set_union(d.folds.intersecting_faces.begin(), d.folds.intersecting_faces.end(),
-                   d.folds.inverted_faces.begin(), d.folds.inverted_faces.end(), std::back_inserter(folded));
+    const std::vector<int>& folded = d.folds.folded;
     Mesh faces;
     faces.V = shown.V;
     faces.F.resize(Eigen::Index(folded.size()), 3);

@@ -7,13 +7,6 @@
 
 namespace cagekit {
 
-int CageFolds::folded_faces() const {
-  std::vector<int> both;
-  std::set_union(intersecting_faces.begin(), intersecting_faces.end(), inverted_faces.begin(), inverted_faces.end(),
-                 std::back_inserter(both));
-  return int(both.size());
-}
-
 CageFolds find_cage_folds(const Mesh& rest, const Points& deformed) {
   if (deformed.rows() != rest.V.rows())
     throw Error("the deformed cage has " + std::to_string(deformed.rows()) + " vertices, the cage " +
@@ -30,6 +23,8 @@ CageFolds find_cage_folds(const Mesh& rest, const Points& deformed) {
     };
     if (!(normal(rest.V).dot(normal(deformed)) > 0.0)) folds.inverted_faces.push_back(int(f));
   }
+  std::set_union(folds.intersecting_faces.begin(), folds.intersecting_faces.end(), folds.inverted_faces.begin(),
+                 folds.inverted_faces.end(), std::back_inserter(folds.folded));
   return folds;
 }
 

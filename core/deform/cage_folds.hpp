@@ -12,8 +12,8 @@ struct CageFolds {
   bool self_intersecting = false;
   std::vector<int> intersecting_faces;  // meet another face but in shared corners and edges
   std::vector<int> inverted_faces;      // normal turned by more than 90 degrees, or collapsed
-  // Faces in either list, each counted once.
-  int folded_faces() const;
+  std::vector<int> folded;              // faces in either list, ascending, each once
+  int folded_faces() const { return int(folded.size()); }
 };
 
 // rest: the closed cage at rest; deformed: its vertex positions after the edit (#V x 3, the

@@ -288,9 +288,9 @@ bool relocate(OMesh& m, SafeCageEditor& editor, VH v, const PointGrid& grid, dou
 }
 
 // Collapses, least added volume first, until the cage has `target` vertices or no collapse is
-// allowed; each merged vertex is then relocated (see relocate). (A collapse changes the
-// placements of the ring's other edges too; their queue
-// entries keep the older cost, and a placement is computed anew when an edge comes up.)
+// allowed; each merged vertex is then relocated (see relocate). A collapse changes the
+// placements of the ring's other edges too: their queue entries keep the older cost, and a
+// placement is computed anew when an edge comes up.
 void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen::Index target, double volume_step,
                  const TightenOptions& opt, TightenStats& s, const Points& model_vertices) {
   const Stopwatch clock(s.collapse_ms);
