@@ -25,6 +25,7 @@ namespace {
 struct Run {
   int vertices = 0;
   double ratio = 0, ms = 0, min_angle = 0, aspect = 0;
+  double wrap_ms = 0;  // of ms: the alpha wrap both recipes start from
   bool pass = false;
   std::string source;
 };
@@ -51,6 +52,7 @@ Run cagekit_run(const Mesh& model, const ModelMeasure& measured, int budget) {
   const CageResult c = generate_cage(model, opt);
   Run r = measure(c.cage, model, measured, now_ms() - t0);
   r.source = c.cage_source;
+  r.wrap_ms = c.ms.wrap;
   return r;
 }
 
@@ -74,7 +76,7 @@ int main(int argc, char** argv) {
     } else names.push_back(a);
   }
   if (names.empty()) names = {"cow", "armadillo", "dino", "elephant", "camel", "bunny00", "hand"};
-  std::printf("| model | stock V | stock ratio | stock ms | cagekit V | ratio | ms | excess / stock | time / stock "
+  std::printf("| model | stock V | stock ratio | stock ms (wrap) | cagekit V | ratio | ms (wrap) | excess / stock | time / stock "
               "| min angle stock / cagekit | checks | 40 | 65 | 100 | 150 | auto |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   double excess_sum = 0.0;
@@ -92,7 +94,8 @@ int main(int argc, char** argv) {
       const ModelMeasure measured = measure_model(model);
       const double t0 = now_ms();
       const bench::StockCage stock_result = bench::stock_cage(model);
-      const Run stock = measure(stock_result.cage, model, measured, now_ms() - t0);
+      Run stock = measure(stock_result.cage, model, measured, now_ms() - t0);
+      stock.wrap_ms = stock_result.wrap_ms;
       const Run at_stock = cagekit_run(model, measured, stock.vertices);
       std::string budgets;
       for (int b : {40, 65, 100, 150, 0}) {
@@ -104,8 +107,9 @@ int main(int argc, char** argv) {
       const double excess = (at_stock.ratio - 1.0) / (stock.ratio - 1.0);
       excess_sum += excess, ++models;
       tighter += at_stock.ratio < stock.ratio;
-      std::printf("| %s | %d | %.3f | %.0f | %d | %.3f | %.0f | %.2f | %.2f | %.1f / %.1f | %s |%s\n", name.c_str(),
-                  stock.vertices, stock.ratio, stock.ms, at_stock.vertices, at_stock.ratio, at_stock.ms, excess,
+      std::printf("| %s | %d | %.3f | %.0f (%.0f) | %d | %.3f | %.0f (%.0f) | %.2f | %.2f | %.1f / %.1f | %s |%s\n", name.c_str(),
+                  stock.vertices, stock.ratio, stock.ms, stock.wrap_ms, at_stock.vertices, at_stock.ratio, at_stock.ms,
+                  at_stock.wrap_ms, excess,
                   at_stock.ms / stock.ms, stock.min_angle, at_stock.min_angle, at_stock.pass ? "pass" : "FAIL",
                   budgets.c_str());
       for (const Paper& p : paper)
