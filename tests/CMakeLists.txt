@@ -20,3 +20,6 @@ add_dependencies(test_bad_input cagekit-cli)
 add_test(NAME sweep COMMAND cagekit-sweep --out ${CMAKE_BINARY_DIR}/sweep.md
                                           --keep-failures ${CMAKE_BINARY_DIR}/sweep-failures)
 set_tests_properties(sweep PROPERTIES LABELS sweep TIMEOUT 2400)
+
+# Every relative link in README.md and docs/*.md points to a file that exists.
+add_test(NAME doc_links COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_links.sh ${PROJECT_SOURCE_DIR})
