@@ -44,5 +44,10 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
       COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/deform_test.sh
               $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-deform-test)
     set_tests_properties(editor_deform PROPERTIES LABELS editor TIMEOUT 150)
+    # Camera navigation schemes, the Preferences dialog and the resizable side panel.
+    add_test(NAME editor_navigation
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/navigation_test.sh
+              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-navigation-test)
+    set_tests_properties(editor_navigation PROPERTIES LABELS editor TIMEOUT 150)
   endif()
 endif()

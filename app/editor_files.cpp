@@ -72,21 +72,30 @@ void save_recent_files(const std::vector<std::string>& recent) {
   }
 }
 
-bool load_z_up() {
+Preferences load_preferences() {
+  Preferences p;
   const fs::path dir = config_dir();
-  if (dir.empty()) return false;
-  std::ifstream in(dir / "up-axis.txt");
-  std::string word;
-  return (in >> word) && word == "z";
+  if (dir.empty()) return p;
+  std::ifstream in(dir / "preferences.txt");
+  std::string key, value;
+  while (in >> key >> value) {
+    if (key == "navigation") p.classic_navigation = value == "classic";
+    else if (key == "up") p.z_up = value == "z";
+    else if (key == "panel_width") p.panel_width = std::clamp(std::strtof(value.c_str(), nullptr), 0.0f, 4000.0f);
+  }
+  if (!(p.panel_width >= kMinPanelWidth)) p.panel_width = Preferences().panel_width;
+  return p;
 }
 
-void save_z_up(bool z_up) {
+void save_preferences(const Preferences& p) {
   const fs::path dir = config_dir();
   if (dir.empty()) return;
   std::error_code ec;
   fs::create_directories(dir, ec);
+  const std::string text = std::string("navigation ") + (p.classic_navigation ? "classic" : "blender") + "\nup " +
+                           (p.z_up ? "z" : "y") + "\npanel_width " + std::to_string(int(p.panel_width)) + "\n";
   try {
-    write_file_atomically((dir / "up-axis.txt").string(), z_up ? "z\n" : "y\n");
+    write_file_atomically((dir / "preferences.txt").string(), text);
   } catch (const std::exception&) {
     // A preference; a read-only home must not stop the editor.
   }

@@ -15,9 +15,17 @@ void save_recent_files(const std::vector<std::string>& recent);
 // Moves `path` (made absolute) to the front, keeps at most 10 entries.
 void remember_recent(std::vector<std::string>& recent, const std::string& path);
 
-// ~/.config/cagekit/up-axis.txt: "z" when models are Z-up (the editor's View > Z up), else Y-up.
-bool load_z_up();
-void save_z_up(bool z_up);
+// The editor's remembered choices (Edit > Preferences, View > Z up, the side panel's width), in
+// ~/.config/cagekit/preferences.txt as "key value" lines: "navigation blender|classic",
+// "up y|z", "panel_width PIXELS". A missing file, key or bad value gives the default.
+constexpr float kMinPanelWidth = 240.0f;
+struct Preferences {
+  bool classic_navigation = false;  // left drag orbits (Alt+left in deform mode); else Blender's
+  bool z_up = false;                // models are Z-up
+  float panel_width = 370.0f;       // the side panel, in window pixels
+};
+Preferences load_preferences();
+void save_preferences(const Preferences& p);  // silently kept in memory only on a read-only home
 
 struct DirEntry {
   std::string name;

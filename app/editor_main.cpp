@@ -236,6 +236,35 @@ std::string save_png(const std::string& path, int x, int y, int w, int h) {
   return "";
 }
 
+// The camera's mouse gestures (Edit > Preferences > Navigation).
+// Blender (the default), in every mode: middle drag orbits, Shift+middle pans, Ctrl+middle
+// zooms, the wheel zooms; the left button is the cage's (select, drag, box select).
+// Classic: outside deform mode left drag orbits and Shift+left or middle pans; in deform mode
+// middle pans. In both, Alt+left orbits and Alt+Shift+left pans (for a mouse without a middle
+// button), unless a cage gesture holds the left button.
+void navigate(EditorState& s, bool deforming, float viewport_h) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 d = io.MouseDelta;
+  const bool middle = ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f);
+  const bool left = ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) &&
+                    !(deforming && (s.deform.gesture != CageGesture::None || s.deform.tool != CageTool::None));
+  bool orbit = false, pan = false, zoom = false;
+  if (left && io.KeyAlt) {
+    (io.KeyShift ? pan : orbit) = true;
+  } else if (!s.prefs.classic_navigation) {
+    if (middle) (io.KeyShift ? pan : io.KeyCtrl ? zoom : orbit) = true;
+  } else if (deforming) {
+    pan = middle;
+  } else {
+    pan = middle || (left && io.KeyShift);
+    orbit = left && !io.KeyShift;
+  }
+  if (pan) s.camera.pan(d.x, d.y, viewport_h);
+  else if (orbit) s.camera.orbit(d.x, d.y);
+  else if (zoom && d.y != 0.0f) s.camera.zoom(-d.y / 20.0f);
+  if (io.MouseWheel != 0.0f && !io.WantCaptureMouse) s.camera.zoom(io.MouseWheel);
+}
+
 // Keys and mouse for the viewport; only when ImGui does not want them.
 void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
   ImGuiIO& io = ImGui::GetIO();
@@ -325,37 +354,23 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
   }
   g_key_presses.clear();
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
-  if (s.deform.mode && deform_bound(s)) {
-    // Deform mode: the left button edits the cage; the camera is on the middle button, Alt+left
-    // (orbit), Alt+Shift+left or middle (pan) and the wheel. Releases always reach the cage
-    // (a drag may end over a panel), presses only in the viewport.
+  const bool deforming = s.deform.mode && deform_bound(s);
+  if (deforming) {
+    // Deform mode: the left button edits the cage (Alt+left is the camera's). Releases always
+    // reach the cage (a drag may end over a panel), presses only in the viewport.
     for (const MouseEvent& e : g_mouse_events) {
       const bool press = e.action == GLFW_PRESS;
       if (press && io.WantCaptureMouse) continue;
       deform_mouse_button(s, e.button, press, e.mods, e.pos);
       deform_mouse_move(s, e.pos);
     }
-    g_mouse_events.clear();
     deform_mouse_move(s, mouse);
-    if (io.WantCaptureMouse && !deform_dragging(s)) return;
-    const ImVec2 d = io.MouseDelta;
-    const bool alt_left = io.KeyAlt && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) &&
-                          s.deform.gesture == CageGesture::None;
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || (alt_left && io.KeyShift))
-      s.camera.pan(d.x, d.y, viewport_h);
-    else if (alt_left) s.camera.orbit(d.x, d.y);
-    if (io.MouseWheel != 0.0f && !io.WantCaptureMouse) s.camera.zoom(io.MouseWheel);
-    return;
+  } else {
+    s.deform.mouse = mouse;
   }
   g_mouse_events.clear();
-  s.deform.mouse = mouse;
-  if (io.WantCaptureMouse) return;
-  const ImVec2 d = io.MouseDelta;
-  const bool pan = ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) ||
-                   (io.KeyShift && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f));
-  if (pan) s.camera.pan(d.x, d.y, viewport_h);
-  else if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) s.camera.orbit(d.x, d.y);
-  if (io.MouseWheel != 0.0f) s.camera.zoom(io.MouseWheel);
+  if (io.WantCaptureMouse && !(deforming && deform_dragging(s))) return;
+  navigate(s, deforming, viewport_h);
 }
 
 const char* status_word(const EditorState& s) {
@@ -396,6 +411,12 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
           ImGui::GetIO().WantTextInput ? 1 : 0);
   const glm::vec3 eye_dir = glm::normalize(s.camera.eye() - s.camera.target);
   appendf(out, "up %s\neye_dir %.3f %.3f %.3f\n", s.camera.z_up ? "z" : "y", eye_dir.x, eye_dir.y, eye_dir.z);
+  appendf(out, "target %.4g %.4g %.4g\ndistance %.4g\nnavigation %s\n", s.camera.target.x, s.camera.target.y,
+          s.camera.target.z, s.camera.distance, s.prefs.classic_navigation ? "classic" : "blender");
+  appendf(out, "edit_menu %d %d\npreferences_item %d %d\nclassic_radio %d %d\n", int(ui.edit_menu.x),
+          int(ui.edit_menu.y), int(ui.preferences_item.x), int(ui.preferences_item.y), int(ui.classic_radio.x),
+          int(ui.classic_radio.y));
+  appendf(out, "panel_width %d\nsplitter %d\n", int(ui.shown_panel_width()), int(ui.splitter_x));
   appendf(out, "mu0_field %d %d\nmu0 %.2f\npanel %d\nlayers %d%d%d%d\n", int(ui.mu0_x), int(ui.mu0_y), s.params.mu0,
           ui.panel_hidden ? 0 : 1, s.layers.model ? 1 : 0, s.layers.voxels ? 1 : 0, s.layers.inner_groups ? 1 : 0,
           s.layers.obbs ? 1 : 0);
@@ -488,7 +509,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     s.recent = load_recent_files();
-    s.camera.z_up = load_z_up();
+    s.prefs = load_preferences();
+    s.camera.z_up = s.prefs.z_up;
+    ui.panel_width = s.prefs.panel_width;
     if (!opt.layers.empty()) {
       const std::string bad = apply_layer_list(s.layers, opt.layers);
       if (!bad.empty()) {

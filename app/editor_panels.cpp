@@ -26,7 +26,11 @@ const char* kShortcutsText =
     "Esc: cancel the running generation or bind\n"
     "F: frame the model    N: hide / show the side panel    View > Z up: for Z-up models (remembered)\n"
     "1 / 3 / 7: front / side / top view (Ctrl: back / other side / bottom)\n"
-    "Left drag: orbit    Middle or Shift+left drag: pan    Wheel: zoom\n"
+    "Camera, the same in every mode (Edit > Preferences > Navigation, remembered):\n"
+    "  Blender (default): middle drag orbit    Shift+middle: pan    Ctrl+middle or wheel: zoom\n"
+    "  Classic: left drag orbit (deform mode: Alt+left)    Shift+left or middle: pan    Wheel: zoom\n"
+    "  Both: Alt+left drag orbit    Alt+Shift+left drag: pan (a mouse without a middle button)\n"
+    "Drag the side panel's right edge to resize it (remembered)\n"
     "Layers, in both modes: Alt+M model    Alt+W wireframe    Alt+V voxels    Alt+G inner groups\n"
     "  Alt+B dilated groups    Alt+N narrow parts    Alt+O OBBs    Alt+I initial cage    Alt+C cage\n"
     "Alt+X: slice axis (off, i, j, k)    [ / ]: lower / raise the slice's upper bound\n"
@@ -45,7 +49,6 @@ const char* kShortcutsText =
     "  (- flips the sign, Backspace edits; G without an axis moves along X)\n"
     "  Hold Ctrl to snap (grid step, 5 degrees, 0.1 scale), Shift for a tenth of the motion\n"
     "  Enter or left click: confirm    Esc or right click: cancel\n"
-    "  Alt+left drag: orbit    Middle or Alt+Shift+left drag: pan    Wheel: zoom\n"
     "  H: rest model ghost    I: colour the model by the selected vertex's influence\n";
 
 namespace {
@@ -53,6 +56,11 @@ namespace {
 const char* kFormats[] = {"OBJ", "OFF", "PLY", "STL"};
 const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
 const char* kExportSuffix[] = {"_cage", "_deformed", "_deformed_cage"};  // per export target
+
+glm::vec2 centre_of_item() {  // the last item's, in window coordinates (for the test hook)
+  return glm::vec2(0.5f * (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x),
+                0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y));
+}
 
 ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f : c.a); }
 
@@ -173,18 +181,26 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     if (ImGui::MenuItem("Top", "7")) s.camera.set_view(render::ViewPreset::Top);
     ImGui::Separator();
     if (ImGui::MenuItem("Z up (remembered)", nullptr, s.camera.z_up)) {
-      s.camera.z_up = !s.camera.z_up;  // the view keeps its angles about the new up axis
-      save_z_up(s.camera.z_up);
+      s.camera.z_up = s.prefs.z_up = !s.camera.z_up;  // the view keeps its angles about the new up axis
+      save_preferences(s.prefs);
     }
     if (ImGui::MenuItem("Side panel", "N", !ui.panel_hidden)) ui.panel_hidden = !ui.panel_hidden;
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
+  const bool edit_open = ImGui::BeginMenu("Edit");
+  ui.edit_menu = centre_of_item();
+  if (edit_open) {
     const DeformState& d = s.deform;
     if (ImGui::MenuItem("Deform mode", "Tab", d.mode)) cancel_cage_transform(s), s.deform.mode = !s.deform.mode;
     if (ImGui::MenuItem("Undo cage edit", "Ctrl+Z", false, !d.undo.empty())) undo_edit(s);
     if (ImGui::MenuItem("Redo cage edit", "Ctrl+Shift+Z", false, !d.redo.empty())) redo_edit(s);
     if (ImGui::MenuItem("Reset to rest cage", "Ctrl+R", false, deform_bound(s))) reset_to_rest(s);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Preferences...")) {
+      ui.want_preferences = true;
+      ui.navigation_choice = s.prefs.classic_navigation ? 1 : 0;
+    }
+    ui.preferences_item = centre_of_item();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -978,6 +994,45 @@ void screenshot_dialog(PanelsUi& ui) {
   ImGui::EndPopup();
 }
 
+// Edit > Preferences: how the mouse moves the camera and which axis is up; each change is saved.
+void preferences_window(EditorState& s, PanelsUi& ui) {
+  if (ui.want_preferences) {
+    ui.want_preferences = false;
+    ImGui::OpenPopup("Preferences");
+  }
+  centre_next_dialog();
+  if (!ImGui::BeginPopupModal("Preferences", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ui.dialog = "preferences";
+  Preferences& p = s.prefs;
+  bool changed = false;
+  ImGui::TextUnformatted("Navigation");
+  changed |= ImGui::RadioButton("Blender: middle drag orbits, Shift+middle pans, Ctrl+middle zooms;\n"
+                                "left click and drag select, in every mode",
+                                &ui.navigation_choice, 0);
+  changed |= ImGui::RadioButton("Classic: left drag orbits and Shift+left or middle pans;\n"
+                                "in deform mode left selects and middle pans",
+                                &ui.navigation_choice, 1);
+  ui.classic_radio = glm::vec2(ImGui::GetItemRectMin().x + 8.0f, centre_of_item().y);
+  ImGui::TextDisabled("In both: Alt+left drag orbits, Alt+Shift+left pans, the wheel zooms.");
+  ImGui::Separator();
+  ImGui::TextUnformatted("Up axis of the models");
+  int up = s.camera.z_up ? 1 : 0;
+  bool up_changed = ImGui::RadioButton("Y up", &up, 0);
+  ImGui::SameLine();
+  up_changed |= ImGui::RadioButton("Z up (front view from -Y)", &up, 1);
+  if (up_changed) {
+    s.camera.z_up = up == 1;
+    changed = true;
+  }
+  if (changed) {
+    p.classic_navigation = ui.navigation_choice == 1;
+    p.z_up = s.camera.z_up;
+    save_preferences(p);
+  }
+  if (ImGui::Button("Close") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 void shortcuts_window(PanelsUi& ui) {
   if (ui.want_shortcuts) {
     ui.want_shortcuts = false;
@@ -994,14 +1049,38 @@ void shortcuts_window(PanelsUi& ui) {
 
 }  // namespace
 
+// A strip just right of the side panel: dragging it resizes the panel (the width is remembered).
+void panel_splitter(EditorState& s, PanelsUi& ui) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  constexpr float kStrip = 6.0f;
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + ui.panel_width, vp->WorkPos.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kStrip, vp->WorkSize.y), ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("##panel splitter", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                                ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground);
+  ImGui::InvisibleButton("##resize", ImVec2(kStrip, vp->WorkSize.y));
+  if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+  if (ImGui::IsItemActive())
+    ui.panel_width = std::clamp(ImGui::GetIO().MousePos.x - vp->WorkPos.x - 0.5f * kStrip, kMinPanelWidth,
+                                std::max(kMinPanelWidth, 0.7f * vp->WorkSize.x));
+  if (ImGui::IsItemDeactivated()) {
+    s.prefs.panel_width = ui.panel_width;
+    save_preferences(s.prefs);
+  }
+  ui.splitter_x = vp->WorkPos.x + ui.panel_width + 0.5f * kStrip;
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
 void draw_panels(EditorState& s, PanelsUi& ui) {
   ui.dialog.clear();
   menu_bar(s, ui);
-  if (!ui.panel_hidden) side_panel(s, ui);
+  if (!ui.panel_hidden) side_panel(s, ui), panel_splitter(s, ui);
   open_dialog(s, ui);
   export_dialog(s, ui);
   screenshot_dialog(ui);
   shortcuts_window(ui);
+  preferences_window(s, ui);
   discard_dialog(s, ui);
 }
 

@@ -14,6 +14,10 @@ struct PanelsUi {
   bool want_open = false, want_export = false, want_screenshot = false, want_shortcuts = false;
   bool want_export_deformed = false, want_export_deformed_cage = false;  // export dialog, other targets
   bool want_load_cage = false, want_load_deformed = false;               // file browser, other purposes
+  bool want_preferences = false;
+  int navigation_choice = 0;             // the Preferences radio: 0 Blender, 1 classic
+  // Where the test hook clicks: the Edit menu, its Preferences item (while open), the Classic radio.
+  glm::vec2 edit_menu{0.0f}, preferences_item{0.0f}, classic_radio{0.0f};
   int browse_purpose = 0; // what the file browser is for: 0 open a model, 1 load a cage, 2 load a deformed cage
   int export_target = 0;  // 0 the generated cage, 1 the deformed model, 2 the deformed cage
   // File browser
@@ -39,7 +43,8 @@ struct PanelsUi {
   std::string screenshot_request;
   bool screenshot_request_panels = false;
   // Layout, in window coordinates (for the viewport and the test hook)
-  float panel_width = 370.0f;
+  float panel_width = 370.0f;  // the user's (the splitter's), remembered in Preferences
+  float splitter_x = 0.0f;      // the splitter's centre
   bool panel_hidden = false;  // N: the viewport takes the window
   float shown_panel_width() const { return panel_hidden ? 0.0f : panel_width; }
   float top = 0.0f;  // menu bar height

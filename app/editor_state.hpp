@@ -7,6 +7,7 @@
 
 #include <functional>
 
+#include "app/editor_files.hpp"
 #include "app/editor_jobs.hpp"
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/cage_folds.hpp"
@@ -187,6 +188,7 @@ struct EditorState {
 
   Stats stats;
   std::vector<std::string> recent;  // most recent first
+  Preferences prefs;  // remembered (save_preferences after a change); camera.z_up follows prefs.z_up
   bool quit = false;
 };
 

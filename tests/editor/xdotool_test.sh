@@ -18,7 +18,7 @@ fi
 
 mkdir -p "$WORK"
 export XDG_CONFIG_HOME="$WORK/config"   # keep the user's recent files out of it
-rm -f "$XDG_CONFIG_HOME/cagekit/up-axis.txt"  # an earlier run leaves Z up remembered
+rm -f "$XDG_CONFIG_HOME/cagekit/preferences.txt"  # an earlier run leaves Z up remembered
 STATE="$WORK/ui-state.txt" CAGE="$WORK/cage.obj" SHOT="$WORK/shot.png" LOG="$WORK/editor.log"
 rm -f "$STATE" "$CAGE" "$SHOT" "$WORK"/step-*.png
 MODEL=$(realpath "$MODEL")
@@ -138,7 +138,7 @@ PID=
 # top view (7) from +Z; with Y up (the default, seen above) front looks from +Z.
 echo "Z up, remembered: the front view looks from -Y"
 mkdir -p "$XDG_CONFIG_HOME/cagekit"
-echo z > "$XDG_CONFIG_HOME/cagekit/up-axis.txt"
+echo "up z" > "$XDG_CONFIG_HOME/cagekit/preferences.txt"
 "$EDITOR" "$MODEL" --ui-state "$STATE" >>"$LOG" 2>&1 &
 PID=$!
 WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"
