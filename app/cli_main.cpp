@@ -26,7 +26,7 @@ const char* kUsage =
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
     "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--report R.json]\n"
     "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
-    "             1 bad input or failure (message on stderr); 2 bad command line\n";
+    "             1 bad input or failure (message on stderr); 2 bad command line (any bad option value)\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -73,8 +73,8 @@ int run_generate(int argc, char** argv) {
     if (a == "-o" || a == "--output") out_path = value();
     else if (a == "--voxel-size") {
       opt.voxel_size = parse_number(a, value());
-      if (!(opt.voxel_size > 0.0))  // 0 would mean "not given" (automatic) to generate_cage
-        throw Error("voxel size must be positive (got " + std::string(argv[i]) + ")");
+      if (!(opt.voxel_size > 0.0) || !std::isfinite(opt.voxel_size))  // 0 would mean "automatic" to generate_cage
+        throw UsageError("--voxel-size needs a positive finite number (got " + std::string(argv[i]) + ")");
       ++size_options;
     }
     else if (a == "--resolution") {
@@ -111,6 +111,10 @@ int run_generate(int argc, char** argv) {
   if (mesh_path.empty()) throw UsageError("generate needs a MESH");
   if (out_path.empty()) throw UsageError("generate needs -o CAGE");
   if (size_options > 1) throw UsageError("give at most one of --voxel-size, --resolution, --auto");
+  if (!(opt.auto_size.mu0 > 0.0) || !(opt.auto_size.mu1 >= opt.auto_size.mu0))  // a bad value is a bad command line
+    throw UsageError((std::ostringstream() << "--mu0 and --mu1 must satisfy 0 < mu0 <= mu1 (got mu0 "
+                                           << opt.auto_size.mu0 << ", mu1 " << opt.auto_size.mu1 << ")")
+                         .str());
   if (!is_supported_mesh_extension(out_path))
     throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
   // Refused before the work, so that a bad report path leaves no cage behind either; so is a
@@ -123,7 +127,15 @@ int run_generate(int argc, char** argv) {
 
   const double t0 = now_ms();
   Loaded model = load(mesh_path);
-  CageResult result = generate_cage(model.mesh, opt);
+  CageResult result;
+  try {
+    result = generate_cage(model.mesh, opt);
+  } catch (const GridCapError& e) {  // the advice names the option given
+    const char* advice = opt.voxel_size > 0.0 ? "give a larger --voxel-size"
+                         : opt.resolution > 0 ? "give a lower --resolution"
+                                              : "give a coarser grid with --voxel-size or --resolution";
+    throw Error(e.grid + "; " + advice);
+  }
   save_mesh(result.cage, out_path);
   const double total = now_ms() - t0;
   if (!report_path.empty())

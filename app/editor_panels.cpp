@@ -57,6 +57,19 @@ const char* kFormats[] = {"OBJ", "OFF", "PLY", "STL"};
 const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
 const char* kExportSuffix[] = {"_cage", "_deformed", "_deformed_cage"};  // per export target
 
+// Marks on the top and bottom edges of the last item's slider frame (`width` wide) where its grab
+// is, at `t` in [0, 1] of its range (ImGui's own grab placement: 2 px padding, GrabMinSize wide).
+void slider_edge_marks(double t, float width, bool active) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const float grab = style.GrabMinSize, usable = width - 4.0f - grab;
+  const float x0 = a.x + 2.0f + float(std::clamp(t, 0.0, 1.0)) * usable, h = 4.0f;
+  const ImU32 colour = ImGui::GetColorU32(active ? ImGuiCol_SliderGrabActive : ImGuiCol_SliderGrab);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(ImVec2(x0, a.y), ImVec2(x0 + grab, a.y + h), colour);
+  draw->AddRectFilled(ImVec2(x0, b.y - h), ImVec2(x0 + grab, b.y), colour);
+}
+
 glm::vec2 centre_of_item() {  // the last item's, in window coordinates (for the test hook)
   return glm::vec2(0.5f * (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x),
                 0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y));
@@ -306,12 +319,14 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   double v = p.voxel_size;
   const float slider_width = 220.0f;
   ImGui::SetNextItemWidth(slider_width);
-  // A translucent grab: the value's digits are drawn over it and were hard to read.
-  ImGui::PushStyleColor(ImGuiCol_SliderGrab, ImVec4(0.26f, 0.59f, 0.98f, 0.35f));
-  ImGui::PushStyleColor(ImGuiCol_SliderGrabActive, ImVec4(0.26f, 0.59f, 0.98f, 0.5f));
+  // The grab is drawn as two marks on the frame's top and bottom edges: ImGui's grab, in the
+  // middle of the frame, hid the value's digits when it passed under them.
+  ImGui::PushStyleColor(ImGuiCol_SliderGrab, ImVec4(0, 0, 0, 0));
+  ImGui::PushStyleColor(ImGuiCol_SliderGrabActive, ImVec4(0, 0, 0, 0));
   const bool changed = ImGui::SliderScalar("voxel size", ImGuiDataType_Double, &v, &lo, &hi, "%.4g",
                                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
   ImGui::PopStyleColor(2);
+  slider_edge_marks(std::log(std::clamp(v, lo, hi) / lo) / std::log(hi / lo), slider_width, ImGui::IsItemActive());
   if (ImGui::IsItemActivated()) ui.voxel_size_on_activation = p.voxel_size;
   const bool sliding = ImGui::IsItemActive();  // released, a moved slider means a fixed size
   {
@@ -398,8 +413,8 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   ImGui::SetNextItemWidth(180);
   if (ImGui::Combo("union", &p.union_method, methods, 2)) request_generation(s);
   ImGui::SetNextItemWidth(100);
-  const bool budget_changed = ImGui::InputInt("max vertices", &p.max_vertices, 5, 20, ImGuiInputTextFlags_EnterReturnsTrue);
-  wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies): the tightest verified cage with at most "
+  const bool budget_changed = ImGui::InputInt("max vertices", &p.max_vertices, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue);
+  wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies, +/- step by 1, by 10 with Ctrl): the tightest verified cage with at most "
                   "this many vertices (the model's wrap tightened to the budget, or the method's cage if that is tighter). "
                   "0: as many vertices as the method's cage, tightened the same way.");
   if (budget_changed) {

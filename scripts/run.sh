@@ -10,9 +10,11 @@ if [ -x build/bin/cagekit ] && [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec build/bin/cagekit "$@"
 fi
 if [ -x build/bin/cagekit ] && [ -z "${CAGEKIT_NO_XVFB:-}" ] && command -v xvfb-run >/dev/null; then
-  echo "run.sh: no display; running the editor under Xvfb and saving a screenshot to out/editor.png"
+  echo "run.sh: no display; running the editor under Xvfb to take a screenshot of its window"
   mkdir -p out
-  exec xvfb-run -a -s "-screen 0 1280x800x24" build/bin/cagekit "$model" --screenshot out/editor.png
+  xvfb-run -a -s "-screen 0 1280x800x24" build/bin/cagekit "$model" --screenshot out/editor.png --screenshot-panels
+  echo "run.sh: saved the editor's window, panels included, to $(pwd)/out/editor.png"
+  exit 0
 fi
 mkdir -p out
 exec build/bin/cagekit-cli generate "$model" -o out/cage.obj --report out/report.json

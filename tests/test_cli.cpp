@@ -67,17 +67,27 @@ TEST(Cli, BadInputGivesMessageAndNoOutput) {
   std::string err;
   EXPECT_EQ(run("generate /nonexistent.off -o " + out.string(), &err), 1);
   EXPECT_NE(err.find("no such file"), std::string::npos) << err;
-  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size -1", &err), 1);
-  EXPECT_NE(err.find("positive"), std::string::npos) << err;
+  // Every bad option value is a bad command line (2), mu's as well as the sizes'.
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size -1", &err), 2);
+  EXPECT_NE(err.find("--voxel-size needs a positive"), std::string::npos) << err;
   // 0 is not "automatic" when given.
-  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0", &err), 1);
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0", &err), 2);
   EXPECT_NE(err.find("positive"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size inf", &err), 2);
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --resolution 0", &err), 2);
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --mu0 0.9 --mu1 0.5", &err), 2);
+  EXPECT_NE(err.find("0 < mu0 <= mu1"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --mu0 -1", &err), 2);
   // A report that cannot be written is refused before the cage is written.
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0.1 --report /nonexistent-dir/r.json", &err), 1);
   EXPECT_NE(err.find("cannot write '/nonexistent-dir/r.json'"), std::string::npos) << err;
+  // A grid over the cap: the model rules the value out (1), and the advice names the option given.
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0.00001", &err), 1);
   EXPECT_NE(err.find("cap"), std::string::npos) << err;
+  EXPECT_NE(err.find("give a larger --voxel-size"), std::string::npos) << err;
+  EXPECT_EQ(err.find("resolution"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --resolution 100000", &err), 1);
+  EXPECT_NE(err.find("give a lower --resolution"), std::string::npos) << err;
   EXPECT_EQ(run("generate " + cow + " -o /nonexistent-dir/cage.obj --voxel-size 0.1", &err), 1);
   EXPECT_NE(err.find("cannot write"), std::string::npos) << err;
   EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --union magic", &err), 2);

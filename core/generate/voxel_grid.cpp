@@ -39,8 +39,8 @@ VoxelFrame make_voxel_frame(const OrientedBox& box, double voxel_size) {
     std::ostringstream msg;
     msg << "voxel size " << voxel_size << " would need a " << interior[0] << " x " << interior[1]
         << " x " << interior[2] << " grid (" << total << " voxels, more than the cap of "
-        << kMaxVoxels << "); choose a larger voxel size or a lower resolution";
-    throw Error(msg.str());
+        << kMaxVoxels << ")";
+    throw GridCapError(msg.str(), "choose a larger voxel size or a lower resolution");
   }
   for (int k = 0; k < 3; ++k) frame.dims[k] = int(interior[k]) + 2;
   frame.origin = box.center - box.axes * (0.5 * voxel_size * (interior.array() + 2.0)).matrix();

@@ -33,8 +33,15 @@ struct VoxelFrame {
   Eigen::Vector3i interior_dims() const { return dims - Eigen::Vector3i::Constant(2); }
 };
 
+// A voxel size too small for the model: its grid would exceed kMaxVoxels. `what()` ends with
+// advice for any caller; `grid` alone says what is wrong, for callers that name their own option.
+struct GridCapError : Error {
+  GridCapError(const std::string& grid, const std::string& advice) : Error(grid + "; " + advice), grid(grid) {}
+  std::string grid;
+};
+
 // Frame of cubic voxels of edge `voxel_size` over `model_box`. Throws Error when voxel_size is
-// not a positive finite number or the grid would exceed kMaxVoxels.
+// not a positive finite number, GridCapError when the grid would exceed kMaxVoxels.
 VoxelFrame make_voxel_frame(const OrientedBox& model_box, double voxel_size);
 
 // Voxel size giving `resolution` voxels along the longest box axis. Throws Error if resolution < 1
