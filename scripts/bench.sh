@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Builds and runs the benchmarks (not tests): Table 1 of the paper, then binding and deformation.
+# Builds and runs the benchmarks (not tests): Table 1 of the paper, tightness against the stock
+# CGAL recipe, then binding and deformation. Arguments go to cagekit-bench (see its --help).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/bin/cagekit-bench "$@"
+build/bin/cagekit-bench-tight
 build/bin/cagekit-bench-deform
