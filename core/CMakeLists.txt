@@ -27,8 +27,9 @@ add_library(core STATIC
   evaluate/shape_similarity.cpp
   evaluate/evaluate.cpp
   evaluate/report_json.cpp
-  # deform/: mean value coordinates and the deformer
+  # deform/: mean value and Green coordinates and the deformer
   deform/mean_value_coordinates.cpp
+  deform/green_coordinates.cpp
   deform/cage_deformer.cpp
   deform/cage_folds.cpp
   deform/mvc_kernel.cpp
