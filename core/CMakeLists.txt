@@ -35,6 +35,9 @@ add_library(core STATIC
   deform/mvc_kernel.cpp
   deform/mvc_kernel_avx2.cpp
   deform/mvc_kernel_generic.cpp
+  deform/green_kernel.cpp
+  deform/green_kernel_avx2.cpp
+  deform/green_kernel_generic.cpp
 )
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(core PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools PRIVATE CGAL::CGAL)
@@ -43,9 +46,11 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(core PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-# The MVC kernel is vectorised over cage faces with glibc's vector math, which GCC uses only under
+# The MVC and Green kernels are vectorised over cage faces with glibc's vector math, which GCC uses only under
 # -ffast-math (the kernel is written for it). Built for AVX2+FMA and for plain x86-64, chosen at
 # run time.
 set(CAGEKIT_KERNEL_FLAGS -O3 -ffast-math -fopenmp-simd)
-set_source_files_properties(deform/mvc_kernel_generic.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS}")
-set_source_files_properties(deform/mvc_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS};-mavx2;-mfma")
+set_source_files_properties(deform/mvc_kernel_generic.cpp deform/green_kernel_generic.cpp
+                            PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS}")
+set_source_files_properties(deform/mvc_kernel_avx2.cpp deform/green_kernel_avx2.cpp
+                            PROPERTIES COMPILE_OPTIONS "${CAGEKIT_KERNEL_FLAGS};-mavx2;-mfma")

@@ -8,6 +8,7 @@
 
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/green_coordinates.hpp"
+#include "core/deform/green_kernel.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/mesh/cage_checks.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -83,6 +84,25 @@ TEST_P(GreenReal, ReferenceReproducesThePoint) {
   }
   EXPECT_LT(worst, 1e-6 * diag) << GetParam();
   EXPECT_LT(worst_sum, 1e-6) << GetParam();
+}
+
+TEST_P(GreenReal, FastKernelAgreesWithTheReference) {
+  const Bound b = generated(GetParam());
+  const detail::GreenCage soa(b.cage);
+  detail::GreenScratch scratch(soa);
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  double worst = 0.0;
+  for (const Vec3& x : inside_points(b.cage, b.model, 200, 5)) {
+    const GreenCoordinates ref = green_coordinates(b.cage, x);
+    for (int build = 0; build < (avx2 ? 2 : 1); ++build) {
+      if (build == 0) detail::green_evaluate_generic(soa, x, scratch);
+      else detail::green_evaluate_avx2(soa, x, scratch);
+      for (Eigen::Index i = 0; i < ref.phi.size(); ++i) worst = std::max(worst, std::abs(scratch.phi[size_t(i)] - ref.phi[i]));
+      for (Eigen::Index j = 0; j < ref.psi.size(); ++j)  // psi has units of length: relative to the diagonal
+        worst = std::max(worst, std::abs(scratch.psi[size_t(j)] - ref.psi[j]) / bounding_diagonal(b.cage.V));
+    }
+  }
+  EXPECT_LT(worst, 1e-8) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(CgalData, GreenReal, ::testing::Values("cow", "armadillo", "hand"));
