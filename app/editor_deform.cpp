@@ -415,11 +415,7 @@ void set_cage_positions(EditorState& s, const Points& cage, bool full) {
   const size_t column_limit = std::max<size_t>(4, size_t(cage.rows()) / 3);
   d.stats.last_update_columns = !full && moved.size() <= column_limit;
   if (d.stats.last_update_columns) {
-    for (int i : moved) {
-      const Vec3 delta = cage.row(i).transpose() - d.applied.row(i).transpose().cast<double>();
-      d.deformer->apply_vertex_displacement(d.model, i, delta);
-      d.applied.row(i) = cage.row(i).cast<float>();
-    }
+    for (int i : moved) d.deformer->move_vertex(d.applied, d.model, i, cage.row(i).transpose().cast<float>());
   } else if (!moved.empty() || full) {
     d.applied = cage.cast<float>();
     d.deformer->deform_into(d.applied, d.model);

@@ -134,8 +134,9 @@ TEST(CageDeformer, OneColumnUpdateEqualsTheFullProduct) {
   d.deform_into(cage, model);
   const int i = 7;
   const Vec3 delta(0.05, -0.02, 0.1);
-  d.apply_vertex_displacement(model, i, delta);
-  cage.row(i) += delta.cast<float>().transpose();
+  const Eigen::Vector3f to = cage.row(i).transpose() + delta.cast<float>();
+  d.move_vertex(cage, model, i, to);
+  EXPECT_EQ(cage.row(i).transpose(), to);
   Eigen::MatrixXf full;
   d.deform_into(cage, full);
   EXPECT_LT((model - full).cwiseAbs().maxCoeff(), 1e-5f);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 #include <random>
 
 #include "core/deform/cage_deformer.hpp"
@@ -23,11 +24,17 @@ struct Bound {
   Mesh model, cage;
 };
 
-Bound generated(const std::string& name) {
-  Bound b;
-  b.model = load_mesh(cgal_model(name + ".off"));
-  b.cage = generate_cage(b.model, GenerateOptions{}).cage;
-  return b;
+// The model and its generated cage, made once per model for all the tests here.
+const Bound& generated(const std::string& name) {
+  static std::map<std::string, Bound> made;
+  auto it = made.find(name);
+  if (it == made.end()) {
+    Bound b;
+    b.model = load_mesh(cgal_model(name + ".off"));
+    b.cage = generate_cage(b.model, GenerateOptions{}).cage;
+    it = made.emplace(name, std::move(b)).first;
+  }
+  return it->second;
 }
 
 // Unit outward normals of the cage's faces (#faces x 3).
@@ -67,12 +74,33 @@ std::vector<Vec3> inside_points(const Mesh& cage, const Mesh& model, int count, 
   return pts;
 }
 
+// Mean absolute change of the model's triangle angles (radians) between two poses.
+double mean_angle_change(const Mesh& model, const Points& a, const Points& b) {
+  double sum = 0.0;
+  for (Eigen::Index f = 0; f < model.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int i = model.F(f, k), j = model.F(f, (k + 1) % 3), l = model.F(f, (k + 2) % 3);
+      const auto angle = [&](const Points& p) {
+        const Vec3 u = (p.row(j) - p.row(i)).transpose(), v = (p.row(l) - p.row(i)).transpose();
+        return std::atan2(u.cross(v).norm(), u.dot(v));
+      };
+      sum += std::abs(angle(a) - angle(b));
+    }
+  return sum / double(3 * model.F.rows());
+}
+
+CageDeformer green_deformer(const Bound& b) {
+  BindOptions o;
+  o.coordinates = Coordinates::Green;
+  return CageDeformer(b.cage, b.model.V, o);
+}
+
 }  // namespace
 
 class GreenReal : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GreenReal, ReferenceReproducesThePoint) {
-  const Bound b = generated(GetParam());
+  const Bound& b = generated(GetParam());
   const Points n = face_normals(b.cage);
   const double diag = bounding_diagonal(b.model.V);
   double worst = 0.0, worst_sum = 0.0;
@@ -87,7 +115,7 @@ TEST_P(GreenReal, ReferenceReproducesThePoint) {
 }
 
 TEST_P(GreenReal, FastKernelAgreesWithTheReference) {
-  const Bound b = generated(GetParam());
+  const Bound& b = generated(GetParam());
   const detail::GreenCage soa(b.cage);
   detail::GreenScratch scratch(soa);
   const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
@@ -103,6 +131,64 @@ TEST_P(GreenReal, FastKernelAgreesWithTheReference) {
     }
   }
   EXPECT_LT(worst, 1e-8) << GetParam();
+}
+
+TEST_P(GreenReal, DeformerReproducesTheModelAndFollowsASimilarity) {
+  const Bound& b = generated(GetParam());
+  const CageDeformer d = green_deformer(b);
+  EXPECT_EQ(d.coordinates(), Coordinates::Green);
+  EXPECT_EQ(d.face_weights().cols(), b.cage.F.rows());
+  EXPECT_EQ(d.weight_bytes(), int64_t(b.model.V.rows()) * (b.cage.V.rows() + b.cage.F.rows()) * 4);
+  const double diag = bounding_diagonal(b.model.V);
+  EXPECT_LT((d.deform(b.cage.V) - b.model.V).rowwise().norm().maxCoeff(), 1e-5 * diag) << GetParam();
+  // Rotation, uniform scale 1.7, translation: the model moves by the same map.
+  const Mat3 A = 1.7 * rotation(0.4, -0.9, 1.3);
+  const Vec3 t(0.3, -2.0, 5.0);
+  const Points moved = d.deform(transformed(b.cage, A, t).V);
+  EXPECT_LT((moved - transformed(b.model, A, t).V).rowwise().norm().maxCoeff(), 1e-5 * 1.7 * diag) << GetParam();
+}
+
+TEST_P(GreenReal, FloatWeightsAgreeWithTheReference) {
+  const Bound& b = generated(GetParam());
+  const CageDeformer d = green_deformer(b);
+  const double diag = bounding_diagonal(b.cage.V);
+  double worst = 0.0;
+  for (Eigen::Index p = 0; p < b.model.V.rows(); p += std::max<Eigen::Index>(1, b.model.V.rows() / 150)) {
+    const GreenCoordinates ref = green_coordinates(b.cage, vertex(b.model, int(p)));
+    worst = std::max(worst, (d.weights().row(p).cast<double>().transpose() - ref.phi).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (d.face_weights().row(p).cast<double>().transpose() - ref.psi).cwiseAbs().maxCoeff() / diag);
+  }
+  EXPECT_LT(worst, 1e-5) << GetParam();
+}
+
+TEST_P(GreenReal, AStretchChangesTheModelsAnglesLessThanWithMeanValueCoordinates) {
+  const Bound& b = generated(GetParam());
+  const CageDeformer green = green_deformer(b);
+  const CageDeformer mvc(b.cage, b.model.V);
+  // Twice as long along the box's longest axis (world x here), about the cage's centroid.
+  const Vec3 c = b.cage.V.colwise().mean().transpose();
+  const Mat3 stretch = Eigen::Vector3d(2.0, 1.0, 1.0).asDiagonal();
+  const Points cage = transformed(b.cage, stretch, c - stretch * c).V;
+  const double g = mean_angle_change(b.model, b.model.V, green.deform(cage));
+  const double m = mean_angle_change(b.model, b.model.V, mvc.deform(cage));
+  std::printf("%s: mean absolute angle change under a 2x stretch: Green %.4f rad, MVC %.4f rad\n", GetParam().c_str(), g, m);
+  EXPECT_LT(g, m) << GetParam();
+}
+
+TEST_P(GreenReal, OneVertexUpdateMatchesTheFullDeformation) {
+  const Bound& b = generated(GetParam());
+  const CageDeformer d = green_deformer(b);
+  Eigen::MatrixXf cage = b.cage.V.cast<float>(), model, full;
+  d.deform_into(cage, model);
+  const float step = float(0.05 * bounding_diagonal(b.cage.V));
+  for (int i : {3, 7, 3}) {  // a vertex, another, the first again (its faces changed meanwhile)
+    const Eigen::Vector3f to = cage.row(i).transpose() + Eigen::Vector3f(step, -0.4f * step, 0.7f * step);
+    d.move_vertex(cage, model, i, to);
+    EXPECT_EQ(cage.row(i).transpose(), to);
+  }
+  d.deform_into(cage, full);
+  EXPECT_LT((model - full).cwiseAbs().maxCoeff(), 1e-5f * float(bounding_diagonal(b.model.V))) << GetParam();
+  EXPECT_GT((model - b.model.V.cast<float>()).cwiseAbs().maxCoeff(), 0.1f * step);  // it moved
 }
 
 INSTANTIATE_TEST_SUITE_P(CgalData, GreenReal, ::testing::Values("cow", "armadillo", "hand"));

@@ -1,11 +1,14 @@
 #include "core/deform/cage_deformer.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <vector>
 
 #include "core/mesh/cage_checks.hpp"
 #include "core/mesh/mesh_topology.hpp"
+#include "core/deform/green_coordinates.hpp"
+#include "core/deform/green_kernel.hpp"
 #include "core/deform/mvc_kernel.hpp"
 
 namespace cagekit {
@@ -18,22 +21,23 @@ void check_bindable_cage(const Mesh& cage) {
   if (!cage.V.allFinite()) throw Error("the cage has NaN or infinite coordinates");
 }
 
-CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOptions& options)
-    : rest_cage_(cage) {
-  check_bindable_cage(cage);
-  const Eigen::Index np = model.rows(), nc = cage.V.rows();
-  weights_.resize(np, nc);
-  const detail::MvcCage soa(cage);
+const char* coordinates_name(Coordinates c) { return c == Coordinates::Green ? "green" : "mvc"; }
+
+namespace {
+
+// Binds every point of `model` in parallel: evaluate(p, scratch) fills one row of the weights.
+template <class Scratch, class Evaluate>
+void bind_rows(Eigen::Index np, const BindOptions& options, const std::function<Scratch()>& make_scratch,
+               Evaluate evaluate) {
   std::atomic<bool> cancelled{false};
   std::atomic<int64_t> done{0};
 #pragma omp parallel
   {
-    detail::MvcScratch scratch(soa);
+    Scratch scratch = make_scratch();
 #pragma omp for schedule(dynamic, 256)
     for (Eigen::Index p = 0; p < np; ++p) {
       if (cancelled.load(std::memory_order_relaxed)) continue;
-      detail::mvc_evaluate(soa, model.row(p).transpose(), scratch);
-      for (Eigen::Index j = 0; j < nc; ++j) weights_(p, j) = float(scratch.w[size_t(j)]);
+      evaluate(p, scratch);
       const int64_t k = done.fetch_add(1, std::memory_order_relaxed) + 1;
       if (options.progress && (k & 4095) == 0) {
 #pragma omp critical(cagekit_bind_progress)
@@ -43,6 +47,36 @@ CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOpti
   }
   if (cancelled) throw Cancelled();
   if (options.progress && !options.progress(1.0)) throw Cancelled();
+}
+
+}  // namespace
+
+CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOptions& options)
+    : coordinates_(options.coordinates), rest_cage_(cage) {
+  check_bindable_cage(cage);
+  const Eigen::Index np = model.rows(), nc = cage.V.rows(), nf = cage.F.rows();
+  weights_.resize(np, nc);
+  if (coordinates_ == Coordinates::MeanValue) {
+    const detail::MvcCage soa(cage);
+    bind_rows<detail::MvcScratch>(np, options, [&] { return detail::MvcScratch(soa); },
+                                  [&](Eigen::Index p, detail::MvcScratch& scratch) {
+                                    detail::mvc_evaluate(soa, model.row(p).transpose(), scratch);
+                                    for (Eigen::Index j = 0; j < nc; ++j) weights_(p, j) = float(scratch.w[size_t(j)]);
+                                  });
+  } else {
+    face_weights_.resize(np, nf);
+    const detail::GreenCage soa(cage);
+    bind_rows<detail::GreenScratch>(np, options, [&] { return detail::GreenScratch(soa); },
+                                    [&](Eigen::Index p, detail::GreenScratch& scratch) {
+                                      detail::green_evaluate(soa, model.row(p).transpose(), scratch);
+                                      for (Eigen::Index j = 0; j < nc; ++j) weights_(p, j) = float(scratch.phi[size_t(j)]);
+                                      for (Eigen::Index j = 0; j < nf; ++j)
+                                        face_weights_(p, j) = float(scratch.psi[size_t(j)]);
+                                    });
+    vertex_faces_.resize(size_t(nc));
+    for (Eigen::Index j = 0; j < nf; ++j)
+      for (int k = 0; k < 3; ++k) vertex_faces_[size_t(cage.F(j, k))].push_back(int(j));
+  }
   encloses_ = signed_volume(cage) > 0.0 && count_points_not_inside(cage, model) == 0;
 }
 
@@ -56,13 +90,56 @@ Points CageDeformer::deform(const Points& cage_positions) const {
   return out.cast<double>();
 }
 
-void CageDeformer::deform_into(const Eigen::MatrixXf& cage_positions, Eigen::MatrixXf& model_positions) const {
-  model_positions.noalias() = weights_ * cage_positions;
+Eigen::Vector3f CageDeformer::face_term(const Eigen::MatrixXf& cage, int j) const {
+  const int a = rest_cage_.F(j, 0), b = rest_cage_.F(j, 1), c = rest_cage_.F(j, 2);
+  return green_face_term(vertex(rest_cage_, a), vertex(rest_cage_, b), vertex(rest_cage_, c),
+                         cage.row(a).transpose().cast<double>(), cage.row(b).transpose().cast<double>(),
+                         cage.row(c).transpose().cast<double>())
+      .cast<float>();
 }
 
-void CageDeformer::apply_vertex_displacement(Eigen::MatrixXf& model_positions, int i, const Vec3& delta) const {
-  const Eigen::Vector3f d = delta.cast<float>();
-  for (int k = 0; k < 3; ++k) model_positions.col(k) += d[k] * weights_.col(i);
+void CageDeformer::deform_into(const Eigen::MatrixXf& cage_positions, Eigen::MatrixXf& model_positions) const {
+  model_positions.noalias() = weights_ * cage_positions;
+  if (coordinates_ != Coordinates::Green) return;
+  Eigen::MatrixXf terms(face_weights_.cols(), 3);
+  for (Eigen::Index j = 0; j < terms.rows(); ++j) terms.row(j) = face_term(cage_positions, int(j)).transpose();
+  model_positions.noalias() += face_weights_ * terms;
+}
+
+void CageDeformer::move_vertex(Eigen::MatrixXf& cage, Eigen::MatrixXf& model, int i, const Eigen::Vector3f& to) const {
+  // Columns and their displacements: the vertex's own, then (Green) each face around it.
+  std::vector<const float*> columns = {weights_.col(i).data()};
+  std::vector<Eigen::Vector3f> deltas = {to - cage.row(i).transpose()};
+  if (coordinates_ == Coordinates::Green) {
+    std::vector<Eigen::Vector3f> before;
+    for (int j : vertex_faces_[size_t(i)]) before.push_back(face_term(cage, j));
+    cage.row(i) = to.transpose();
+    for (size_t k = 0; k < before.size(); ++k) {
+      const int j = vertex_faces_[size_t(i)][k];
+      columns.push_back(face_weights_.col(j).data());
+      deltas.push_back(face_term(cage, j) - before[k]);
+    }
+  }
+  cage.row(i) = to.transpose();
+  // Blocks of rows, each updated by every column in turn while it sits in the cache: each column
+  // is read from memory once, and the inner loop vectorises.
+  float* x = model.col(0).data(), *y = model.col(1).data(), *z = model.col(2).data();
+  const Eigen::Index rows = model.rows(), block = 2048;
+  const Eigen::Index blocks = (rows + block - 1) / block;
+#pragma omp parallel for schedule(static) if (rows > 100000)
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const Eigen::Index lo = b * block, hi = std::min(rows, lo + block);
+    for (size_t k = 0; k < columns.size(); ++k) {
+      const float* w = columns[k];
+      const float dx = deltas[k].x(), dy = deltas[k].y(), dz = deltas[k].z();
+#pragma omp simd
+      for (Eigen::Index p = lo; p < hi; ++p) {
+        x[p] += w[p] * dx;
+        y[p] += w[p] * dy;
+        z[p] += w[p] * dz;
+      }
+    }
+  }
 }
 
 }  // namespace cagekit

@@ -69,32 +69,48 @@ GreenCoordinates green_coordinates(const Mesh& cage, const Vec3& x) {
   return g;
 }
 
-Eigen::VectorXd green_face_stretch(const Mesh& rest, const Points& deformed) {
+namespace {
+
+double face_stretch(const Vec3& u, const Vec3& v, const Vec3& u2, const Vec3& v2) {
+  const double area = 0.5 * u.cross(v).norm();
+  const double num = u2.squaredNorm() * v.squaredNorm() - 2.0 * u2.dot(v2) * u.dot(v) + v2.squaredNorm() * u.squaredNorm();
+  return area > 0.0 ? std::sqrt(std::max(0.0, num)) / (std::sqrt(8.0) * area) : 1.0;
+}
+
+void check_vertex_count(const Mesh& rest, const Points& deformed) {
   if (deformed.rows() != rest.V.rows())
     throw Error("the deformed cage has " + std::to_string(deformed.rows()) + " vertices but the bound cage has " +
                 std::to_string(rest.V.rows()));
+}
+
+}  // namespace
+
+Vec3 green_face_term(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& a2, const Vec3& b2, const Vec3& c2) {
+  const Vec3 n = (b2 - a2).cross(c2 - a2);
+  const double len = n.norm();
+  if (!(len > 0.0)) return Vec3::Zero();
+  return face_stretch(b - a, c - a, b2 - a2, c2 - a2) * n / len;
+}
+
+Eigen::VectorXd green_face_stretch(const Mesh& rest, const Points& deformed) {
+  check_vertex_count(rest, deformed);
   Eigen::VectorXd s(rest.F.rows());
   for (Eigen::Index j = 0; j < rest.F.rows(); ++j) {
     const int a = rest.F(j, 0), b = rest.F(j, 1), c = rest.F(j, 2);
-    const Vec3 u = vertex(rest, b) - vertex(rest, a), v = vertex(rest, c) - vertex(rest, a);
-    const Vec3 u2 = (deformed.row(b) - deformed.row(a)).transpose(), v2 = (deformed.row(c) - deformed.row(a)).transpose();
-    const double area = 0.5 * u.cross(v).norm();
-    const double num = u2.squaredNorm() * v.squaredNorm() - 2.0 * u2.dot(v2) * u.dot(v) + v2.squaredNorm() * u.squaredNorm();
-    s[j] = area > 0.0 ? std::sqrt(std::max(0.0, num)) / (std::sqrt(8.0) * area) : 1.0;
+    s[j] = face_stretch(vertex(rest, b) - vertex(rest, a), vertex(rest, c) - vertex(rest, a),
+                        (deformed.row(b) - deformed.row(a)).transpose(), (deformed.row(c) - deformed.row(a)).transpose());
   }
   return s;
 }
 
 Points green_face_terms(const Mesh& rest, const Points& deformed) {
-  const Eigen::VectorXd s = green_face_stretch(rest, deformed);
+  check_vertex_count(rest, deformed);
   Points t(rest.F.rows(), 3);
   for (Eigen::Index j = 0; j < rest.F.rows(); ++j) {
-    const Vec3 a = deformed.row(rest.F(j, 0)).transpose(), b = deformed.row(rest.F(j, 1)).transpose(),
-               c = deformed.row(rest.F(j, 2)).transpose();
-    const Vec3 n = (b - a).cross(c - a);
-    const double len = n.norm();
-    const Vec3 term = len > 0.0 ? Vec3(s[j] * n / len) : Vec3::Zero();
-    t.row(j) = term.transpose();
+    const int a = rest.F(j, 0), b = rest.F(j, 1), c = rest.F(j, 2);
+    t.row(j) = green_face_term(vertex(rest, a), vertex(rest, b), vertex(rest, c), deformed.row(a).transpose(),
+                               deformed.row(b).transpose(), deformed.row(c).transpose())
+                   .transpose();
   }
   return t;
 }

@@ -28,6 +28,9 @@ GreenCoordinates green_coordinates(const Mesh& cage, const Vec3& x);
 // rigid motion, k for a scaling by k. `deformed` has the rest cage's vertex count.
 Eigen::VectorXd green_face_stretch(const Mesh& rest, const Points& deformed);
 
+// s_j n_j' of one face: rest corners (a, b, c) and deformed corners (a2, b2, c2).
+Vec3 green_face_term(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& a2, const Vec3& b2, const Vec3& c2);
+
 // The terms s_j n_j' of every face (#faces x 3): what psi multiplies.
 Points green_face_terms(const Mesh& rest, const Points& deformed);
 
