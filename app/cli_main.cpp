@@ -24,7 +24,8 @@ const char* kUsage =
     "                       [--mu0 A --mu1 B] [--delta D] [--max-vertices N] [--union corefine|nef] [--no-refine]\n"
     "                       [--no-tighten] [--report R.json]\n"
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
-    "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--report R.json]\n"
+    "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--coordinates mvc|green]\n"
+    "                       [--report R.json]\n"
     "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
     "             1 bad input or failure (message on stderr); 2 bad command line (any bad option value)\n";
 
@@ -193,6 +194,7 @@ int run_evaluate(int argc, char** argv) {
 // Binds MESH to CAGE and writes MESH deformed by DEFORMED_CAGE (same vertex order and faces).
 int run_deform(int argc, char** argv) {
   std::string paths[3], out_path, report_path;
+  BindOptions bind;
   int n = 0;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -202,7 +204,12 @@ int run_deform(int argc, char** argv) {
     };
     if (a == "-o" || a == "--output") out_path = value();
     else if (a == "--report") report_path = value();
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (a == "--coordinates") {
+      const std::string c = value();
+      if (c == "mvc") bind.coordinates = Coordinates::MeanValue;
+      else if (c == "green") bind.coordinates = Coordinates::Green;
+      else throw UsageError("--coordinates takes mvc or green, got '" + c + "'");
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
     else if (n < 3) paths[n++] = a;
     else throw UsageError("unexpected argument '" + a + "'");
   }
@@ -225,7 +232,7 @@ int run_deform(int argc, char** argv) {
                 " faces (cage: " + std::to_string(cage.mesh.V.rows()) + " and " +
                 std::to_string(cage.mesh.F.rows()) + ") or other faces; the deformed cage must be the cage with moved vertices");
   const double t0 = now_ms();
-  const CageDeformer deformer(cage.mesh, model.mesh.V);
+  const CageDeformer deformer(cage.mesh, model.mesh.V, bind);
   const double t1 = now_ms();
   Mesh out = model.mesh;
   out.V = deformer.deform(moved.mesh.V);
@@ -241,8 +248,9 @@ int run_deform(int argc, char** argv) {
     std::ostringstream j;
     j << "{\"model\": {\"vertices\": " << model.info.vertices << ", \"faces\": " << model.info.faces
       << "}, \"cage\": {\"vertices\": " << cage.info.vertices << ", \"faces\": " << cage.info.faces
-      << "}, \"encloses\": " << (deformer.encloses() ? "true" : "false")
-      << ", \"weights_bytes\": " << int64_t(deformer.weights().size()) * 4
+      << "}, \"coordinates\": \"" << coordinates_name(deformer.coordinates()) << "\""
+      << ", \"encloses\": " << (deformer.encloses() ? "true" : "false")
+      << ", \"weights_bytes\": " << deformer.weight_bytes()
       << ", \"deformed_cage\": {\"self_intersecting\": " << (folds.self_intersecting ? "true" : "false")
       << ", \"intersecting_faces\": " << list(folds.intersecting_faces)
       << ", \"inverted_faces\": " << list(folds.inverted_faces) << "}"
@@ -254,10 +262,13 @@ int run_deform(int argc, char** argv) {
                          "over; the model follows it less predictably there\n",
                  int(folds.intersecting_faces.size()), int(folds.inverted_faces.size()));
   if (!deformer.encloses())
-    std::fprintf(stderr, "cagekit-cli: warning: the cage does not enclose every model vertex; "
-                         "those vertices follow the cage less predictably\n");
-  std::printf("%s: %d vertices bound to %d cage vertices in %.0f ms, deformed in %.1f ms -> %s\n",
-              paths[0].c_str(), model.info.vertices, cage.info.vertices, t1 - t0, t2 - t1, out_path.c_str());
+    std::fprintf(stderr, "cagekit-cli: warning: the cage does not enclose every model vertex; those vertices follow "
+                         "the cage less predictably%s\n",
+                 bind.coordinates == Coordinates::Green ? " (Green coordinates hold only inside the cage)" : "");
+  std::printf("%s: %d vertices bound to %d cage vertices (%s) in %.0f ms, deformed in %.1f ms -> %s\n",
+              paths[0].c_str(), model.info.vertices, cage.info.vertices,
+              bind.coordinates == Coordinates::Green ? "Green coordinates" : "mean value coordinates", t1 - t0,
+              t2 - t1, out_path.c_str());
   return 0;
 }
 

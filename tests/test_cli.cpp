@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/deform/green_coordinates.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "test_shapes.hpp"
 
@@ -122,6 +123,37 @@ TEST(Cli, DeformMovesTheModelWithTheCageAndKeepsItsFaces) {
   const std::string json = slurp(report);
   EXPECT_NE(json.find("\"bind\""), std::string::npos);
   EXPECT_NE(json.find("\"deform\""), std::string::npos);
+  EXPECT_NE(json.find("\"coordinates\": \"mvc\""), std::string::npos);  // the default
+}
+
+// --coordinates green: the output agrees with the plain double evaluation of Green coordinates
+// (the paper's formulas, green_coordinates.hpp) under a stretch of the cage, and says which.
+TEST(Cli, DeformWithGreenCoordinatesAgreesWithTheReference) {
+  const fs::path cage = scratch() / "cow-cage-green.off", moved = scratch() / "cow-cage-green-moved.off",
+                 out = scratch() / "cow-green.off", report = scratch() / "green.json";
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
+  const cagekit::Mesh c = cagekit::load_mesh(cage.string());
+  cagekit::Mesh m = c;
+  m.V.col(0) *= 1.5;  // stretched along x
+  m.V.row(5) += Eigen::RowVector3d(0.02, 0.05, -0.03);
+  cagekit::save_mesh(m, moved.string());
+  std::string err;
+  ASSERT_EQ(run("deform " + cow + " " + cage.string() + " " + moved.string() + " -o " + out.string() +
+                " --coordinates green --report " + report.string(), &err), 0) << err;
+  const cagekit::Mesh model = cagekit::load_mesh(cow), deformed = cagekit::load_mesh(out.string());
+  const cagekit::Points terms = cagekit::green_face_terms(c, m.V);
+  const double diag = cagekit::bounding_diagonal(model.V);
+  double worst = 0.0;
+  for (Eigen::Index p = 0; p < model.V.rows(); p += 97) {
+    const cagekit::GreenCoordinates g = cagekit::green_coordinates(c, cagekit::vertex(model, int(p)));
+    const cagekit::Vec3 expect = m.V.transpose() * g.phi + terms.transpose() * g.psi;
+    worst = std::max(worst, (deformed.V.row(p).transpose() - expect).norm());
+  }
+  EXPECT_LT(worst, 1e-5 * diag);
+  EXPECT_NE(slurp(report).find("\"coordinates\": \"green\""), std::string::npos);
+  EXPECT_EQ(run("deform " + cow + " " + cage.string() + " " + moved.string() + " -o " + out.string() +
+                " --coordinates harmonic", &err), 2);
+  EXPECT_NE(err.find("mvc or green"), std::string::npos) << err;
 }
 
 TEST(Cli, DeformRefusesACageWithOtherVerticesOrFaces) {
