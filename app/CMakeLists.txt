@@ -49,5 +49,10 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
       COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/navigation_test.sh
               $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-navigation-test)
     set_tests_properties(editor_navigation PROPERTIES LABELS editor TIMEOUT 150)
+    # Green coordinates: switch, drag, switch back keeping the edit, undo.
+    add_test(NAME editor_green
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/green_test.sh
+              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-green-test)
+    set_tests_properties(editor_green PROPERTIES LABELS editor TIMEOUT 150)
   endif()
 endif()

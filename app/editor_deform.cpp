@@ -313,6 +313,7 @@ void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::s
   // It has no edits (callers ask first); while the bind runs it is neither shown nor editable.
   d.binding = cage;
   d.binding_source = source;
+  d.binding_keeps_edits = false;
   s.notice.clear();  // about the cage bound before
   d.bind_failed = false;
   d.tool = CageTool::None;
@@ -320,11 +321,21 @@ void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::s
   d.model_dirty = d.colors_dirty = true;
   s.cage_dirty = true;
   std::shared_ptr<const Mesh> model = s.model;
-  d.bind_job.request([model, cage](const LatestJob<std::shared_ptr<const CageDeformer>>::Progress& p) {
+  const Coordinates kind = d.coordinates;
+  d.bind_job.request([model, cage, kind](const LatestJob<std::shared_ptr<const CageDeformer>>::Progress& p) {
     BindOptions o;
+    o.coordinates = kind;
     o.progress = [&p](double f) { return p(f, "binding"); };
     return std::shared_ptr<const CageDeformer>(std::make_shared<CageDeformer>(*cage, model->V, o));
   });
+}
+
+void rebind_coordinates(EditorState& s) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s) || d.deformer->coordinates() == d.coordinates) return;
+  cancel_cage_transform(s);
+  request_bind(s, d.rest, d.source);
+  d.binding_keeps_edits = true;
 }
 
 void cancel_bind(EditorState& s) { s.deform.bind_job.cancel(); }
@@ -335,26 +346,33 @@ void collect_bind(EditorState& s) {
   if (!o) return;
   if (d.bind_job.busy()) return;  // a newer binding is on its way
   if (o->value && d.binding) {
+    const bool keep = d.binding_keeps_edits && d.binding == d.rest;  // the same cage, other coordinates
     d.deformer = *o->value;
     d.rest = d.binding;
     d.source = d.binding_source;
     d.binding.reset();
-    d.cage = d.rest->V;
-    d.folds = CageFolds{};
+    d.binding_keeps_edits = false;
+    if (!keep) {
+      d.cage = d.rest->V;
+      d.folds = CageFolds{};
+      d.selected.assign(size_t(d.cage.rows()), 0);
+      d.undo.clear();
+      d.redo.clear();
+    }
     d.applied = d.cage.cast<float>();
     d.model.resize(d.deformer->model_points(), 3);
     d.deformer->deform_into(d.applied, d.model);
-    d.selected.assign(size_t(d.cage.rows()), 0);
-    d.undo.clear();
-    d.redo.clear();
     d.stats.bind_ms = o->run_ms;
     d.stats.bind_points = d.deformer->model_points();
     d.stats.bind_cage_vertices = d.deformer->cage_vertices();
-    d.warning = d.deformer->encloses()
-                    ? ""
+    d.warning = d.deformer->encloses() ? ""
+                : d.deformer->coordinates() == Coordinates::Green
+                    ? "cage does not enclose the model: bound anyway, but Green coordinates hold only inside "
+                      "the cage: the model's vertices outside it will not follow (mean value coordinates extend "
+                      "outside)"
                     : "cage does not enclose the model: bound anyway (mean value coordinates "
                       "extend outside), the model may follow it less smoothly";
-    d.params_committed = s.params;
+    if (!keep) d.params_committed = s.params;
     if (s.error.rfind("binding ", 0) == 0) s.error.clear();  // an earlier bind's failure
     d.model_dirty = d.colors_dirty = true;
     s.cage_dirty = true;
@@ -364,6 +382,8 @@ void collect_bind(EditorState& s) {
       d.bind_failed = true;
     }
     d.binding.reset();  // the previous binding, if any, is back
+    d.binding_keeps_edits = false;
+    if (d.deformer) d.coordinates = d.deformer->coordinates();  // the panel shows the kind bound
     if (o->cancelled)
       s.notice = deform_bound(s) ? "binding cancelled: the model stays bound to the cage before"
                                  : "binding cancelled: the model is not bound (Bind in the Deform panel binds it)";

@@ -14,6 +14,9 @@ namespace cagekit::editor {
 // callers ask first) comes back if this one fails or is cancelled. `source` is "generated" or
 // the cage's file name.
 void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::string& source);
+// Binds the bound cage again with s.deform.coordinates (the Deform panel's choice), keeping the
+// edits, the undo history and the selection: the model then follows the same cage positions.
+void rebind_coordinates(EditorState& s);
 void cancel_bind(EditorState& s);
 // UI thread, every frame: swaps in a finished binding.
 void collect_bind(EditorState& s);

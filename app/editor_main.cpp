@@ -421,7 +421,10 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
           ui.panel_hidden ? 0 : 1, s.layers.model ? 1 : 0, s.layers.voxels ? 1 : 0, s.layers.inner_groups ? 1 : 0,
           s.layers.obbs ? 1 : 0);
   if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
+  appendf(out, "mvc_radio %d %d\ngreen_radio %d %d\n", int(ui.mvc_radio.x), int(ui.mvc_radio.y), int(ui.green_radio.x),
+          int(ui.green_radio.y));
   if (deform_bound(s)) {
+    appendf(out, "coordinates %s\n", coordinates_name(s.deform.deformer->coordinates()));
     // Whether the cage on screen (and the "generated cage" export) is the one the model is bound to.
     appendf(out, "folds %d\n", d.folds.folded_faces());
     appendf(out, "bound_vertices %d\nresult_is_bound %d\n", int(d.rest->V.rows()),

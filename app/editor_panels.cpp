@@ -549,12 +549,14 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   } else if (deform_bound(s)) {
     // A cancelled bind leaves the cage bound before, which a newer generation has replaced.
     const bool earlier = d.source == "generated" && s.result && d.rest.get() != &s.result->cage;
-    ImGui::Text("bound to %s cage: %d vertices", earlier ? "an older" : d.source.c_str(), int(d.cage.rows()));
+    ImGui::TextWrapped("bound to %s cage: %d vertices (%s)", earlier ? "an older" : d.source.c_str(),
+                       int(d.cage.rows()), d.deformer->coordinates() == Coordinates::Green ? "Green" : "MVC");
     if (earlier && s.result->cage.F.rows() > 0 && !deform_edited(s)) {
       ImGui::SameLine();
       if (ImGui::SmallButton("Bind new")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
     }
-    ImGui::Text("bind: %d model vertices in %.0f ms", d.stats.bind_points, d.stats.bind_ms);
+    ImGui::TextWrapped("bind: %d model vertices, %.0f ms, %.1f MiB of weights", d.stats.bind_points, d.stats.bind_ms,
+                       double(d.deformer->weight_bytes()) / 1048576.0);
     if (const int folded = d.folds.folded_faces(); folded > 0) {
       ImGui::PushTextWrapPos(0.0f);
       ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.2f, 1), "the cage folds: %d faces (%d meet other faces, %d turned over)",
@@ -581,6 +583,25 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     if (ImGui::Button("Load cage...")) ui.want_load_cage = true;
     ImGui::EndDisabled();
     return;
+  }
+  // The coordinates: switching binds again in the background and keeps the edits.
+  int kind = d.coordinates == Coordinates::Green ? 1 : 0;
+  ImGui::TextUnformatted("coordinates");
+  ImGui::SameLine();
+  bool switched = ImGui::RadioButton("mean value", &kind, 0);
+  ui.mvc_radio = centre_of_item();
+  wrapped_tooltip("Mean value coordinates follow the cage affinely: a stretched cage stretches the model's details. "
+                  "Defined outside the cage too.");
+  ImGui::SameLine();
+  switched |= ImGui::RadioButton("Green", &kind, 1);
+  ui.green_radio = centre_of_item();
+  wrapped_tooltip("Green coordinates (Lipman et al. 2008) add a term per cage face along its normal: details keep "
+                  "their shape (quasi-conformal) when the cage stretches. They hold only inside the cage, and take "
+                  "about three times the memory of mean value coordinates.");
+  if (switched) {
+    d.coordinates = kind == 1 ? Coordinates::Green : Coordinates::MeanValue;
+    rebind_coordinates(s);
+    return;  // bound again in a moment
   }
   if (ImGui::Checkbox("Deform mode (Tab)", &d.mode)) cancel_cage_transform(s);
   ImGui::SameLine();

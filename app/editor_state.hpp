@@ -110,6 +110,8 @@ struct DeformState {
   LatestJob<std::shared_ptr<const CageDeformer>> bind_job;
   std::shared_ptr<const Mesh> binding;           // the cage being bound
   std::string binding_source;
+  Coordinates coordinates = Coordinates::MeanValue;  // the kind the next binding uses (Deform panel)
+  bool binding_keeps_edits = false;              // the binding under way rebinds `rest` in the other kind
   bool bind_failed = false;
   std::string warning;                           // the cage does not enclose the model, ...
 
