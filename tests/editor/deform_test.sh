@@ -30,18 +30,6 @@ PID=
 
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-# Exports the deformed model through its dialog (Ctrl+Shift+E) to $1.
-export_deformed() {
-  press ctrl+shift+e
-  wait_state dialog export 10
-  press ctrl+a
-  xdotool type --delay 8 "$1"
-  sleep 0.1
-  press Return
-  wait_file "$1" 10
-  wait_state dialog none 10
-}
-
 "$EDITOR" "$MODEL" --ui-state "$STATE" --verbose >"$LOG" 2>&1 &
 PID=$!
 WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"
@@ -63,17 +51,7 @@ read -r RX RY RZ <<< "$(state view_right)"
 read -r UX UY UZ <<< "$(state view_up)"
 DX=70 DY=-35
 echo "drag cage vertex $V from ($X, $Y) by ($DX, $DY) pixels"
-xdotool mousemove --window "$WIN" "$X" "$Y"
-sleep 0.15
-# No pause after the press: a move right after it once came with the press (X11's cursor query
-# answers where the pointer is now), which missed the vertex and started a box selection.
-xdotool mousedown 1 mousemove --window "$WIN" $(( X + DX / 7 )) $(( Y + DY / 7 ))
-for i in 2 3 4 5 6 7; do
-  xdotool mousemove --window "$WIN" $(( X + DX * i / 7 )) $(( Y + DY * i / 7 )); sleep 0.1
-done
-sleep 0.2
-snap 2-dragging
-xdotool mouseup 1
+drag_vertex "$X" "$Y" "$DX" "$DY"
 wait_state undo 1 10
 [[ "$(state selected)" == 1 ]] || fail "the drag did not select exactly the grabbed vertex"
 import -window root "$SHOT"
@@ -241,8 +219,7 @@ kill -0 "$PID" 2>/dev/null || fail "the editor quit without asking about the edi
 press ctrl+q
 wait_state dialog discard 10
 press Return
-for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
-kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
+wait_quit
 wait "$PID" || fail "the editor exited with status $?"
 PID=
 

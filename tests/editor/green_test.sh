@@ -28,16 +28,6 @@ PID=
 
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-export_deformed() {
-  press ctrl+shift+e
-  wait_state dialog export 10
-  press ctrl+a
-  xdotool type --delay 8 "$1"
-  sleep 0.1
-  press Return
-  wait_file "$1" 10
-  wait_state dialog none 10
-}
 click_at() {
   xdotool mousemove --window "$WIN" "$1" "$2"; sleep 0.15
   xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
@@ -67,14 +57,7 @@ read -r RX RY RZ <<< "$(state view_right)"
 read -r UX UY UZ <<< "$(state view_up)"
 DX=70 DY=-35
 echo "drag cage vertex $V by ($DX, $DY) pixels under Green coordinates"
-xdotool mousemove --window "$WIN" "$X" "$Y"
-sleep 0.15
-xdotool mousedown 1 mousemove --window "$WIN" $(( X + DX / 7 )) $(( Y + DY / 7 ))
-for i in 2 3 4 5 6 7; do
-  xdotool mousemove --window "$WIN" $(( X + DX * i / 7 )) $(( Y + DY * i / 7 )); sleep 0.1
-done
-sleep 0.2
-xdotool mouseup 1
+drag_vertex "$X" "$Y" "$DX" "$DY"
 wait_state undo 1 10
 [[ "$(state selected)" == 1 ]] || fail "the drag did not select exactly the grabbed vertex"
 snap 2-dragged
@@ -93,7 +76,7 @@ press ctrl+z
 wait_state undo 0 10
 export_deformed "$UNDONE"
 press ctrl+q
-for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
+wait_quit
 PID=
 python3 "$HERE/deform_check.py" "$REST" "$MOVED" "$UNDONE" "$CX" "$CY" "$CZ" "$RX" "$RY" "$RZ" "$UX" "$UY" "$UZ" "$DX" "$DY" "$MODEL" ||
   fail "deform_check.py rejected the exported models"

@@ -1,5 +1,6 @@
-# Shared by the editor tests: failure report, ui-state polling and key presses.
-# Expects STATE, LOG and PID to be set by the caller (PID may stay empty until the editor runs).
+# Shared by the editor tests: failure report, ui-state polling, key presses, a vertex drag, the
+# deformed-model export. Expects STATE, LOG, PID (empty until the editor runs) and, for the mouse,
+# WIN to be set by the caller.
 
 fail() {
   echo "FAIL: $*" >&2
@@ -51,4 +52,35 @@ press() {
   xdotool keyup $(echo "$1" | tr + ' ' | awk '{for (i = NF; i > 0; --i) printf "%s ", $i}')
   sleep 0.05
   wait_frames "$f" 2
+}
+# Exports the deformed model through its dialog (Ctrl+Shift+E) to $1.
+export_deformed() {
+  press ctrl+shift+e
+  wait_state dialog export 10
+  press ctrl+a
+  xdotool type --delay 8 "$1"
+  sleep 0.1
+  press Return
+  wait_file "$1" 10
+  wait_state dialog none 10
+}
+# A left-button drag from ($1, $2) by ($3, $4) window pixels in 7 steps (a cage vertex's drag).
+# No pause after the press: a move right after it once came with the press (X11's cursor query
+# answers where the pointer is now), which missed the vertex and started a box selection.
+drag_vertex() {
+  local x=$1 y=$2 dx=$3 dy=$4 i
+  xdotool mousemove --window "$WIN" "$x" "$y"
+  sleep 0.15
+  xdotool mousedown 1 mousemove --window "$WIN" $(( x + dx / 7 )) $(( y + dy / 7 ))
+  for i in 2 3 4 5 6 7; do
+    xdotool mousemove --window "$WIN" $(( x + dx * i / 7 )) $(( y + dy * i / 7 )); sleep 0.1
+  done
+  sleep 0.2
+  xdotool mouseup 1
+}
+# Waits (5 s) for the editor to exit after a quit; fails if it does not.
+wait_quit() {
+  for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
+  kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
+  return 0
 }

@@ -37,8 +37,7 @@ start_editor() {
 }
 quit_editor() {
   press ctrl+q
-  for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
-  kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
+  wait_quit
   PID=
 }
 # A drag with mouse button $1 (modifier keys $2, or "") over the viewport, from (800, 400) by

@@ -129,8 +129,7 @@ wait_state dialog none 10
 
 echo "quit (Ctrl+Q)"
 press ctrl+q
-for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
-kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
+wait_quit
 wait "$PID" || fail "the editor exited with status $?"
 PID=
 
@@ -154,8 +153,7 @@ read -r EX EY EZ <<< "$(state eye_dir)"
 python3 -c "import sys; x, y, z = map(float, sys.argv[1:]); sys.exit(0 if z > 0.99 else 1)" "$EX" "$EY" "$EZ" ||
   fail "Z up: the top view looks from ($EX $EY $EZ), not from +Z"
 press ctrl+q
-for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
-kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
+wait_quit
 PID=
 
 echo "check the exported cage and the screenshot"
