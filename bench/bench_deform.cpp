@@ -36,10 +36,11 @@ double row(const std::string& name, const Mesh& model, const Mesh& cage, Coordin
     const double t1 = now_ms();
     d.deform_into(c, x);
     full = std::min(full, now_ms() - t1);
-    const int v = 0;  // the same vertex each time, as in a drag's frames
-    const Eigen::Vector3f to = c.row(v).transpose() + Eigen::Vector3f(0.01f, 0.0f, -0.01f);
+  }
+  for (int r = 0; r < 5; ++r) {  // the frames of one drag: the same vertex, nothing else between
+    const Eigen::Vector3f to = c.row(0).transpose() + Eigen::Vector3f(0.01f, 0.0f, -0.01f);
     const double t2 = now_ms();
-    d.move_vertex(c, x, v, to);
+    d.move_vertex(c, x, 0, to);
     one = std::min(one, now_ms() - t2);
   }
   const double bytes = double(d.weight_bytes());

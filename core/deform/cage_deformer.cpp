@@ -25,23 +25,35 @@ const char* coordinates_name(Coordinates c) { return c == Coordinates::Green ? "
 
 namespace {
 
-// Binds every point of `model` in parallel: evaluate(p, scratch) fills one row of the weights.
-template <class Scratch, class Evaluate>
-void bind_rows(Eigen::Index np, const BindOptions& options, const std::function<Scratch()>& make_scratch,
-               Evaluate evaluate) {
+// Binds every point in parallel, in chunks of rows: evaluate(p, scratch, row) writes point p's
+// weights to row[0 .. columns) (column k's entry). A chunk's rows are gathered in a local
+// buffer and written to the weight matrices column by column (`column(k)` is where column k
+// starts): written row by row, each row touched one cache line per column.
+template <class Scratch, class Evaluate, class Column>
+void bind_rows(Eigen::Index np, Eigen::Index columns, const BindOptions& options,
+               const std::function<Scratch()>& make_scratch, Evaluate evaluate, Column column) {
+  constexpr Eigen::Index kChunk = 256;
+  const Eigen::Index chunks = (np + kChunk - 1) / kChunk;
   std::atomic<bool> cancelled{false};
   std::atomic<int64_t> done{0};
 #pragma omp parallel
   {
     Scratch scratch = make_scratch();
-#pragma omp for schedule(dynamic, 256)
-    for (Eigen::Index p = 0; p < np; ++p) {
+    std::vector<float> row(static_cast<size_t>(columns)), buffer(static_cast<size_t>(columns * kChunk));
+#pragma omp for schedule(dynamic, 1)
+    for (Eigen::Index c = 0; c < chunks; ++c) {
       if (cancelled.load(std::memory_order_relaxed)) continue;
-      evaluate(p, scratch);
-      const int64_t k = done.fetch_add(1, std::memory_order_relaxed) + 1;
-      if (options.progress && (k & 4095) == 0) {
+      const Eigen::Index lo = c * kChunk, n = std::min(np, lo + kChunk) - lo;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        evaluate(lo + i, scratch, row.data());
+        for (Eigen::Index k = 0; k < columns; ++k) buffer[size_t(k * kChunk + i)] = row[size_t(k)];
+      }
+      for (Eigen::Index k = 0; k < columns; ++k)
+        std::copy_n(buffer.data() + k * kChunk, n, column(k) + lo);
+      const int64_t before = done.fetch_add(n, std::memory_order_relaxed);
+      if (options.progress && (before >> 12) != ((before + n) >> 12)) {  // every 4096 points
 #pragma omp critical(cagekit_bind_progress)
-        if (!options.progress(double(k) / double(np))) cancelled = true;
+        if (!options.progress(double(before + n) / double(np))) cancelled = true;
       }
     }
   }
@@ -58,21 +70,24 @@ CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOpti
   weights_.resize(np, nc);
   if (coordinates_ == Coordinates::MeanValue) {
     const detail::MvcCage soa(cage);
-    bind_rows<detail::MvcScratch>(np, options, [&] { return detail::MvcScratch(soa); },
-                                  [&](Eigen::Index p, detail::MvcScratch& scratch) {
-                                    detail::mvc_evaluate(soa, model.row(p).transpose(), scratch);
-                                    for (Eigen::Index j = 0; j < nc; ++j) weights_(p, j) = float(scratch.w[size_t(j)]);
-                                  });
+    bind_rows<detail::MvcScratch>(
+        np, nc, options, [&] { return detail::MvcScratch(soa); },
+        [&](Eigen::Index p, detail::MvcScratch& scratch, float* row) {
+          detail::mvc_evaluate(soa, model.row(p).transpose(), scratch);
+          for (Eigen::Index j = 0; j < nc; ++j) row[j] = float(scratch.w[size_t(j)]);
+        },
+        [&](Eigen::Index k) { return weights_.col(k).data(); });
   } else {
     face_weights_.resize(np, nf);
     const detail::GreenCage soa(cage);
-    bind_rows<detail::GreenScratch>(np, options, [&] { return detail::GreenScratch(soa); },
-                                    [&](Eigen::Index p, detail::GreenScratch& scratch) {
-                                      detail::green_evaluate(soa, model.row(p).transpose(), scratch);
-                                      for (Eigen::Index j = 0; j < nc; ++j) weights_(p, j) = float(scratch.phi[size_t(j)]);
-                                      for (Eigen::Index j = 0; j < nf; ++j)
-                                        face_weights_(p, j) = float(scratch.psi[size_t(j)]);
-                                    });
+    bind_rows<detail::GreenScratch>(
+        np, nc + nf, options, [&] { return detail::GreenScratch(soa); },
+        [&](Eigen::Index p, detail::GreenScratch& scratch, float* row) {
+          detail::green_evaluate(soa, model.row(p).transpose(), scratch);
+          for (Eigen::Index j = 0; j < nc; ++j) row[j] = float(scratch.phi[size_t(j)]);
+          for (Eigen::Index j = 0; j < nf; ++j) row[nc + j] = float(scratch.psi[size_t(j)]);
+        },
+        [&](Eigen::Index k) { return k < nc ? weights_.col(k).data() : face_weights_.col(k - nc).data(); });
     vertex_faces_.resize(size_t(nc));
     for (Eigen::Index j = 0; j < nf; ++j)
       for (int k = 0; k < 3; ++k) vertex_faces_[size_t(cage.F(j, k))].push_back(int(j));
