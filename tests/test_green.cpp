@@ -192,3 +192,18 @@ TEST_P(GreenReal, OneVertexUpdateMatchesTheFullDeformation) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CgalData, GreenReal, ::testing::Values("cow", "armadillo", "hand"));
+
+TEST(GreenDeformer, CancelStopsTheBindingPartWay) {
+  const Mesh cage = sphere({0, 0, 0}, 1.0, 2);
+  const Points pts = 0.5 * sphere({0, 0, 0}, 1.0, 5).V;  // 10242 points: progress comes part-way
+  BindOptions opt;
+  opt.coordinates = Coordinates::Green;
+  double first = -1.0;
+  opt.progress = [&](double f) {
+    if (first < 0.0) first = f;
+    return false;
+  };
+  EXPECT_THROW(CageDeformer(cage, pts, opt), Cancelled);
+  EXPECT_GT(first, 0.0);
+  EXPECT_LT(first, 1.0);
+}
