@@ -396,7 +396,9 @@ bool deform_bound(const EditorState& s) { return s.deform.deformer && s.deform.r
 
 bool deform_edited(const EditorState& s) {
   const DeformState& d = s.deform;
-  return deform_bound(s) && d.cage != d.rest->V;  // undone or reset to rest: nothing to lose
+  // Undone or reset to rest: nothing to lose. Also while the bound cage is bound again in the
+  // other coordinates (its edits come back then).
+  return (deform_bound(s) || (d.binding_keeps_edits && d.binding)) && d.rest && d.cage != d.rest->V;
 }
 
 int selected_count(const EditorState& s) {
