@@ -20,6 +20,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(TinyGLTF REQUIRED)        # glTF export of animations (libtinygltf-dev)
+find_package(nlohmann_json 3 REQUIRED)  # the animation file (nlohmann-json3-dev)
 find_package(OpenMP)
 
 # Real test models: Debian's libcgal-demo ships them as an archive; unpack once into the build tree.

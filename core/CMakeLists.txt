@@ -38,9 +38,12 @@ add_library(core STATIC
   deform/green_kernel.cpp
   deform/green_kernel_avx2.cpp
   deform/green_kernel_generic.cpp
+  # animate/: keyframed cage poses, their file and exports (glTF binary, OBJ frames)
+  animate/cage_animation.cpp
+  animate/animation_export.cpp   # tinygltf
 )
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(core PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools PRIVATE CGAL::CGAL)
+target_link_libraries(core PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools PRIVATE CGAL::CGAL TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 target_compile_definitions(core PUBLIC _USE_MATH_DEFINES)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(core PUBLIC OpenMP::OpenMP_CXX)

@@ -6,7 +6,7 @@ PKGS=(
   build-essential cmake pkg-config
   libcgal-dev libcgal-demo libgmp-dev libmpfr-dev libboost-dev
   libopenmesh-dev libeigen3-dev libglm-dev libtbb-dev
-  libgtest-dev
+  libgtest-dev libtinygltf-dev nlohmann-json3-dev
   libglfw3-dev libimgui-dev libstb-dev libepoxy-dev libgl-dev
   xvfb xauth xdotool imagemagick mesa-utils
 )

@@ -1,0 +1,38 @@
+// Exports of a cage animation played on a bound model: glTF 2.0 binary (morph targets and one
+// animation of their weights, written with tinygltf) and an OBJ per frame.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/animate/cage_animation.hpp"
+#include "core/deform/cage_deformer.hpp"
+
+namespace cagekit {
+
+struct AnimationExport {
+  int frames = 0;           // OBJ: files written; glb: times in the animation's sampler
+  int morph_targets = 0;    // glb
+  bool exact = false;       // glb: one target per key, linear playback of MVC is the deformation
+  double max_error = 0.0;   // glb: largest distance between playback and deformation halfway
+                            // between samples, over the model's bounding-box diagonal
+  int64_t bytes = 0;        // written, in all
+};
+
+// The frame times at `fps` from the first key's time to the last's, both included (the last
+// frame may end a little before the last key when the span is not a whole number of frames).
+std::vector<double> frame_times(const CageAnimation& animation, double fps);
+
+// `model` bound to the animation's cage by `deformer`. Mean value coordinates with linear
+// interpolation: one morph target per key (the deformation is linear in the cage, so glTF's
+// linear blend of the weights is exact); otherwise (smooth, or Green coordinates) one target per
+// frame at `fps`, baked, and max_error says how far playback strays between frames. The file
+// is written atomically. Error for an animation without keys or a model without faces.
+AnimationExport export_glb(const Mesh& model, const CageDeformer& deformer, const CageAnimation& animation,
+                           double fps, const std::string& path);
+
+// FOLDER/frame_0000.obj, frame_0001.obj, ... (and, with `cage_frames`, cage_0000.obj, ...) at
+// `fps`; the folder is made if missing.
+AnimationExport export_obj_frames(const Mesh& model, const CageDeformer& deformer, const CageAnimation& animation,
+                                  double fps, const std::string& folder, bool cage_frames = false);
+
+}  // namespace cagekit
