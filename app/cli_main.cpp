@@ -3,10 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
+#include "core/animate/animation_export.hpp"
+#include "core/animate/cage_animation.hpp"
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/cage_folds.hpp"
 #include "core/evaluate/evaluate.hpp"
@@ -26,6 +30,9 @@ const char* kUsage =
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
     "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--coordinates mvc|green]\n"
     "                       [--report R.json]\n"
+    "  cagekit-cli animate MESH CAGE (--key T POSE ... | --animation A.json) -o OUT.glb | -o FOLDER/\n"
+    "                       [--fps N] [--interpolation linear|smooth] [--coordinates mvc|green]\n"
+    "                       [--cage-frames] [--report R.json]\n"
     "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
     "             1 bad input or failure (message on stderr); 2 bad command line (any bad option value)\n";
 
@@ -272,6 +279,127 @@ int run_deform(int argc, char** argv) {
   return 0;
 }
 
+// The cage's vertices moved to `pose_path`'s (same vertex count and faces), or Error.
+Points pose_of(const Mesh& cage, const std::string& cage_path, const std::string& pose_path) {
+  const Mesh pose = load_mesh(pose_path);
+  if (pose.V.rows() != cage.V.rows() || pose.F != cage.F)
+    throw Error("the pose '" + pose_path + "' does not match the cage '" + cage_path + "': it has " +
+                std::to_string(pose.V.rows()) + " vertices and " + std::to_string(pose.F.rows()) + " faces (cage: " +
+                std::to_string(cage.V.rows()) + " and " + std::to_string(cage.F.rows()) +
+                ") or other faces; a pose is the cage with moved vertices");
+  return pose.V;
+}
+
+int run_animate(int argc, char** argv) {
+  std::string mesh_path, cage_path, out_path, report_path, animation_path;
+  std::vector<std::pair<double, std::string>> keys;
+  BindOptions bind;
+  Interpolation interpolation = Interpolation::Linear;
+  bool interpolation_given = false, cage_frames = false;
+  double fps = 24.0;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-o" || a == "--output") out_path = value();
+    else if (a == "--report") report_path = value();
+    else if (a == "--animation") animation_path = value();
+    else if (a == "--cage-frames") cage_frames = true;
+    else if (a == "--key") {
+      const double t = parse_number(a, value());
+      if (!std::isfinite(t)) throw UsageError("--key needs a finite time in seconds");
+      if (!keys.empty() && !(t > keys.back().first))
+        throw UsageError((std::ostringstream() << "--key times must strictly increase (" << t << " s after "
+                                               << keys.back().first << " s)")
+                             .str());
+      keys.emplace_back(t, value());
+    } else if (a == "--fps") {
+      fps = parse_number(a, value());
+      if (!(fps > 0.0) || fps > 1000.0) throw UsageError("--fps needs a number of frames per second above 0, at most 1000");
+    } else if (a == "--interpolation") {
+      const std::string v = value();
+      if (v == "linear") interpolation = Interpolation::Linear;
+      else if (v == "smooth") interpolation = Interpolation::Smooth;
+      else throw UsageError("--interpolation takes linear or smooth, got '" + v + "'");
+      interpolation_given = true;
+    } else if (a == "--coordinates") {
+      const std::string c = value();
+      if (c == "mvc") bind.coordinates = Coordinates::MeanValue;
+      else if (c == "green") bind.coordinates = Coordinates::Green;
+      else throw UsageError("--coordinates takes mvc or green, got '" + c + "'");
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (mesh_path.empty()) mesh_path = a;
+    else if (cage_path.empty()) cage_path = a;
+    else throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (cage_path.empty()) throw UsageError("animate needs MESH and CAGE");
+  if (keys.empty() && animation_path.empty()) throw UsageError("animate needs --key T POSE (at least one) or --animation");
+  if (!keys.empty() && !animation_path.empty()) throw UsageError("give --key or --animation, not both");
+  if (out_path.empty()) throw UsageError("animate needs -o OUT.glb or -o FOLDER/");
+  // Everything is checked before any work: nothing is written on bad input.
+  const bool to_folder = out_path.back() == '/' || std::filesystem::is_directory(out_path);
+  const std::string ext = std::filesystem::path(out_path).extension().string();
+  if (!to_folder && ext != ".glb" && ext != ".GLB")
+    throw UsageError("-o takes a .glb file or a folder (ending in /), got '" + out_path + "'");
+  if (to_folder) {
+    std::error_code ec;
+    const std::filesystem::path dir = std::filesystem::path(out_path);
+    const std::filesystem::path existing = std::filesystem::exists(dir, ec) ? dir : dir.parent_path().parent_path();
+    if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+      throw Error("cannot write frames to '" + out_path + "': it is a file, not a folder");
+    if (access((existing.empty() ? std::filesystem::path(".") : existing).c_str(), W_OK) != 0)
+      throw Error("cannot write frames to '" + out_path + "': its folder is not writable or does not exist");
+  } else {
+    check_writable(out_path);
+  }
+  if (!report_path.empty()) check_writable(report_path);
+  for (const std::string& input : {mesh_path, cage_path})
+    if (same_file(out_path, input) || (!report_path.empty() && same_file(report_path, input)))
+      throw Error("cannot write over the input '" + input + "': give the output another name");
+
+  const double t0 = now_ms();
+  const Loaded model = load(mesh_path), cage = load(cage_path);
+  CageAnimation animation(int(cage.mesh.V.rows()), int(cage.mesh.F.rows()));
+  if (!animation_path.empty()) animation = load_animation(animation_path, animation.cage_vertices(), animation.cage_faces());
+  for (const auto& [t, pose] : keys) animation.set_key(t, pose_of(cage.mesh, cage_path, pose));
+  if (interpolation_given || animation_path.empty()) animation.interpolation = interpolation;
+  check_bindable_cage(cage.mesh);
+  const double t1 = now_ms();
+  const CageDeformer deformer(cage.mesh, model.mesh.V, bind);
+  const double t2 = now_ms();
+  const AnimationExport e = to_folder ? export_obj_frames(model.mesh, deformer, animation, fps, out_path, cage_frames)
+                                      : export_glb(model.mesh, deformer, animation, fps, out_path);
+  const double t3 = now_ms();
+  if (!report_path.empty()) {
+    std::ostringstream j;
+    j << "{\"model\": {\"vertices\": " << model.info.vertices << ", \"faces\": " << model.info.faces
+      << "}, \"cage\": {\"vertices\": " << cage.info.vertices << ", \"faces\": " << cage.info.faces
+      << "}, \"coordinates\": \"" << coordinates_name(bind.coordinates) << "\", \"interpolation\": \""
+      << interpolation_name(animation.interpolation) << "\", \"keys\": " << animation.keys().size()
+      << ", \"duration_s\": " << animation.end() - animation.start() << ", \"fps\": " << fps
+      << ", \"output\": {\"kind\": \"" << (to_folder ? "obj frames" : "glb") << "\", \"frames\": " << e.frames
+      << ", \"morph_targets\": " << e.morph_targets << ", \"exact\": " << (e.exact ? "true" : "false")
+      << ", \"max_error\": " << e.max_error << ", \"bytes\": " << e.bytes << "}"
+      << ", \"timings_ms\": {\"load\": " << t1 - t0 << ", \"bind\": " << t2 - t1 << ", \"export\": " << t3 - t2
+      << ", \"total\": " << t3 - t0 << "}}\n";
+    write_file_atomically(report_path, j.str());
+  }
+  if (!deformer.encloses())
+    std::fprintf(stderr, "cagekit-cli: warning: the cage does not enclose every model vertex; those vertices follow "
+                         "the cage less predictably\n");
+  if (!to_folder && !e.exact)
+    std::fprintf(stderr, "cagekit-cli: note: %s playback baked as %d frames; between frames it strays up to %.2g of "
+                         "the model's size\n",
+                 bind.coordinates == Coordinates::Green ? "Green-coordinate" : "smooth", e.frames, e.max_error);
+  std::printf("%s: %d vertices, %d keys over %.3g s -> %s (%d %s, %.1f MB) in %.0f ms\n", mesh_path.c_str(),
+              model.info.vertices, int(animation.keys().size()), animation.end() - animation.start(), out_path.c_str(),
+              to_folder ? e.frames : e.morph_targets, to_folder ? "OBJ frames" : "morph targets",
+              double(e.bytes) / 1e6, t3 - t0);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -286,6 +414,7 @@ int main(int argc, char** argv) {
     if (cmd == "generate") return run_generate(argc - 2, argv + 2);
     if (cmd == "evaluate") return run_evaluate(argc - 2, argv + 2);
     if (cmd == "deform") return run_deform(argc - 2, argv + 2);
+    if (cmd == "animate") return run_animate(argc - 2, argv + 2);
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "cagekit-cli: %s\n%s", e.what(), kUsage);

@@ -156,6 +156,41 @@ TEST(Cli, DeformWithGreenCoordinatesAgreesWithTheReference) {
   EXPECT_NE(err.find("mvc or green"), std::string::npos) << err;
 }
 
+// animate (issue 17): keys from deformed cages to a .glb and to OBJ frames; bad input refused
+// before any work, with nothing written.
+TEST(Cli, AnimateWritesGlbAndFramesAndRefusesBadKeys) {
+  const fs::path cage = scratch() / "anim-cage.off", moved = scratch() / "anim-moved.off",
+                 glb = scratch() / "anim.glb", frames = scratch() / "anim-frames", report = scratch() / "anim.json";
+  fs::remove_all(frames);
+  fs::remove(glb);
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
+  cagekit::Mesh c = cagekit::load_mesh(cage.string());
+  c.V.row(2) += Eigen::RowVector3d(0.05, 0.05, 0.0);
+  cagekit::save_mesh(c, moved.string());
+  const std::string keys = " --key 0 " + cage.string() + " --key 1 " + moved.string();
+  std::string err;
+  ASSERT_EQ(run("animate " + cow + " " + cage.string() + keys + " -o " + glb.string() + " --report " + report.string(),
+                &err), 0) << err;
+  EXPECT_GT(fs::file_size(glb), 1000u);
+  const std::string json = slurp(report);
+  EXPECT_NE(json.find("\"exact\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"morph_targets\": 2"), std::string::npos) << json;
+  ASSERT_EQ(run("animate " + cow + " " + cage.string() + keys + " -o " + frames.string() + "/ --fps 5", &err), 0) << err;
+  EXPECT_TRUE(fs::exists(frames / "frame_0005.obj"));  // 0 to 1 s at 5 fps: 6 frames
+  EXPECT_FALSE(fs::exists(frames / "frame_0006.obj"));
+  const fs::path never = scratch() / "never.glb";
+  fs::remove(never);
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + " --key 1 " + cage.string() + " --key 0.5 " + moved.string() +
+                " -o " + never.string(), &err), 2);
+  EXPECT_NE(err.find("strictly increase"), std::string::npos) << err;
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + " --key 0 " + cage.string() + " --key 1 " + cow + " -o " +
+                never.string(), &err), 1);
+  EXPECT_NE(err.find("does not match the cage"), std::string::npos) << err;
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + keys + " -o " + never.string() + " --fps 0", &err), 2);
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + keys + " -o /nonexistent-dir/a.glb", &err), 1);
+  EXPECT_FALSE(fs::exists(never));
+}
+
 TEST(Cli, DeformRefusesACageWithOtherVerticesOrFaces) {
   const fs::path cage = scratch() / "cow-cage2.off", other = scratch() / "other.off", out = scratch() / "never2.off";
   ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
