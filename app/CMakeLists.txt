@@ -12,6 +12,7 @@ if(CAGEKIT_BUILD_EDITOR)
     editor_main.cpp
     editor_actions.cpp
     editor_deform.cpp
+    editor_animation.cpp
     editor_files.cpp
     editor_panels.cpp
     editor_scene.cpp)
@@ -54,5 +55,10 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
       COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/green_test.sh
               $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-green-test)
     set_tests_properties(editor_green PROPERTIES LABELS editor TIMEOUT 150)
+    # The cage animation: keys, scrubbing, playback, the .glb and the frames.
+    add_test(NAME editor_animation
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/animation_test.sh
+              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-animation-test)
+    set_tests_properties(editor_animation PROPERTIES LABELS editor TIMEOUT 150)
   endif()
 endif()

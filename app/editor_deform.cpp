@@ -9,6 +9,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/editor_animation.hpp"
 #include "app/editor_files.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "render/layer_data.hpp"
@@ -353,6 +354,7 @@ void collect_bind(EditorState& s) {
     d.binding.reset();
     d.binding_keeps_edits = false;
     if (!keep) {
+      reset_animation(s);  // another cage: its animation starts over
       d.cage = d.rest->V;
       d.folds = CageFolds{};
       d.selected.assign(size_t(d.cage.rows()), 0);

@@ -23,6 +23,7 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
+#include "app/editor_animation.hpp"
 #include "app/editor_panels.hpp"
 #include "app/editor_scene.hpp"
 #include "app/editor_state.hpp"
@@ -309,7 +310,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
       s.deform.mode = !s.deform.mode;
       continue;
     }
-    if (s.deform.mode && deform_key(s, k.key, k.mods)) continue;
+    if (s.deform.mode && (deform_key(s, k.key, k.mods) || animation_key(s, k.key, k.mods))) continue;
     LayerToggles& l = s.layers;
     // One meaning per key in both modes: the letters deform mode uses (G, R, S, A, X, ...) are
     // never layer keys; layers are Alt+letter, the side panel N (as Blender's sidebar).
@@ -423,6 +424,9 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
   appendf(out, "mvc_radio %d %d\ngreen_radio %d %d\n", int(ui.mvc_radio.x), int(ui.mvc_radio.y), int(ui.green_radio.x),
           int(ui.green_radio.y));
+  for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
+  appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
+          s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());
   if (deform_bound(s)) {
     appendf(out, "coordinates %s\n", coordinates_name(s.deform.deformer->coordinates()));
     // Whether the cage on screen (and the "generated cage" export) is the one the model is bound to.
@@ -623,6 +627,7 @@ int main(int argc, char** argv) {
         v.proj = s.camera.projection(float(vw) / float(vh));
       }
       handle_input(s, ui, float(vh) / sy);
+      update_animation(s);
       if (s.deform.mode) deform_overlay(s);
       const bool dragging = deform_dragging(s);
       if (dragging && !was_dragging) s.deform.stats.begin_drag();

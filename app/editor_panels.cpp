@@ -12,6 +12,7 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
+#include "app/editor_animation.hpp"
 #include "app/editor_scene.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "render/layer_data.hpp"
@@ -49,7 +50,11 @@ const char* kShortcutsText =
     "  (- flips the sign, Backspace edits; G without an axis moves along X)\n"
     "  Hold Ctrl to snap (grid step, 5 degrees, 0.1 scale), Shift for a tenth of the motion\n"
     "  Enter or left click: confirm    Esc or right click: cancel\n"
-    "  H: rest model ghost    I: colour the model by the selected vertex's influence\n";
+    "  H: rest model ghost    I: colour the model by the selected vertex's influence\n"
+    "Animation (deform mode; the Animation panel):\n"
+    "  K: insert a key of the cage at the time (Blender's I is the weights view here)    Shift+K: delete it\n"
+    "  Space: play / pause    Left / Right: one frame    Up / Down: next / previous key\n"
+    "  An edit while the time sits on a key goes into that key (undoable)\n";
 
 namespace {
 
@@ -538,6 +543,96 @@ void stats_section(const EditorState& s) {
   pass_fail("encloses the model", c.encloses);
 }
 
+// The last item's centre, under `name` in the test hook's state.
+void hook_item(PanelsUi& ui, const char* name) { ui.hook_items[name] = centre_of_item(); }
+
+// Keys of cage poses on a timeline: scrub, insert and delete keys, play; the files.
+void animation_section(EditorState& s, PanelsUi& ui) {
+  AnimationState& a = s.anim;
+  CageAnimation& anim = a.animation;
+  float t = float(a.time);
+  ImGui::SetNextItemWidth(220);
+  if (ImGui::SliderFloat("time (s)", &t, 0.0f, float(timeline_length(a)), "%.2f")) set_animation_time(s, t);
+  {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    ui.hook_items["anim_slider"] = glm::vec2(lo.x, 0.5f * (lo.y + hi.y));
+    ui.hook_items["anim_slider_end"] = glm::vec2(lo.x + 220.0f, 0.5f * (lo.y + hi.y));
+  }
+  // The keys as ticks under the slider.
+  {
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    for (const CageKey& k : anim.keys()) {
+      const float x = lo.x + 5.0f + float(k.time / timeline_length(a)) * (220.0f - 10.0f);
+      draw->AddTriangleFilled(ImVec2(x - 4, hi.y + 1), ImVec2(x + 4, hi.y + 1), ImVec2(x, hi.y - 4),
+                              IM_COL32(250, 200, 60, 255));
+    }
+  }
+  if (ImGui::Button("Insert key (K)")) insert_key(s);
+  hook_item(ui, "anim_insert");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(anim.key_at(a.time) < 0);
+  if (ImGui::Button("Delete key")) delete_key_at_time(s);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button(a.playing ? "Pause (Space)" : "Play (Space)")) toggle_playback(s);
+  hook_item(ui, "anim_play");
+  ImGui::Checkbox("loop", &a.loop);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  if (ImGui::InputFloat("fps", &a.fps, 0, 0, "%.0f", ImGuiInputTextFlags_EnterReturnsTrue)) a.fps = std::clamp(a.fps, 1.0f, 240.0f);
+  ImGui::SameLine();
+  int smooth = anim.interpolation == Interpolation::Smooth ? 1 : 0;
+  const char* kinds[] = {"linear", "smooth"};
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::Combo("##interpolation", &smooth, kinds, 2)) {
+    anim.interpolation = smooth ? Interpolation::Smooth : Interpolation::Linear;
+    set_animation_time(s, a.time);
+  }
+  wrapped_tooltip("How the cage moves between keys: linear, or smooth (Catmull-Rom through the keys).");
+  // The keys: click a time to go there; type another to move the key.
+  for (size_t k = 0; k < anim.keys().size(); ++k) {
+    ImGui::PushID(int(k));
+    float kt = float(anim.keys()[k].time);
+    ImGui::SetNextItemWidth(90);
+    if (ImGui::InputFloat("##keytime", &kt, 0, 0, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue)) {
+      try {
+        const bool here = anim.key_at(a.time) == int(k);
+        const int moved = anim.retime_key(int(k), kt);
+        if (here) a.time = anim.keys()[size_t(moved)].time;
+        set_animation_time(s, a.time);
+      } catch (const Error& e) {
+        a.status = e.what();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("go")) set_animation_time(s, anim.keys()[k].time);
+    ImGui::SameLine();
+    ImGui::TextDisabled("key %zu%s", k + 1, anim.key_at(a.time) == int(k) ? " (here: edits go into it)" : "");
+    ImGui::PopID();
+  }
+  // Files: FILE.json (save, load), FILE.glb, FILE_frames/.
+  char file[1024];
+  std::snprintf(file, sizeof file, "%s", a.file.c_str());
+  ImGui::SetNextItemWidth(ui.panel_width - 60);
+  if (ImGui::InputText("file", file, sizeof file)) a.file = file;
+  hook_item(ui, "anim_file");
+  wrapped_tooltip("Without an extension: .json is the animation (Save, Load), .glb the glTF export, _frames/ the OBJ "
+                  "frames.");
+  if (ImGui::Button("Save")) save_animation_file(s);
+  ImGui::SameLine();
+  if (ImGui::Button("Load")) load_animation_file(s);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(anim.empty());
+  if (ImGui::Button("Export .glb")) export_animation_glb(s);
+  hook_item(ui, "anim_glb");
+  ImGui::SameLine();
+  if (ImGui::Button("Export frames")) export_animation_frames(s);
+  hook_item(ui, "anim_frames");
+  ImGui::EndDisabled();
+  if (!a.status.empty()) ImGui::TextWrapped("%s", a.status.c_str());
+}
+
 void deform_section(EditorState& s, PanelsUi& ui) {
   DeformState& d = s.deform;
   if (d.bind_job.busy()) {
@@ -761,6 +856,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s);
   if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
   if (ImGui::CollapsingHeader("Deform", ImGuiTreeNodeFlags_DefaultOpen)) deform_section(s, ui);
+  if (deform_bound(s) && ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animation_section(s, ui);
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) stats_section(s);
   ImGui::PopAllowKeyboardFocus();
   ImGui::End();

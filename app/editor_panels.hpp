@@ -1,6 +1,7 @@
 // The ImGui panels and dialogs over the editor state: menu bar, side panel (layers, cage
 // parameters, statistics), file browser, export and screenshot dialogs, shortcuts.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct PanelsUi {
   // Where the test hook clicks: the Edit menu, its Preferences item (while open), the Classic radio.
   glm::vec2 edit_menu{0.0f}, preferences_item{0.0f}, classic_radio{0.0f};
   glm::vec2 mvc_radio{0.0f}, green_radio{0.0f};  // the Deform panel's coordinates radios
+  std::map<std::string, glm::vec2> hook_items;   // other controls' centres, by name (hook_item)
   int browse_purpose = 0; // what the file browser is for: 0 open a model, 1 load a cage, 2 load a deformed cage
   int export_target = 0;  // 0 the generated cage, 1 the deformed model, 2 the deformed cage
   // File browser

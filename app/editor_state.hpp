@@ -9,6 +9,7 @@
 
 #include "app/editor_files.hpp"
 #include "app/editor_jobs.hpp"
+#include "core/animate/cage_animation.hpp"
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/cage_folds.hpp"
 #include "core/generate/generate_cage.hpp"
@@ -154,6 +155,17 @@ struct DeformState {
   DeformStats stats;
 };
 
+// The cage animation of deform mode (editor_animation.hpp): keys, the current time, playback.
+struct AnimationState {
+  CageAnimation animation;       // of the bound cage (reset when another cage is bound)
+  double time = 0.0;             // seconds
+  bool playing = false, loop = true;
+  float fps = 24.0f;
+  std::string file;              // base path of its files: .json, .glb, _frames/
+  std::string status;            // the last save, load or export, or its error
+  Clock::time_point last_tick;   // playback: the previous frame
+};
+
 struct EditorState {
   // Model
   std::string model_path;
@@ -187,6 +199,7 @@ struct EditorState {
   bool model_dirty = false, voxels_dirty = false, cage_dirty = false;
 
   DeformState deform;
+  AnimationState anim;
 
   Stats stats;
   std::vector<std::string> recent;  // most recent first

@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# The cage animation in the editor, driven by real X input events under Xvfb (issue 17): deform
+# mode, K inserts a key at 0 s; the time slider dragged to 1 s, a cage vertex dragged and K
+# again (two keys); scrubbing back shows the rest pose; Space plays and pauses; Export .glb and
+# Export frames write the files. Then checks that the .glb is a glTF binary and that the first
+# and last frames are the model at rest and moved.
+# usage: animation_test.sh EDITOR MODEL [WORKDIR]
+# CAGEKIT_TEST_SNAPSHOTS=1 saves the screen after each step into WORKDIR.
+set -euo pipefail
+
+EDITOR=$1 MODEL=$2
+WORK=${3:-$(mktemp -d /tmp/cagekit-animation-test.XXXXXX)}
+
+if [[ -z "${CAGEKIT_IN_XVFB:-}" ]]; then
+  export CAGEKIT_IN_XVFB=1 LIBGL_ALWAYS_SOFTWARE=1
+  exec timeout 150 xvfb-run -a -s "-screen 0 1280x1000x24" "$0" "$EDITOR" "$MODEL" "$WORK"
+fi
+
+mkdir -p "$WORK"
+export XDG_CONFIG_HOME="$WORK/config"
+rm -f "$XDG_CONFIG_HOME/cagekit/preferences.txt"
+STATE="$WORK/ui-state.txt" LOG="$WORK/editor.log" BASE="$WORK/anim"
+rm -rf "$STATE" "$BASE.glb" "$BASE.json" "${BASE}_frames" "$WORK"/step-*.png
+MODEL=$(realpath "$MODEL")
+PID=
+
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+
+click_at() {
+  xdotool mousemove --window "$WIN" "$1" "$2"; sleep 0.15
+  xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.2
+}
+# Drags the time slider's grab from its position for time $1 to time $2 (seconds, of a 2 s line).
+scrub() {
+  read -r SX SY <<< "$(state anim_slider)"
+  read -r EX _ <<< "$(state anim_slider_end)"
+  local from=$(( SX + 5 + (EX - SX - 10) * $1 / 200 )) to=$(( SX + 5 + (EX - SX - 10) * $2 / 200 ))
+  xdotool mousemove --window "$WIN" "$from" "$SY"; sleep 0.15
+  xdotool mousedown 1
+  for i in 1 2 3 4; do xdotool mousemove --window "$WIN" $(( from + (to - from) * i / 4 )) "$SY"; sleep 0.1; done
+  xdotool mouseup 1; sleep 0.2
+}
+
+"$EDITOR" "$MODEL" --ui-state "$STATE" --size 1280x1000 >"$LOG" 2>&1 &
+PID=$!
+WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"
+xdotool mousemove --window "$WIN" 820 120
+wait_state status ready 40
+wait_state bind ready 30
+press Tab
+wait_state deform_mode 1 10
+# The Animation section is at the side panel's end: scroll the panel down (wheel over it).
+xdotool mousemove --window "$WIN" 150 500
+for _ in $(seq 15); do xdotool click 5; sleep 0.03; done
+sleep 0.3
+
+echo "K: a key of the rest pose at 0 s"
+xdotool mousemove --window "$WIN" 820 120
+press k
+wait_state anim_keys 1 10
+
+echo "time to 1 s (drag the slider), drag a cage vertex, K: a second key"
+scrub 0 100
+T=$(state anim_time)
+python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) - 1.0) < 0.1 else 1)" "$T" || fail "the slider drag set the time to $T, not about 1 s"
+read -r V X Y _ <<< "$(state target_vertex)"
+drag_vertex "$X" "$Y" 70 -35
+wait_state undo 1 10
+xdotool mousemove --window "$WIN" 820 120
+press k
+wait_state anim_keys 2 10
+snap 1-two-keys
+
+echo "scrub back to 0: the cage is at rest again (nothing counts as an edit)"
+scrub 100 0
+wait_state anim_time 0.000 10
+
+echo "Space plays, Space pauses"
+xdotool mousemove --window "$WIN" 820 120
+press space
+wait_state anim_playing 1 10
+sleep 0.5
+press space
+wait_state anim_playing 0 10
+
+echo "type the file name, Export .glb, Export frames"
+read -r FX FY <<< "$(state anim_file)"
+click_at "$FX" "$FY"
+wait_state text_input 1 10
+press ctrl+a
+xdotool type --delay 8 "$BASE"
+press Return
+sleep 0.2
+read -r GX GY <<< "$(state anim_glb)"
+click_at "$GX" "$GY"
+wait_file "$BASE.glb" 20
+read -r OX OY <<< "$(state anim_frames)"
+click_at "$OX" "$OY"
+for _ in $(seq 100); do [[ -e "${BASE}_frames/frame_0024.obj" ]] && break; sleep 0.1; done
+snap 2-exported
+press ctrl+q
+wait_state dialog discard 10   # the cage was edited: asked first
+press Return
+wait_quit
+PID=
+
+[[ "$(head -c 4 "$BASE.glb")" == glTF ]] || fail "$BASE.glb is not a glTF binary"
+N=$(ls "${BASE}_frames" | wc -l)
+(( N == 25 )) || fail "the frames folder has $N files, not 25 (0 to 1 s at 24 fps)"
+python3 - "$MODEL" "${BASE}_frames/frame_0000.obj" "${BASE}_frames/frame_0024.obj" <<'PY' || fail "the frames are not the rest and the moved model"
+import sys
+def obj(path):
+    return [tuple(map(float, l.split()[1:4])) for l in open(path) if l.startswith("v ")]
+def off(path):
+    words = [w for l in open(path) for w in l.split("#")[0].split()]
+    n = int(words[1]); return [tuple(map(float, words[4 + 3 * i: 7 + 3 * i])) for i in range(n)]
+model, first, last = off(sys.argv[1]), obj(sys.argv[2]), obj(sys.argv[3])
+lo = [min(p[k] for p in model) for k in range(3)]; hi = [max(p[k] for p in model) for k in range(3)]
+diag = sum((h - l) ** 2 for h, l in zip(hi, lo)) ** 0.5
+d0 = max(sum((a - b) ** 2 for a, b in zip(p, q)) ** 0.5 for p, q in zip(model, first)) / diag
+d1 = max(sum((a - b) ** 2 for a, b in zip(p, q)) ** 0.5 for p, q in zip(model, last)) / diag
+print(f"frame 0 vs the model: {d0:.2e} diag; frame 24: {d1:.2e} diag")
+sys.exit(0 if d0 < 1e-4 and d1 > 1e-3 else 1)
+PY
+echo "PASS"
