@@ -25,10 +25,10 @@ const char* coordinates_name(Coordinates c) { return c == Coordinates::Green ? "
 
 namespace {
 
-// Binds every point in parallel, in chunks of rows: evaluate(p, scratch, row) writes point p's
-// weights to row[0 .. columns) (column k's entry). A chunk's rows are gathered in a local
-// buffer and written to the weight matrices column by column (`column(k)` is where column k
-// starts): written row by row, each row touched one cache line per column.
+// Binds every point in parallel, in chunks of rows: evaluate(p, scratch, out, stride) writes
+// point p's weight of column k to out[k * stride]. A chunk's rows go to a local column-major
+// buffer, then to the weight matrices column by column (`column(k)` is where column k starts):
+// written row by row, each row touched one cache line per column.
 template <class Scratch, class Evaluate, class Column>
 void bind_rows(Eigen::Index np, Eigen::Index columns, const BindOptions& options,
                const std::function<Scratch()>& make_scratch, Evaluate evaluate, Column column) {
@@ -39,15 +39,12 @@ void bind_rows(Eigen::Index np, Eigen::Index columns, const BindOptions& options
 #pragma omp parallel
   {
     Scratch scratch = make_scratch();
-    std::vector<float> row(static_cast<size_t>(columns)), buffer(static_cast<size_t>(columns * kChunk));
+    std::vector<float> buffer(static_cast<size_t>(columns * kChunk));
 #pragma omp for schedule(dynamic, 1)
     for (Eigen::Index c = 0; c < chunks; ++c) {
       if (cancelled.load(std::memory_order_relaxed)) continue;
       const Eigen::Index lo = c * kChunk, n = std::min(np, lo + kChunk) - lo;
-      for (Eigen::Index i = 0; i < n; ++i) {
-        evaluate(lo + i, scratch, row.data());
-        for (Eigen::Index k = 0; k < columns; ++k) buffer[size_t(k * kChunk + i)] = row[size_t(k)];
-      }
+      for (Eigen::Index i = 0; i < n; ++i) evaluate(lo + i, scratch, buffer.data() + i, kChunk);
       for (Eigen::Index k = 0; k < columns; ++k)
         std::copy_n(buffer.data() + k * kChunk, n, column(k) + lo);
       const int64_t before = done.fetch_add(n, std::memory_order_relaxed);
@@ -72,9 +69,9 @@ CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOpti
     const detail::MvcCage soa(cage);
     bind_rows<detail::MvcScratch>(
         np, nc, options, [&] { return detail::MvcScratch(soa); },
-        [&](Eigen::Index p, detail::MvcScratch& scratch, float* row) {
+        [&](Eigen::Index p, detail::MvcScratch& scratch, float* out, Eigen::Index stride) {
           detail::mvc_evaluate(soa, model.row(p).transpose(), scratch);
-          for (Eigen::Index j = 0; j < nc; ++j) row[j] = float(scratch.w[size_t(j)]);
+          for (Eigen::Index j = 0; j < nc; ++j) out[j * stride] = float(scratch.w[size_t(j)]);
         },
         [&](Eigen::Index k) { return weights_.col(k).data(); });
   } else {
@@ -82,10 +79,10 @@ CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOpti
     const detail::GreenCage soa(cage);
     bind_rows<detail::GreenScratch>(
         np, nc + nf, options, [&] { return detail::GreenScratch(soa); },
-        [&](Eigen::Index p, detail::GreenScratch& scratch, float* row) {
+        [&](Eigen::Index p, detail::GreenScratch& scratch, float* out, Eigen::Index stride) {
           detail::green_evaluate(soa, model.row(p).transpose(), scratch);
-          for (Eigen::Index j = 0; j < nc; ++j) row[j] = float(scratch.phi[size_t(j)]);
-          for (Eigen::Index j = 0; j < nf; ++j) row[nc + j] = float(scratch.psi[size_t(j)]);
+          for (Eigen::Index j = 0; j < nc; ++j) out[j * stride] = float(scratch.phi[size_t(j)]);
+          for (Eigen::Index j = 0; j < nf; ++j) out[(nc + j) * stride] = float(scratch.psi[size_t(j)]);
         },
         [&](Eigen::Index k) { return k < nc ? weights_.col(k).data() : face_weights_.col(k - nc).data(); });
     vertex_faces_.resize(size_t(nc));
