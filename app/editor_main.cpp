@@ -414,16 +414,11 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "up %s\neye_dir %.3f %.3f %.3f\n", s.camera.z_up ? "z" : "y", eye_dir.x, eye_dir.y, eye_dir.z);
   appendf(out, "target %.4g %.4g %.4g\ndistance %.4g\nnavigation %s\n", s.camera.target.x, s.camera.target.y,
           s.camera.target.z, s.camera.distance, s.prefs.classic_navigation ? "classic" : "blender");
-  appendf(out, "edit_menu %d %d\npreferences_item %d %d\nclassic_radio %d %d\n", int(ui.edit_menu.x),
-          int(ui.edit_menu.y), int(ui.preferences_item.x), int(ui.preferences_item.y), int(ui.classic_radio.x),
-          int(ui.classic_radio.y));
   appendf(out, "panel_width %d\nsplitter %d\n", int(ui.shown_panel_width()), int(ui.splitter_x));
   appendf(out, "mu0_field %d %d\nmu0 %.2f\npanel %d\nlayers %d%d%d%d\n", int(ui.mu0_x), int(ui.mu0_y), s.params.mu0,
           ui.panel_hidden ? 0 : 1, s.layers.model ? 1 : 0, s.layers.voxels ? 1 : 0, s.layers.inner_groups ? 1 : 0,
           s.layers.obbs ? 1 : 0);
   if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
-  appendf(out, "mvc_radio %d %d\ngreen_radio %d %d\n", int(ui.mvc_radio.x), int(ui.mvc_radio.y), int(ui.green_radio.x),
-          int(ui.green_radio.y));
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
   appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
           s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());

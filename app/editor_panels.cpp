@@ -80,6 +80,9 @@ glm::vec2 centre_of_item() {  // the last item's, in window coordinates (for the
                 0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y));
 }
 
+// The last item's centre, under `name` in the test hook's state.
+void hook_item(PanelsUi& ui, const char* name) { ui.hook_items[name] = centre_of_item(); }
+
 ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f : c.a); }
 
 // An error inside an auto-sized dialog, wrapped at the width of its path field (TextColored
@@ -206,7 +209,7 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     ImGui::EndMenu();
   }
   const bool edit_open = ImGui::BeginMenu("Edit");
-  ui.edit_menu = centre_of_item();
+  hook_item(ui, "edit_menu");
   if (edit_open) {
     const DeformState& d = s.deform;
     if (ImGui::MenuItem("Deform mode", "Tab", d.mode)) cancel_cage_transform(s), s.deform.mode = !s.deform.mode;
@@ -218,7 +221,7 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
       ui.want_preferences = true;
       ui.navigation_choice = s.prefs.classic_navigation ? 1 : 0;
     }
-    ui.preferences_item = centre_of_item();
+    hook_item(ui, "preferences_item");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -543,9 +546,6 @@ void stats_section(const EditorState& s) {
   pass_fail("encloses the model", c.encloses);
 }
 
-// The last item's centre, under `name` in the test hook's state.
-void hook_item(PanelsUi& ui, const char* name) { ui.hook_items[name] = centre_of_item(); }
-
 // Keys of cage poses on a timeline: scrub, insert and delete keys, play; the files.
 void animation_section(EditorState& s, PanelsUi& ui) {
   AnimationState& a = s.anim;
@@ -684,12 +684,12 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   ImGui::TextUnformatted("coordinates");
   ImGui::SameLine();
   bool switched = ImGui::RadioButton("mean value", &kind, 0);
-  ui.mvc_radio = centre_of_item();
+  hook_item(ui, "mvc_radio");
   wrapped_tooltip("Mean value coordinates follow the cage affinely: a stretched cage stretches the model's details. "
                   "Defined outside the cage too.");
   ImGui::SameLine();
   switched |= ImGui::RadioButton("Green", &kind, 1);
-  ui.green_radio = centre_of_item();
+  hook_item(ui, "green_radio");
   wrapped_tooltip("Green coordinates (Lipman et al. 2008) add a term per cage face along its normal: details keep "
                   "their shape (quasi-conformal) when the cage stretches. They hold only inside the cage, and take "
                   "about three times the memory of mean value coordinates.");
@@ -1144,7 +1144,7 @@ void preferences_window(EditorState& s, PanelsUi& ui) {
   changed |= ImGui::RadioButton("Classic: left drag orbits and Shift+left or middle pans;\n"
                                 "in deform mode left selects and middle pans",
                                 &ui.navigation_choice, 1);
-  ui.classic_radio = glm::vec2(ImGui::GetItemRectMin().x + 8.0f, centre_of_item().y);
+  ui.hook_items["classic_radio"] = glm::vec2(ImGui::GetItemRectMin().x + 8.0f, centre_of_item().y);  // its circle
   ImGui::TextDisabled("In both: Alt+left drag orbits, Alt+Shift+left pans, the wheel zooms.");
   ImGui::Separator();
   ImGui::TextUnformatted("Up axis of the models");

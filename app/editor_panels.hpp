@@ -17,10 +17,9 @@ struct PanelsUi {
   bool want_load_cage = false, want_load_deformed = false;               // file browser, other purposes
   bool want_preferences = false;
   int navigation_choice = 0;             // the Preferences radio: 0 Blender, 1 classic
-  // Where the test hook clicks: the Edit menu, its Preferences item (while open), the Classic radio.
-  glm::vec2 edit_menu{0.0f}, preferences_item{0.0f}, classic_radio{0.0f};
-  glm::vec2 mvc_radio{0.0f}, green_radio{0.0f};  // the Deform panel's coordinates radios
-  std::map<std::string, glm::vec2> hook_items;   // other controls' centres, by name (hook_item)
+  // Where the test hook clicks: controls' centres by name (hook_item), once drawn (a menu item
+  // once its menu was open).
+  std::map<std::string, glm::vec2> hook_items;
   int browse_purpose = 0; // what the file browser is for: 0 open a model, 1 load a cage, 2 load a deformed cage
   int export_target = 0;  // 0 the generated cage, 1 the deformed model, 2 the deformed cage
   // File browser

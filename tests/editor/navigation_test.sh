@@ -93,7 +93,7 @@ echo "Edit > Preferences: choose Classic"
 read -r EX EY <<< "$(state edit_menu)"
 xdotool mousemove --window "$WIN" "$EX" "$EY"; sleep 0.15
 xdotool click 1
-for _ in $(seq 40); do [[ "$(state preferences_item)" != "0 0" ]] && break; sleep 0.05; done
+for _ in $(seq 40); do [[ -n "$(state preferences_item)" ]] && break; sleep 0.05; done
 sleep 0.2
 read -r PX PY <<< "$(state preferences_item)"
 xdotool mousemove --window "$WIN" "$PX" "$PY"; sleep 0.15
