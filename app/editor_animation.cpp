@@ -59,6 +59,7 @@ void set_animation_time(EditorState& s, double time) {
 void insert_key(EditorState& s) {
   if (!deform_bound(s)) return;
   match_cage(s);
+  push_undo(s, s.deform.cage);  // keys are undone like cage edits
   s.anim.animation.set_key(s.anim.time, s.deform.cage);
   s.anim.status = "key at " + seconds(s.anim.time) + " (" + std::to_string(s.anim.animation.keys().size()) + " keys)";
 }
@@ -69,6 +70,7 @@ void delete_key_at_time(EditorState& s) {
     s.anim.status = "no key at " + seconds(s.anim.time) + " to delete";
     return;
   }
+  push_undo(s, s.deform.cage);
   s.anim.animation.remove_key(k);
   s.anim.status = "key at " + seconds(s.anim.time) + " deleted";
   pose_cage(s);
@@ -169,6 +171,7 @@ void load_animation_file(EditorState& s) {
   try {
     const std::string path = s.anim.file + ".json";
     CageAnimation loaded = load_animation(path, int(s.deform.rest->V.rows()), int(s.deform.rest->F.rows()));
+    push_undo(s, s.deform.cage);
     s.anim.animation = std::move(loaded);  // only once it read whole: a bad file keeps the keys
     s.anim.status = "loaded " + path + ": " + std::to_string(s.anim.animation.keys().size()) + " keys";
     set_animation_time(s, s.anim.animation.start());

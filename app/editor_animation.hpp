@@ -16,6 +16,7 @@ void update_animation(EditorState& s);
 void reset_animation(EditorState& s);
 // Moves the time (stops playback) and poses the cage there when there are keys.
 void set_animation_time(EditorState& s, double time);
+// Key changes are undo steps, like cage edits (the undo history holds the animation too).
 void insert_key(EditorState& s);      // the current cage pose at the current time (replaces a key there)
 void delete_key_at_time(EditorState& s);
 void toggle_playback(EditorState& s);

@@ -456,10 +456,22 @@ void push_undo(EditorState& s, const Points& before) {
   DeformState& d = s.deform;
   s.notice.clear();  // an export, load or cancellation notice (or an error) is about the cage before this edit
   s.error.clear();
-  d.undo.push_back(before);
+  d.undo.push_back(CageEdit{before, s.anim.animation, s.anim.time});  // the key is updated after the edit
   if (d.undo.size() > kUndoLimit) d.undo.erase(d.undo.begin());
   d.redo.clear();
 }
+
+namespace {
+
+// The cage, the animation and its time of an undo step.
+void restore_edit(EditorState& s, const CageEdit& e) {
+  s.anim.animation = e.animation;
+  s.anim.time = e.time;
+  s.anim.playing = false;
+  set_cage_positions(s, e.cage, true);
+}
+
+}  // namespace
 
 void undo_edit(EditorState& s) {
   DeformState& d = s.deform;
@@ -469,10 +481,9 @@ void undo_edit(EditorState& s) {
   }
   if (d.undo.empty()) return;
   s.notice.clear();  // about the cage before
-  d.redo.push_back(d.cage);
-  const Points p = d.undo.back();
+  d.redo.push_back(CageEdit{d.cage, s.anim.animation, s.anim.time});
+  restore_edit(s, d.undo.back());
   d.undo.pop_back();
-  set_cage_positions(s, p, true);
 }
 
 void redo_edit(EditorState& s) {
@@ -483,10 +494,9 @@ void redo_edit(EditorState& s) {
   }
   if (d.redo.empty()) return;
   s.notice.clear();  // about the cage before
-  d.undo.push_back(d.cage);
-  const Points p = d.redo.back();
+  d.undo.push_back(CageEdit{d.cage, s.anim.animation, s.anim.time});
+  restore_edit(s, d.redo.back());
   d.redo.pop_back();
-  set_cage_positions(s, p, true);
 }
 
 void reset_to_rest(EditorState& s) {

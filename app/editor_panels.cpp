@@ -598,7 +598,10 @@ void animation_section(EditorState& s, PanelsUi& ui) {
     if (ImGui::InputFloat("##keytime", &kt, 0, 0, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue)) {
       try {
         const bool here = anim.key_at(a.time) == int(k);
-        const int moved = anim.retime_key(int(k), kt);
+        CageAnimation retimed = anim;
+        const int moved = retimed.retime_key(int(k), kt);  // a clash throws: nothing changes
+        push_undo(s, s.deform.cage);  // an undo step, as every key change
+        anim = std::move(retimed);
         if (here) a.time = anim.keys()[size_t(moved)].time;
         set_animation_time(s, a.time);
       } catch (const Error& e) {

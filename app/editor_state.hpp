@@ -103,6 +103,14 @@ struct DeformStats {
 
 // Live deformation: the bound cage, its current positions, the deformed model, the selection,
 // undo/redo and the transform in progress. UI thread only; the bind runs in bind_job.
+// One step of the cage's undo history: the cage, and the animation and its time as they were
+// (an edit at a key's time goes into the key; undoing it puts the key back too).
+struct CageEdit {
+  Points cage;
+  CageAnimation animation;
+  double time = 0.0;
+};
+
 struct DeformState {
   bool mode = false;                             // deform mode (Tab)
   std::shared_ptr<const Mesh> rest;              // the bound cage at rest (faces, rest positions)
@@ -123,7 +131,7 @@ struct DeformState {
   Eigen::MatrixXf applied;     // cage positions the model currently reflects (#cage x 3)
   Eigen::MatrixXf model;       // deformed model positions (#model x 3)
   std::vector<char> selected;  // per cage vertex
-  std::vector<Points> undo, redo;  // cage positions before each edit / after each undone one
+  std::vector<CageEdit> undo, redo;  // before each edit / after each undone one
 
   // Transform in progress (tool) or left-button gesture
   CageTool tool = CageTool::None;

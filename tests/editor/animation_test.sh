@@ -75,6 +75,14 @@ echo "scrub back to 0: the cage is at rest again (nothing counts as an edit)"
 scrub 100 0
 wait_state anim_time 0.000 10
 
+echo "undo (Ctrl+Z) takes the second key back and the time to it; redo (Ctrl+Shift+Z) restores it"
+xdotool mousemove --window "$WIN" 820 120
+press ctrl+z
+wait_state anim_keys 1 10
+wait_state anim_time 1.000 10
+press ctrl+shift+z
+wait_state anim_keys 2 10
+
 echo "Space plays, Space pauses"
 xdotool mousemove --window "$WIN" 820 120
 press space

@@ -42,17 +42,23 @@ quit_editor() {
 }
 # A drag with mouse button $1 (modifier keys $2, or "") over the viewport, from (800, 400) by
 # (120, 60) in six steps, each held for a frame.
+# Each step waits for the editor to draw a frame with it (under load a step shorter than a frame
+# was lost, and a press and release in one frame is no drag).
 drag() {
+  local f
   [[ -n "$2" ]] && xdotool keydown $(echo "$2" | tr + ' ')
   xdotool mousemove --window "$WIN" 800 400
-  sleep 0.1
+  f=$(state frame); sleep 0.05; wait_frames "$f" 2
   xdotool mousedown "$1"
+  f=$(state frame); sleep 0.05; wait_frames "$f" 2
   for i in 1 2 3 4 5 6; do
-    xdotool mousemove --window "$WIN" $(( 800 + 20 * i )) $(( 400 + 10 * i )); sleep 0.1
+    xdotool mousemove --window "$WIN" $(( 800 + 20 * i )) $(( 400 + 10 * i ))
+    f=$(state frame); sleep 0.03; wait_frames "$f" 1
   done
   xdotool mouseup "$1"
+  f=$(state frame); sleep 0.05; wait_frames "$f" 2
   [[ -n "$2" ]] && xdotool keyup $(echo "$2" | tr + ' ')
-  sleep 0.2
+  f=$(state frame); sleep 0.05; wait_frames "$f" 2
 }
 # Whether the state line $1 changed from $2 (by more than rounding).
 moved() {
