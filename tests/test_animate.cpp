@@ -226,6 +226,13 @@ TEST(AnimationExport, ObjFramesAreTheDeformationAtEachFrame) {
   const Mesh f3 = load_mesh((folder / "frame_0003.obj").string());
   EXPECT_EQ(f3.F, s.model.F);
   EXPECT_LT(worst(f3.V, d.deform(a.pose_at(0.75))), 1e-6 * s.diag);
+  // A span that is not a whole number of frames still ends on the last key.
+  CageAnimation odd = three_keys(s, Interpolation::Linear);
+  odd.retime_key(2, 2.1);
+  const std::vector<double> t = frame_times(odd, 4.0);
+  ASSERT_EQ(t.size(), 10u);  // 0, 0.25, ..., 2, then 2.1
+  EXPECT_DOUBLE_EQ(t.back(), 2.1);
+  EXPECT_NEAR(t[8], 2.0, 1e-12);
   EXPECT_THROW(export_obj_frames(s.model, d, CageAnimation(int(s.cage.V.rows()), int(s.cage.F.rows())), 4.0,
                                  folder.string()),
                Error);  // no keys

@@ -76,6 +76,7 @@ std::vector<double> frame_times(const CageAnimation& animation, double fps) {
   if (animation.empty() || !(fps > 0.0)) return times;
   const long frames = long(std::floor((animation.end() - animation.start()) * fps + 1e-9)) + 1;
   for (long f = 0; f < frames; ++f) times.push_back(animation.start() + double(f) / fps);
+  if (times.back() < animation.end() - 1e-9) times.push_back(animation.end());  // the last key too
   return times;
 }
 

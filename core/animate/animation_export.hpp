@@ -18,8 +18,9 @@ struct AnimationExport {
   int64_t bytes = 0;        // written, in all
 };
 
-// The frame times at `fps` from the first key's time to the last's, both included (the last
-// frame may end a little before the last key when the span is not a whole number of frames).
+// The frame times at `fps` from the first key's time to the last's, both included: when the
+// span is not a whole number of frames, the last frame is at the last key, closer to the one
+// before it.
 std::vector<double> frame_times(const CageAnimation& animation, double fps);
 
 // `model` bound to the animation's cage by `deformer`. Mean value coordinates with linear
