@@ -38,27 +38,17 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
               ${CMAKE_BINARY_DIR}/editor-test)
     set_tests_properties(editor_xdotool PROPERTIES LABELS editor TIMEOUT 120)
   endif()
-  # Live deformation: bind, drag a cage vertex, export, undo (tests/editor/deform_test.sh).
   find_program(CAGEKIT_PYTHON3 python3)
   if(CAGEKIT_XVFB_RUN AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND CAGEKIT_PYTHON3 AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
-    add_test(NAME editor_deform
-      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/deform_test.sh
-              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-deform-test)
-    set_tests_properties(editor_deform PROPERTIES LABELS editor TIMEOUT 150)
-    # Camera navigation schemes, the Preferences dialog and the resizable side panel.
-    add_test(NAME editor_navigation
-      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/navigation_test.sh
-              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-navigation-test)
-    set_tests_properties(editor_navigation PROPERTIES LABELS editor TIMEOUT 150)
-    # Green coordinates: switch, drag, switch back keeping the edit, undo.
-    add_test(NAME editor_green
-      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/green_test.sh
-              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-green-test)
-    set_tests_properties(editor_green PROPERTIES LABELS editor TIMEOUT 150)
-    # The cage animation: keys, scrubbing, playback, the .glb and the frames.
-    add_test(NAME editor_animation
-      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/animation_test.sh
-              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-animation-test)
-    set_tests_properties(editor_animation PROPERTIES LABELS editor TIMEOUT 150)
+    # tests/editor/NAME_test.sh EDITOR cow.off WORKDIR, label "editor".
+    foreach(name deform     # live deformation: bind, drag a cage vertex, export, undo
+                 navigation # camera schemes, the Preferences dialog, the resizable side panel
+                 green      # Green coordinates: switch, drag, switch back keeping the edit, undo
+                 animation) # keys, scrubbing, playback, the .glb and the frames
+      add_test(NAME editor_${name}
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/${name}_test.sh
+                $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-${name}-test)
+      set_tests_properties(editor_${name} PROPERTIES LABELS editor TIMEOUT 150)
+    endforeach()
   endif()
 endif()

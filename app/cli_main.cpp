@@ -52,6 +52,22 @@ double parse_number(const std::string& flag, const char* text) {
   return v;
 }
 
+// Error unless `moved` is `cage` with its vertices moved (the same vertex count and faces).
+// `what` names `moved` in the message, `rule` ends it.
+void check_moves_cage(const Mesh& moved, const std::string& what, const Mesh& cage, const std::string& cage_path,
+                      const char* rule) {
+  if (moved.V.rows() != cage.V.rows() || moved.F.rows() != cage.F.rows() || moved.F != cage.F)
+    throw Error(what + " does not match the cage '" + cage_path + "': it has " + std::to_string(moved.V.rows()) +
+                " vertices and " + std::to_string(moved.F.rows()) + " faces (cage: " + std::to_string(cage.V.rows()) +
+                " and " + std::to_string(cage.F.rows()) + ") or other faces; " + rule);
+}
+
+Coordinates parse_coordinates(const std::string& c) {
+  if (c == "mvc") return Coordinates::MeanValue;
+  if (c == "green") return Coordinates::Green;
+  throw UsageError("--coordinates takes mvc or green, got '" + c + "'");
+}
+
 struct Loaded {
   Mesh mesh;
   ModelInfo info;
@@ -211,12 +227,8 @@ int run_deform(int argc, char** argv) {
     };
     if (a == "-o" || a == "--output") out_path = value();
     else if (a == "--report") report_path = value();
-    else if (a == "--coordinates") {
-      const std::string c = value();
-      if (c == "mvc") bind.coordinates = Coordinates::MeanValue;
-      else if (c == "green") bind.coordinates = Coordinates::Green;
-      else throw UsageError("--coordinates takes mvc or green, got '" + c + "'");
-    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (a == "--coordinates") bind.coordinates = parse_coordinates(value());
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
     else if (n < 3) paths[n++] = a;
     else throw UsageError("unexpected argument '" + a + "'");
   }
@@ -232,12 +244,8 @@ int run_deform(int argc, char** argv) {
   check_writable(out_path);
   if (!report_path.empty()) check_writable(report_path);
   const Loaded model = load(paths[0]), cage = load(paths[1]), moved = load(paths[2]);
-  if (moved.mesh.V.rows() != cage.mesh.V.rows() || moved.mesh.F.rows() != cage.mesh.F.rows() ||
-      moved.mesh.F != cage.mesh.F)
-    throw Error("'" + paths[2] + "' does not match the cage '" + paths[1] + "': it has " +
-                std::to_string(moved.mesh.V.rows()) + " vertices and " + std::to_string(moved.mesh.F.rows()) +
-                " faces (cage: " + std::to_string(cage.mesh.V.rows()) + " and " +
-                std::to_string(cage.mesh.F.rows()) + ") or other faces; the deformed cage must be the cage with moved vertices");
+  check_moves_cage(moved.mesh, "'" + paths[2] + "'", cage.mesh, paths[1],
+                   "the deformed cage must be the cage with moved vertices");
   const double t0 = now_ms();
   const CageDeformer deformer(cage.mesh, model.mesh.V, bind);
   const double t1 = now_ms();
@@ -282,11 +290,7 @@ int run_deform(int argc, char** argv) {
 // The cage's vertices moved to `pose_path`'s (same vertex count and faces), or Error.
 Points pose_of(const Mesh& cage, const std::string& cage_path, const std::string& pose_path) {
   const Mesh pose = load_mesh(pose_path);
-  if (pose.V.rows() != cage.V.rows() || pose.F != cage.F)
-    throw Error("the pose '" + pose_path + "' does not match the cage '" + cage_path + "': it has " +
-                std::to_string(pose.V.rows()) + " vertices and " + std::to_string(pose.F.rows()) + " faces (cage: " +
-                std::to_string(cage.V.rows()) + " and " + std::to_string(cage.F.rows()) +
-                ") or other faces; a pose is the cage with moved vertices");
+  check_moves_cage(pose, "the pose '" + pose_path + "'", cage, cage_path, "a pose is the cage with moved vertices");
   return pose.V;
 }
 
@@ -324,12 +328,8 @@ int run_animate(int argc, char** argv) {
       else if (v == "smooth") interpolation = Interpolation::Smooth;
       else throw UsageError("--interpolation takes linear or smooth, got '" + v + "'");
       interpolation_given = true;
-    } else if (a == "--coordinates") {
-      const std::string c = value();
-      if (c == "mvc") bind.coordinates = Coordinates::MeanValue;
-      else if (c == "green") bind.coordinates = Coordinates::Green;
-      else throw UsageError("--coordinates takes mvc or green, got '" + c + "'");
-    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    } else if (a == "--coordinates") bind.coordinates = parse_coordinates(value());
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
     else if (mesh_path.empty()) mesh_path = a;
     else if (cage_path.empty()) cage_path = a;
     else throw UsageError("unexpected argument '" + a + "'");
@@ -365,7 +365,6 @@ int run_animate(int argc, char** argv) {
   if (!animation_path.empty()) animation = load_animation(animation_path, animation.cage_vertices(), animation.cage_faces());
   for (const auto& [t, pose] : keys) animation.set_key(t, pose_of(cage.mesh, cage_path, pose));
   if (interpolation_given || animation_path.empty()) animation.interpolation = interpolation;
-  check_bindable_cage(cage.mesh);
   const double t1 = now_ms();
   const CageDeformer deformer(cage.mesh, model.mesh.V, bind);
   const double t2 = now_ms();

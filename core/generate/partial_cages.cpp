@@ -7,30 +7,7 @@ namespace {
 
 // Fills every non-member voxel not reachable from the grid border by face steps.
 int fill_cavities(const VoxelFrame& frame, std::vector<uint8_t>& member) {
-  std::vector<uint8_t> reached(member.size(), 0);
-  std::vector<int64_t> stack;
-  const Eigen::Vector3i d = frame.dims;
-  auto push = [&](int i, int j, int k) {
-    const int64_t id = frame.index(i, j, k);
-    if (!member[id] && !reached[id]) {
-      reached[id] = 1;
-      stack.push_back(id);
-    }
-  };
-  for (int k = 0; k < d.z(); ++k)
-    for (int j = 0; j < d.y(); ++j)
-      for (int i = 0; i < d.x(); ++i)
-        if (i == 0 || j == 0 || k == 0 || i == d.x() - 1 || j == d.y() - 1 || k == d.z() - 1)
-          push(i, j, k);
-  while (!stack.empty()) {
-    const Eigen::Vector3i c = frame.cell(stack.back());
-    stack.pop_back();
-    for (int n = 0; n < 6; ++n) {
-      const int i = c.x() + kNeighbourOffsets[n][0], j = c.y() + kNeighbourOffsets[n][1],
-                k = c.z() + kNeighbourOffsets[n][2];
-      if (frame.in_grid(i, j, k)) push(i, j, k);
-    }
-  }
+  const std::vector<uint8_t> reached = flood_from_border(frame, [&](int64_t id) { return !member[size_t(id)]; });
   int added = 0;
   for (size_t id = 0; id < member.size(); ++id)
     if (!member[id] && !reached[id]) {

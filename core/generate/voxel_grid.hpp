@@ -60,4 +60,34 @@ struct VoxelGrid {
 // The 26 (or, first 6, face) neighbour offsets of a voxel.
 extern const int kNeighbourOffsets[26][3];
 
+// The voxels reachable from the grid's border layer by face steps through voxels for which
+// passable(id) holds (border voxels included when passable): 1 each, else 0.
+template <class Passable>
+std::vector<uint8_t> flood_from_border(const VoxelFrame& frame, Passable passable) {
+  std::vector<uint8_t> reached(size_t(frame.count()), 0);
+  std::vector<int64_t> stack;
+  const Eigen::Vector3i d = frame.dims;
+  auto push = [&](int i, int j, int k) {
+    const int64_t id = frame.index(i, j, k);
+    if (!reached[size_t(id)] && passable(id)) {
+      reached[size_t(id)] = 1;
+      stack.push_back(id);
+    }
+  };
+  for (int k = 0; k < d.z(); ++k)
+    for (int j = 0; j < d.y(); ++j)
+      for (int i = 0; i < d.x(); ++i)
+        if (i == 0 || j == 0 || k == 0 || i == d.x() - 1 || j == d.y() - 1 || k == d.z() - 1) push(i, j, k);
+  while (!stack.empty()) {
+    const Eigen::Vector3i c = frame.cell(stack.back());
+    stack.pop_back();
+    for (int n = 0; n < 6; ++n) {
+      const int i = c.x() + kNeighbourOffsets[n][0], j = c.y() + kNeighbourOffsets[n][1],
+                k = c.z() + kNeighbourOffsets[n][2];
+      if (frame.in_grid(i, j, k)) push(i, j, k);
+    }
+  }
+  return reached;
+}
+
 }  // namespace cagekit

@@ -95,30 +95,7 @@ VoxelGrid voxelize(const Mesh& model, const VoxelFrame& frame) {
   }
 
   // Flood the outside from the padding layer, 6-neighbourhood, through non-surface voxels.
-  std::vector<uint8_t> reached(size_t(frame.count()), 0);
-  std::vector<int64_t> stack;
-  const Eigen::Vector3i d = frame.dims;
-  auto push = [&](int i, int j, int k) {
-    const int64_t id = frame.index(i, j, k);
-    if (!reached[id] && label[id] != surface) {
-      reached[id] = 1;
-      stack.push_back(id);
-    }
-  };
-  for (int k = 0; k < d.z(); ++k)
-    for (int j = 0; j < d.y(); ++j)
-      for (int i = 0; i < d.x(); ++i)
-        if (i == 0 || j == 0 || k == 0 || i == d.x() - 1 || j == d.y() - 1 || k == d.z() - 1)
-          push(i, j, k);
-  while (!stack.empty()) {
-    const Eigen::Vector3i c = frame.cell(stack.back());
-    stack.pop_back();
-    for (int n = 0; n < 6; ++n) {
-      const int i = c.x() + kNeighbourOffsets[n][0], j = c.y() + kNeighbourOffsets[n][1],
-                k = c.z() + kNeighbourOffsets[n][2];
-      if (frame.in_grid(i, j, k)) push(i, j, k);
-    }
-  }
+  const std::vector<uint8_t> reached = flood_from_border(frame, [&](int64_t id) { return label[size_t(id)] != surface; });
   for (size_t id = 0; id < grid.label.size(); ++id)
     if (label[id] != surface && !reached[id]) grid.label[id] = VoxelClass::Inner;
   return grid;

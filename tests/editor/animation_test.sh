@@ -26,10 +26,6 @@ PID=
 
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-click_at() {
-  xdotool mousemove --window "$WIN" "$1" "$2"; sleep 0.15
-  xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.2
-}
 # Drags the time slider's grab from its position for time $1 to time $2 (seconds, of a 2 s line).
 scrub() {
   read -r SX SY <<< "$(state anim_slider)"
@@ -93,17 +89,17 @@ wait_state anim_playing 0 10
 
 echo "type the file name, Export .glb, Export frames"
 read -r FX FY <<< "$(state anim_file)"
-click_at "$FX" "$FY"
+click_at "$FX" "$FY"; sleep 0.2
 wait_state text_input 1 10
 press ctrl+a
 xdotool type --delay 8 "$BASE"
 press Return
 sleep 0.2
 read -r GX GY <<< "$(state anim_glb)"
-click_at "$GX" "$GY"
+click_at "$GX" "$GY"; sleep 0.2
 wait_file "$BASE.glb" 20
 read -r OX OY <<< "$(state anim_frames)"
-click_at "$OX" "$OY"
+click_at "$OX" "$OY"; sleep 0.2
 for _ in $(seq 100); do [[ -e "${BASE}_frames/frame_0024.obj" ]] && break; sleep 0.1; done
 snap 2-exported
 press ctrl+q

@@ -171,9 +171,7 @@ wait_state undo 0 10
 BOUND_V=$(state bound_vertices)
 GEN=$(state generations)
 read -r SX0 SX1 SY <<< "$(state voxel_slider)"
-xdotool mousemove --window "$WIN" $(( SX0 + (SX1 - SX0) / 5 )) "$SY"
-sleep 0.15
-xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
+click_at $(( SX0 + (SX1 - SX0) / 5 )) "$SY"
 xdotool mousemove --window "$WIN" 820 120
 press ctrl+shift+z  # the edit back while the cage is generated
 wait_state undo 1 10

@@ -28,11 +28,6 @@ PID=
 
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-click_at() {
-  xdotool mousemove --window "$WIN" "$1" "$2"; sleep 0.15
-  xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
-}
-
 "$EDITOR" "$MODEL" --ui-state "$STATE" --verbose >"$LOG" 2>&1 &
 PID=$!
 WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"

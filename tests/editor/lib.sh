@@ -78,6 +78,11 @@ drag_vertex() {
   sleep 0.2
   xdotool mouseup 1
 }
+# A left click at ($1, $2) window pixels.
+click_at() {
+  xdotool mousemove --window "$WIN" "$1" "$2"; sleep 0.15
+  xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
+}
 # Waits (5 s) for the editor to exit after a quit; fails if it does not.
 wait_quit() {
   for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done

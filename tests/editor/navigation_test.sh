@@ -97,18 +97,15 @@ wait_state deform_mode 0 10
 
 echo "Edit > Preferences: choose Classic"
 read -r EX EY <<< "$(state edit_menu)"
-xdotool mousemove --window "$WIN" "$EX" "$EY"; sleep 0.15
-xdotool click 1
+click_at "$EX" "$EY"
 for _ in $(seq 40); do [[ -n "$(state preferences_item)" ]] && break; sleep 0.05; done
 sleep 0.2
 read -r PX PY <<< "$(state preferences_item)"
-xdotool mousemove --window "$WIN" "$PX" "$PY"; sleep 0.15
-xdotool click 1
+click_at "$PX" "$PY"
 wait_state dialog preferences 10
 sleep 0.2
 read -r CX CY <<< "$(state classic_radio)"
-xdotool mousemove --window "$WIN" "$CX" "$CY"; sleep 0.15
-xdotool click 1
+click_at "$CX" "$CY"
 wait_state navigation classic 10
 snap 2-preferences
 grep -qx "navigation classic" "$PREFS" || fail "the Classic choice was not saved in $PREFS"

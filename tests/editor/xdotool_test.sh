@@ -88,9 +88,7 @@ snap 3-after-drag
 # typed go to it, not to the viewport ("3" switched to the side view).
 echo "one click on mu0, type 0.73 and Enter"
 read -r MX MY <<< "$(state mu0_field)"
-xdotool mousemove --window "$WIN" "$MX" "$MY"
-sleep 0.15
-xdotool mousedown 1; sleep 0.1; xdotool mouseup 1
+click_at "$MX" "$MY"
 wait_state text_input 1 10
 press ctrl+a
 xdotool type --delay 30 "0.73"
