@@ -9,3 +9,7 @@ target_compile_definitions(cagekit-bench-deform PRIVATE CAGEKIT_DATA_DIR="${CAGE
 add_executable(cagekit-bench-tight bench_tight.cpp stock_cage.cpp)
 target_link_libraries(cagekit-bench-tight PRIVATE core CGAL::CGAL)
 target_compile_definitions(cagekit-bench-tight PRIVATE CAGEKIT_DATA_DIR="${CAGEKIT_DATA_DIR}")
+
+add_executable(cagekit-bench-files bench_files.cpp)
+target_link_libraries(cagekit-bench-files PRIVATE core)
+target_compile_definitions(cagekit-bench-files PRIVATE CAGEKIT_DATA_DIR="${CAGEKIT_DATA_DIR}")

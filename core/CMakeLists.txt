@@ -3,7 +3,12 @@ add_library(core STATIC
   # mesh/: types, files, topology, the exact checks
   mesh/mesh.cpp
   mesh/icosphere.cpp
-  mesh/mesh_io.cpp
+  mesh/mesh_io.cpp             # load_mesh (one read, then a reader per format) and save_mesh
+  mesh/mesh_reading.cpp        # what the readers share: lines of tokens, numbers, checks
+  mesh/read_off.cpp
+  mesh/read_obj.cpp
+  mesh/read_ply.cpp
+  mesh/read_stl.cpp
   mesh/mesh_topology.cpp
   mesh/subdivide.cpp
   mesh/cage_checks.cpp         # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)

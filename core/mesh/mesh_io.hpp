@@ -1,4 +1,6 @@
-// Reading and writing meshes (OBJ, OFF, PLY, STL) through OpenMesh.
+// Reading and writing meshes (OBJ, OFF, PLY, STL) with our own readers and writers: each file is
+// read once, numbers with std::from_chars (exact doubles at hundreds of MB/s); OpenMesh's readers
+// read ASCII as float, slowly, and reserved what a corrupt header declared.
 #pragma once
 #include <string>
 
@@ -6,11 +8,14 @@
 
 namespace cagekit {
 
-// Reads a mesh; polygons are fan-triangulated, a file with vertices and no faces is a point cloud.
-// Throws Error (one line: file name and problem) for a missing, unreadable, empty, truncated or
-// unsupported file, an unknown extension, NaN or infinite coordinates, coordinates beyond 1e150,
-// and face indices out of range. Faces with a repeated vertex are dropped (they bound no area).
-// ASCII OBJ, OFF and PLY coordinates are read as doubles (OpenMesh reads them as float).
+// Reads a mesh: ASCII OFF (and COFF, NOFF, ...), OBJ, PLY (ASCII or binary) and STL (ASCII or
+// binary, corners at one position merged into a vertex). Polygons are fan-triangulated; a file
+// with vertices and no faces is a point cloud. The vertices and faces are the file's, in its
+// order (STL: in the order positions first appear). Throws Error (one line: file name and
+// problem) for a missing, unreadable, empty, truncated, corrupt or unsupported file, an unknown
+// extension, NaN or infinite coordinates, coordinates beyond 1e150, and face indices out of
+// range; memory is reserved only for what the file's size can hold. Triangles with a repeated
+// vertex are dropped (they bound no area). Safe to call from several threads.
 Mesh load_mesh(const std::string& path);
 
 // Writes a triangle mesh; the format follows the extension (.obj .off .ply .stl, any case).

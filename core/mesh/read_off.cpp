@@ -1,0 +1,201 @@
+// ASCII OFF and its variants with extras after each position (COFF, NOFF, STOFF, ...):
+//   the keyword; the vertex, face and edge counts (three tokens, on the keyword's line or after
+//   it); one vertex per line, its first three numbers the position (the rest of the line is the
+//   variant's colour, normal or texture coordinates); then the faces, a vertex count k and k
+//   indices, one face per line, values after the indices (colours) ignored. Faces that share
+//   lines (one stream of counts and indices) are read as such when the stream holds exactly the
+//   declared faces. Comments run from '#' to the end of a line. 4OFF, nOFF and binary OFF are
+//   refused with a message that says so.
+#include <algorithm>
+#include <string>
+
+#include "core/mesh/mesh_reading.hpp"
+
+namespace cagekit::reading {
+namespace {
+
+// The keyword's variant: [ST][C][N][4][n]OFF; false for any other token.
+bool parse_keyword(std::string_view k, bool& homogeneous, bool& dimension) {
+  auto skip = [&](std::string_view prefix) {
+    const bool has = k.substr(0, prefix.size()) == prefix;
+    if (has) k.remove_prefix(prefix.size());
+    return has;
+  };
+  skip("ST");
+  skip("C");
+  skip("N");
+  homogeneous = skip("4");
+  dimension = skip("n");
+  return k == "OFF";
+}
+
+// The tokens of the lines, one after the other.
+class TokenStream {
+ public:
+  explicit TokenStream(TokenLines& lines) : lines_(lines) {}
+  bool next(std::string_view& t) {
+    while (i_ >= lines_.tokens().size()) {
+      if (!lines_.next()) return false;
+      i_ = 0;
+    }
+    t = lines_.tokens()[i_++];
+    return true;
+  }
+  bool line_done() const { return i_ >= lines_.tokens().size(); }
+
+ private:
+  TokenLines& lines_;
+  size_t i_ = 0;
+};
+
+class OffReader {
+ public:
+  OffReader(std::string_view text, const std::string& path) : text_(text), path_(path) {}
+
+  Mesh read() {
+    TokenLines lines(text_, '#', path_);
+    if (!lines.next()) throw Error("cannot read '" + path_ + "': the file holds no vertices");
+    bool homogeneous = false, dimension = false;
+    if (!parse_keyword(lines.tokens()[0], homogeneous, dimension))
+      throw Error("cannot read '" + path_ + "': it does not start with the OFF keyword (it starts with '" +
+                  shown(lines.tokens()[0]) + "'); the file is not OFF or is corrupt");
+    if (homogeneous || dimension || (lines.tokens().size() > 1 && lines.tokens()[1] == "BINARY"))
+      throw Error("cannot read '" + path_ + "': " + (homogeneous ? "4OFF (homogeneous coordinates)" : dimension ? "nOFF (a dimension before the counts)" : "binary OFF") +
+                  " is not supported; save the model as ASCII OFF, OBJ, PLY or STL");
+    read_counts(lines);
+    builder_.reserve(size_t(nv_), size_t(nf_));
+    read_vertices(lines);
+    read_faces(lines.offset(), lines.line() + 1);
+    return builder_.take();
+  }
+
+ private:
+  Error corrupt(long line, const std::string& what) const {
+    return Error("cannot read '" + path_ + "': line " + std::to_string(line) + ": " + what + " (the file is corrupt)");
+  }
+  Error truncated(const std::string& what, int64_t declared, int64_t held) const {
+    return Error("cannot read '" + path_ + "': the file is truncated (its header declares " + std::to_string(declared) +
+                 " " + what + ", it holds " + std::to_string(held) + ")");
+  }
+
+  void read_counts(TokenLines& lines) {
+    TokenStream tokens(lines);
+    std::string_view t;
+    (void)tokens.next(t);  // the keyword
+    int64_t counts[3] = {0, 0, 0};
+    for (int64_t& c : counts) {
+      if (!tokens.next(t)) throw Error("cannot read '" + path_ + "': the file is truncated (it ends in its header)");
+      if (!parse_integer(t, c))
+        throw corrupt(lines.line(), "the header's vertex, face and edge counts are not three whole numbers ('" +
+                                        shown(t) + "')");
+      if (c < 0)
+        throw Error("cannot read '" + path_ + "': its header declares a negative count (" + std::string(t) +
+                    "); the file is corrupt");
+    }
+    if (!tokens.line_done()) throw corrupt(lines.line(), "values after the vertex, face and edge counts");
+    nv_ = counts[0], nf_ = counts[1];
+    // A count the file cannot hold would reserve memory for nothing (a vertex line holds at
+    // least 6 bytes, a face line 8).
+    if (double(nv_) * 6.0 + double(nf_) * 8.0 > double(text_.size()) + 64.0 || nv_ > INT32_MAX)
+      throw Error("cannot read '" + path_ + "': the file is truncated or its header is wrong (it declares " +
+                  std::to_string(nv_) + " vertices and " + std::to_string(nf_) + " faces, more than its " +
+                  std::to_string(text_.size()) + " bytes can hold)");
+  }
+
+  void read_vertices(TokenLines& lines) {
+    for (int64_t v = 0; v < nv_; ++v) {
+      if (!lines.next()) throw truncated("vertices", nv_, v);
+      const auto& t = lines.tokens();
+      if (t.size() < 3) {
+        if (lines.offset() >= text_.size()) throw truncated("vertices", nv_, v);  // the last line, cut
+        throw corrupt(lines.line(), "vertex " + std::to_string(v) + " is not a line of three or more numbers");
+      }
+      double xyz[3];
+      for (int k = 0; k < 3; ++k) {
+        if (!parse_double(t[size_t(k)], xyz[k]))
+          throw corrupt(lines.line(), "vertex " + std::to_string(v) + " has '" + shown(t[size_t(k)]) + "' for a coordinate");
+        check_coordinate(xyz[k], path_, "line " + std::to_string(lines.line()));
+      }
+      builder_.add_vertex(xyz[0], xyz[1], xyz[2]);
+    }
+  }
+
+  // A face's vertex count (1 to the vertex count) or index (below it).
+  bool count(std::string_view t, int64_t& k) const { return parse_integer(t, k) && k >= 1 && k <= nv_; }
+  bool index(std::string_view t, int64_t& i) const { return parse_integer(t, i) && i >= 0 && i < nv_; }
+  Error bad_count(long line, int64_t f, std::string_view t) const {
+    return corrupt(line, "face " + std::to_string(f) + " starts with '" + shown(t) +
+                             "', not a vertex count from 1 to " + std::to_string(nv_));
+  }
+  Error bad_index(long line, int64_t f, std::string_view t) const {
+    return corrupt(line, "face " + std::to_string(f) + " refers to vertex '" + shown(t) +
+                             "', which is not an index below " + std::to_string(nv_));
+  }
+
+  // Line by line first (the common file: one face per line, nothing after its indices). Values
+  // after a face's indices are either colours (cut off) or further faces (the stream).
+  void read_faces(size_t offset, long first_line) {
+    const std::string_view section = text_.substr(std::min(offset, text_.size()));
+    bool cut = false;
+    try {
+      read_faces_by_line(section, first_line, false, cut);
+      if (!cut) return;
+    } catch (const Error&) {
+      if (read_faces_as_stream(section, first_line)) return;
+      throw;
+    }
+    if (read_faces_as_stream(section, first_line)) return;
+    read_faces_by_line(section, first_line, true, cut);
+  }
+
+  void read_faces_by_line(std::string_view section, long first_line, bool cut_values, bool& cut) {
+    builder_.clear_triangles();
+    TokenLines lines(section, '#', path_, first_line);
+    std::vector<int64_t> ids;
+    for (int64_t f = 0; f < nf_; ++f) {
+      if (!lines.next()) throw truncated("faces", nf_, f);
+      const auto& t = lines.tokens();
+      int64_t k = 0;
+      if (!count(t[0], k)) throw bad_count(lines.line(), f, t[0]);
+      if (int64_t(t.size()) < 1 + k) {
+        if (lines.offset() >= section.size()) throw truncated("faces", nf_, f);
+        throw corrupt(lines.line(), "face " + std::to_string(f) + " has fewer than its " + std::to_string(k) + " indices");
+      }
+      cut |= int64_t(t.size()) > 1 + k;
+      if (cut && !cut_values) return;
+      ids.resize(size_t(k));
+      for (int64_t i = 0; i < k; ++i)
+        if (!index(t[size_t(1 + i)], ids[size_t(i)])) throw bad_index(lines.line(), f, t[size_t(1 + i)]);
+      builder_.add_polygon(ids.data(), ids.size());
+    }
+  }
+
+  // True when the face lines are exactly the declared faces as one stream of tokens.
+  bool read_faces_as_stream(std::string_view section, long first_line) {
+    builder_.clear_triangles();
+    TokenLines lines(section, '#', path_, first_line);
+    TokenStream tokens(lines);
+    std::vector<int64_t> ids;
+    std::string_view t;
+    for (int64_t f = 0; f < nf_; ++f) {
+      int64_t k = 0;
+      if (!tokens.next(t) || !count(t, k)) return false;
+      ids.resize(size_t(k));
+      for (int64_t i = 0; i < k; ++i)
+        if (!tokens.next(t) || !index(t, ids[size_t(i)])) return false;
+      builder_.add_polygon(ids.data(), ids.size());
+    }
+    return !tokens.next(t);
+  }
+
+  std::string_view text_;
+  const std::string& path_;
+  int64_t nv_ = 0, nf_ = 0;
+  MeshBuilder builder_;
+};
+
+}  // namespace
+
+Mesh read_off(std::string_view text, const std::string& path) { return OffReader(text, path).read(); }
+
+}  // namespace cagekit::reading

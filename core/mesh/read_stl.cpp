@@ -1,0 +1,127 @@
+// STL, binary (80-byte header, a triangle count, 50 bytes a triangle: the size says which) or
+// ASCII ("solid", then facets of "vertex x y z" lines in "outer loop" ... "endloop"). STL lists
+// each triangle's corners by position: corners at the same position become one vertex, numbered
+// in the order they first appear. Anything else (a renamed image, say) is refused as what it is.
+#include <cstring>
+#include <string>
+
+#include "core/mesh/mesh_reading.hpp"
+
+namespace cagekit::reading {
+namespace {
+
+// Corners to vertices: an open-addressing table from a position to its vertex number.
+class VertexMerger {
+ public:
+  VertexMerger(MeshBuilder& builder, size_t corners) : builder_(builder) {
+    size_t n = 16;
+    while (n < 2 * corners) n *= 2;
+    slots_.assign(n, -1);
+    xyz_.reserve(3 * corners / 4);
+  }
+  int64_t vertex(double x, double y, double z) {
+    x += 0.0, y += 0.0, z += 0.0;  // -0 and 0 are one position
+    uint64_t h = bits(x) * 0x9E3779B97F4A7C15ull ^ bits(y) * 0xC2B2AE3D27D4EB4Full ^ bits(z) * 0x165667B19E3779F9ull;
+    h ^= h >> 29;
+    for (size_t s = size_t(h) & (slots_.size() - 1);; s = (s + 1) & (slots_.size() - 1)) {
+      const int64_t v = slots_[s];
+      if (v < 0) {
+        slots_[s] = int64_t(xyz_.size() / 3);
+        xyz_.insert(xyz_.end(), {x, y, z});
+        builder_.add_vertex(x, y, z);
+        return slots_[s];
+      }
+      const double* p = xyz_.data() + 3 * v;
+      if (p[0] == x && p[1] == y && p[2] == z) return v;
+    }
+  }
+
+ private:
+  static uint64_t bits(double d) {
+    uint64_t b;
+    std::memcpy(&b, &d, 8);
+    return b;
+  }
+  MeshBuilder& builder_;
+  std::vector<int64_t> slots_;
+  std::vector<double> xyz_;
+};
+
+bool is_binary_stl(std::string_view bytes) {
+  if (bytes.size() < 84) return false;
+  uint32_t triangles = 0;
+  std::memcpy(&triangles, bytes.data() + 80, 4);  // little-endian, as the format and x86
+  return 84.0 + 50.0 * double(triangles) == double(bytes.size());
+}
+
+void check_ascii_stl(std::string_view bytes, const std::string& path) {
+  const size_t start = bytes.find_first_not_of(" \t\r\n");
+  if (start != std::string_view::npos && bytes.compare(start, 5, "solid") == 0 &&
+      (bytes.find("facet", start) != std::string_view::npos || bytes.find("endsolid", start + 5) != std::string_view::npos))
+    return;
+  std::string what = "it is neither ASCII STL (\"solid\" and facets) nor binary STL (84 bytes plus 50 a triangle)";
+  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) what = "it is a PNG image";
+  else if (bytes.compare(0, 3, "\xff\xd8\xff") == 0) what = "it is a JPEG image";
+  throw Error("cannot read '" + path + "': not an STL file (" + what + "); open a mesh in OBJ, OFF, PLY or STL format");
+}
+
+Mesh read_binary(std::string_view bytes, const std::string& path) {
+  const size_t n = (bytes.size() - 84) / 50;
+  MeshBuilder builder;
+  builder.reserve(n / 2, n);
+  VertexMerger merge(builder, 3 * n);
+  for (size_t t = 0; t < n; ++t) {
+    const char* at = bytes.data() + 84 + 50 * t + 12;  // after the normal
+    int64_t ids[3];
+    for (int k = 0; k < 3; ++k) {
+      float p[3];
+      std::memcpy(p, at + 12 * k, 12);
+      for (float c : p) check_coordinate(c, path, "triangle " + std::to_string(t));
+      ids[k] = merge.vertex(p[0], p[1], p[2]);
+    }
+    builder.add_polygon(ids, 3);
+  }
+  return builder.take();
+}
+
+Mesh read_ascii(std::string_view text, const std::string& path) {
+  MeshBuilder builder;
+  VertexMerger merge(builder, text.size() / 40);  // a "vertex" line takes 20 bytes or more
+  TokenLines lines(text, 0, path);
+  std::vector<int64_t> loop;
+  bool in_loop = false;
+  while (lines.next()) {
+    const auto& t = lines.tokens();
+    if (t[0] == "vertex") {
+      if (!in_loop || t.size() < 4)
+        throw Error("cannot read '" + path + "': line " + std::to_string(lines.line()) +
+                    ": a vertex outside an outer loop or with fewer than three coordinates (the file is corrupt)");
+      double p[3];
+      for (int k = 0; k < 3; ++k) {
+        if (!parse_double(t[size_t(1 + k)], p[k]))
+          throw Error("cannot read '" + path + "': line " + std::to_string(lines.line()) + ": a vertex has '" +
+                      shown(t[size_t(1 + k)]) + "' for a coordinate (the file is corrupt)");
+        check_coordinate(p[k], path, "line " + std::to_string(lines.line()));
+      }
+      loop.push_back(merge.vertex(p[0], p[1], p[2]));
+    } else if (t[0] == "outer") {
+      in_loop = true;
+      loop.clear();
+    } else if (t[0] == "endloop") {
+      builder.add_polygon(loop.data(), loop.size());
+      in_loop = false;
+    }
+  }
+  if (in_loop) throw Error("cannot read '" + path + "': the file is truncated (it ends inside a facet)");
+  return builder.take();
+}
+
+}  // namespace
+
+Mesh read_stl(std::string_view bytes, const std::string& path) {
+  if (is_binary_stl(bytes)) return read_binary(bytes, path);
+  check_ascii_stl(bytes, path);
+  return read_ascii(bytes, path);
+}
+
+}  // namespace cagekit::reading
