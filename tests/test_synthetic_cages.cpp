@@ -6,6 +6,7 @@
 #include "core/mesh/mesh_topology.hpp"
 #include "core/generate/narrow_part_boxes.hpp"
 #include "core/generate/voxelize.hpp"
+#include "core/mesh/cage_checks.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;
@@ -354,4 +355,51 @@ TEST(MeshTopology, CountsBordersNonManifoldEdgesAndVertices) {
   const TopologyReport n = check_topology(fin);
   EXPECT_EQ(n.nonmanifold_edges, 1);
   EXPECT_FALSE(n.closed || n.manifold || n.oriented);
+}
+
+// The checks find what is wrong and count it exactly: a cage that cuts through the model, a
+// cage around one of two balls, a stray point outside (the count against a test of every vertex).
+TEST(CageChecks, FailingCagesAreFoundAndCountedExactly) {
+  const Mesh ball = sphere({0, 0, 0}, 1.0, 3), far_ball = sphere({5, 0, 0}, 1.0, 2);
+  const Mesh around = axis_box({-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5});
+  {  // through the ball: the surfaces meet
+    const Mesh small = axis_box({-0.8, -0.8, -0.8}, {0.8, 0.8, 0.8});
+    const CageChecks c = check_cage(small, ball);
+    EXPECT_TRUE(c.surfaces_intersect);
+    EXPECT_EQ(c.vertices_outside, count_points_not_inside(small, ball.V));
+    EXPECT_GT(c.vertices_outside, 0);
+    EXPECT_FALSE(c.encloses);
+  }
+  {  // around one ball of two: every vertex of the other is outside, none of the first
+    const Mesh two = concatenate(ball, far_ball);
+    const CageChecks c = check_cage(around, two);
+    EXPECT_FALSE(c.surfaces_intersect);
+    EXPECT_EQ(c.vertices_outside, far_ball.V.rows());
+    EXPECT_EQ(c.vertices_outside, count_points_not_inside(around, two.V));
+    EXPECT_FALSE(c.encloses);
+  }
+  {  // a loose vertex outside, and one inside
+    Mesh stray = ball;
+    stray.V.conservativeResize(ball.V.rows() + 2, 3);
+    stray.V.row(ball.V.rows()) << 3, 0, 0;
+    stray.V.row(ball.V.rows() + 1) << 0.2, 0, 0;
+    const CageChecks c = check_cage(around, stray);
+    EXPECT_EQ(c.vertices_outside, 1);
+    EXPECT_FALSE(c.encloses);
+    stray.V.row(ball.V.rows()) << 0.1, 0.1, 0;
+    EXPECT_TRUE(check_cage(around, stray).encloses);
+  }
+  {  // a single model triangle poking through a cage face, its corners all inside but one
+    Mesh poke = ball;
+    poke.V.conservativeResize(ball.V.rows() + 3, 3);
+    const int n = int(ball.V.rows());
+    poke.V.row(n) << 1.2, 0, 0;
+    poke.V.row(n + 1) << 1.2, 0.1, 0;
+    poke.V.row(n + 2) << 1.7, 0, 0.1;
+    poke.F.conservativeResize(ball.F.rows() + 1, 3);
+    poke.F.row(ball.F.rows()) << n, n + 1, n + 2;
+    const CageChecks c = check_cage(around, poke);
+    EXPECT_TRUE(c.surfaces_intersect);
+    EXPECT_EQ(c.vertices_outside, 1);
+  }
 }

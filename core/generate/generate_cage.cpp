@@ -353,6 +353,11 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
       r.auto_sized && !r.auto_size.converged && opt.refine && !tighten_beside ? r.auto_size.finest_candidate : 0.0;
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
   SharedMeasure measure(model);
+  // The model's measure for E_c (orienting a 1.2M-triangle model takes 0.3 s) on the second
+  // core, which the single-size method leaves idle after the clearance structure is built.
+  std::future<void> early_measure;
+  if (opt.evaluate && !second && !tighten_beside)
+    early_measure = std::async(std::launch::async, [&measure] { (void)measure.get(); });
 
   CageResult fine;
   std::future<void> fine_run;

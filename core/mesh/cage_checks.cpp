@@ -1,14 +1,7 @@
 #include "core/mesh/cage_checks.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
 #include <algorithm>
-#endif
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -18,15 +11,13 @@
 #include <CGAL/Surface_mesh.h>
 
 #include "core/mesh/mesh_topology.hpp"
+#include "core/mesh/model_clearance.hpp"
 
 namespace cagekit {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
-using Triangle = K::Triangle_3;
-using TriangleIt = std::vector<Triangle>::const_iterator;
-using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, TriangleIt>>>;
 
 K::Point_3 P(const Mesh& m, int i) { return K::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2)); }
 
@@ -135,34 +126,32 @@ CageChecks check_cage(const Mesh& cage, const Mesh& model) {
   if (sm.number_of_faces() == 0) return c;
   c.self_intersecting = CGAL::Polygon_mesh_processing::does_self_intersect(sm);
 
-  c.vertices_outside = count_points_not_inside(sm, model.V);
-  // Surfaces disjoint: no cage triangle meets a model triangle. The model's triangles in one
-  // tree per thread, each over a share of them (building one tree of a million triangles was
-  // most of the check's time).
+  // Surfaces disjoint: no model triangle meets a cage triangle (exact, closed sets), each model
+  // triangle tested against a grid of the cage's (a tree of a million model triangles per call
+  // was most of the check's time).
   {
-    const Eigen::Index nf = model.F.rows();
+    const ModelClearance cage_grid(cage);
     bool meets = false;
-#pragma omp parallel reduction(|| : meets)
-    {
-#ifdef _OPENMP
-      const Eigen::Index threads = omp_get_num_threads(), me = omp_get_thread_num();
-#else
-      const Eigen::Index threads = 1, me = 0;
-#endif
-      std::vector<Triangle> model_tris;
-      for (Eigen::Index f = nf * me / threads; f < nf * (me + 1) / threads; ++f) {
-        Triangle t(P(model, model.F(f, 0)), P(model, model.F(f, 1)), P(model, model.F(f, 2)));
-        if (!t.is_degenerate()) model_tris.push_back(t);
-      }
-      if (!model_tris.empty()) {
-        TriangleTree tree(model_tris.begin(), model_tris.end());
-        for (Eigen::Index f = 0; f < cage.F.rows() && !meets; ++f) {
-          Triangle t(P(cage, cage.F(f, 0)), P(cage, cage.F(f, 1)), P(cage, cage.F(f, 2)));
-          if (!t.is_degenerate()) meets = tree.do_intersect(t);
-        }
-      }
-    }
+#pragma omp parallel for schedule(dynamic, 4096) reduction(|| : meets)
+    for (Eigen::Index f = 0; f < model.F.rows(); ++f)
+      if (!meets && !cage_grid.triangle_is_clear(vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)),
+                                                 vertex(model, model.F(f, 2))))
+        meets = true;
     c.surfaces_intersect = meets;
+  }
+  // Then each connected piece of the model (a loose vertex is one) lies on one side of the cage:
+  // one vertex of each is tested, and stands for all of its piece's.
+  if (c.surfaces_intersect) {
+    c.vertices_outside = count_points_not_inside(sm, model.V);
+  } else {
+    const MeshPieces pieces = vertex_pieces(model);
+    Points representatives(Eigen::Index(pieces.representative.size()), 3);
+    for (size_t i = 0; i < pieces.representative.size(); ++i)
+      representatives.row(Eigen::Index(i)) = model.V.row(pieces.representative[i]);
+    c.vertices_outside = 0;
+    CGAL::Side_of_triangle_mesh<SurfaceMesh, K> inside(sm);
+    for (size_t i = 0; i < pieces.representative.size(); ++i)
+      if (inside(P(model, pieces.representative[i])) != CGAL::ON_BOUNDED_SIDE) c.vertices_outside += pieces.size[i];
   }
   c.encloses = c.closed && c.manifold && c.oriented_outward && !c.self_intersecting &&
                c.vertices_outside == 0 && !c.surfaces_intersect;

@@ -14,7 +14,7 @@ struct CageChecks {
   bool oriented_outward = false;   // consistent orientation and positive volume
   bool self_intersecting = true;   // PMP::does_self_intersect
   int64_t vertices_outside = -1;   // model vertices not strictly inside (Side_of_triangle_mesh)
-  bool surfaces_intersect = true;  // a model triangle meets a cage triangle (AABB tree)
+  bool surfaces_intersect = true;  // a model triangle meets a cage triangle (exact, ModelClearance)
   bool encloses = false;           // all of the above hold: the model is strictly inside
 
   bool all_pass() const { return encloses; }

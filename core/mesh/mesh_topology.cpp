@@ -99,6 +99,32 @@ TopologyReport check_topology(const Mesh& mesh) {
   return r;
 }
 
+MeshPieces vertex_pieces(const Mesh& mesh) {
+  std::vector<int> parent(size_t(mesh.V.rows()));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[size_t(v)] != v) v = parent[size_t(v)] = parent[size_t(parent[size_t(v)])];
+    return v;
+  };
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 1; k < 3; ++k) {
+      const int a = find(mesh.F(f, 0)), b = find(mesh.F(f, k));
+      if (a != b) parent[size_t(std::max(a, b))] = std::min(a, b);
+    }
+  MeshPieces p;
+  std::vector<int> piece_of(parent.size(), -1);
+  for (int v = 0; v < int(parent.size()); ++v) {
+    const int root = find(v);
+    if (piece_of[size_t(root)] < 0) {
+      piece_of[size_t(root)] = int(p.representative.size());
+      p.representative.push_back(root);
+      p.size.push_back(0);
+    }
+    ++p.size[size_t(piece_of[size_t(root)])];
+  }
+  return p;
+}
+
 double signed_volume(const Mesh& mesh) {
   if (mesh.F.rows() == 0) return 0.0;
   // Relative to a vertex of the mesh, so that a model far from the origin keeps its precision.

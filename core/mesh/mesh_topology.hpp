@@ -1,5 +1,8 @@
 // Combinatorial checks of triangle meshes: closed, 2-manifold, consistently oriented.
 #pragma once
+#include <cstdint>
+#include <vector>
+
 #include "core/mesh/mesh.hpp"
 
 namespace cagekit {
@@ -15,6 +18,14 @@ struct TopologyReport {
 };
 
 TopologyReport check_topology(const Mesh& mesh);
+
+// The mesh's vertices in connected pieces (two vertices are connected when a face holds both; a
+// vertex no face uses is a piece of its own): per piece, one of its vertices and its size.
+struct MeshPieces {
+  std::vector<int> representative;
+  std::vector<int64_t> size;
+};
+MeshPieces vertex_pieces(const Mesh& mesh);
 
 // Volume enclosed by a closed, oriented mesh (divergence theorem; positive when outward).
 double signed_volume(const Mesh& mesh);

@@ -494,6 +494,12 @@ bool ModelClearance::hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, 
   return hull_clear(*impl_, q, nullptr);
 }
 
+bool ModelClearance::triangle_is_clear(const Vec3& a, const Vec3& b, const Vec3& c) const {
+  const Vec3 q[4] = {a, b, c, c};
+  if (Triangle(P(a), P(b), P(c)).is_degenerate()) return hull_clear(*impl_, q, nullptr);
+  return impl_->triangle_is_clear(q);
+}
+
 bool ModelClearance::fan_is_clear(const Vec3& p, const Vec3& q, const std::vector<std::array<Vec3, 2>>& fan,
                                   uint32_t* witness) const {
   const Impl& m = *impl_;

@@ -23,6 +23,9 @@ class ModelClearance {
   // True when the convex hull of a, b, c, d (a solid tetrahedron, or a flat or degenerate one)
   // meets no model triangle and holds no model point.
   bool hull_is_clear(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const;
+  // True when the closed triangle a, b, c (or, degenerate, its segment or point) meets no model
+  // triangle and holds no model point.
+  bool triangle_is_clear(const Vec3& a, const Vec3& b, const Vec3& c) const;
 
   // True when every hull (p, q, a_i, b_i) is clear, as hull_is_clear for each i: the region a
   // fan of faces (p, a_i, b_i) sweeps when p moves to q. `witness`, if given, names a model
