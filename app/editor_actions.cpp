@@ -27,8 +27,9 @@ void show_model(EditorState& s, const std::string& path, const std::shared_ptr<M
   s.notice.clear();
   s.generation_failed = false;
   s.slice = SliceControl{};
-  s.params.auto_size = true;
-  s.params.voxel_size = s.model_extent / 20.0;
+  s.params.auto_size = !(s.open_voxel_size > 0.0);
+  s.params.voxel_size = s.params.auto_size ? s.model_extent / 20.0 : s.open_voxel_size;
+  s.open_voxel_size = 0.0;
   s.model_dirty = s.voxels_dirty = s.cage_dirty = true;
   s.opened_at = Clock::now();
   s.awaiting_first_cage = true;
@@ -42,21 +43,21 @@ void show_model(EditorState& s, const std::string& path, const std::shared_ptr<M
 }  // namespace
 
 bool open_model(EditorState& s, const std::string& path) {
-  // Loaded first: a file that cannot be read keeps the open model and its cage edits.
-  std::shared_ptr<Mesh> mesh;
-  OrientedBox box;
   try {
-    mesh = std::make_shared<Mesh>(load_mesh(path));
-    box = validated_model_box(*mesh);
+    check_mesh_file(path);  // what can be refused at once is (the Open dialog shows it)
   } catch (const std::exception& e) {
     s.error = e.what();
     return false;
   }
-  if (deform_edited(s)) {  // another model throws the cage edits away: ask first
-    confirm_discard_edits(s, [&s, path, mesh, box]() { show_model(s, path, mesh, box); });
-    return true;
-  }
-  show_model(s, path, mesh, box);
+  s.error.clear();
+  s.load_failed = false;
+  s.loading_path = path;
+  s.load_job.request([path](const LatestJob<std::shared_ptr<const EditorState::LoadedModel>>::Progress& p) {
+    auto mesh = std::make_shared<Mesh>(load_mesh(path, [&p](double f) { return p(0.95 * f, "reading"); }));
+    if (!p(0.95, "checking the model")) throw Cancelled();
+    const OrientedBox box = validated_model_box(*mesh);
+    return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box});
+  });
   return true;
 }
 
@@ -124,6 +125,16 @@ bool generation_pending(const EditorState& s) { return s.generation.busy() || s.
 
 void collect_jobs(EditorState& s) {
   collect_bind(s);
+  if (auto o = s.load_job.poll()) {
+    if (o->value) {
+      const std::shared_ptr<const EditorState::LoadedModel> m = *o->value;
+      // Another model throws the cage edits away: ask first.
+      confirm_discard_edits(s, [&s, m]() { show_model(s, m->path, m->mesh, m->box); });
+    } else if (!o->cancelled) {
+      s.error = o->error;  // the open model stays
+      s.load_failed = true;
+    }
+  }
   if (auto o = s.preview_job.poll()) {
     if (o->value) {
       s.preview = *o->value;

@@ -7,9 +7,11 @@
 
 namespace cagekit::editor {
 
-// Loads the mesh and starts an automatic-size generation. On failure sets state.error and keeps
-// the previous model, cage and edits; returns false. With cage edits a loaded model asks first
-// (and returns true).
+// Starts reading the mesh in the background (state.load_job); once it is in, it replaces the open
+// model and an automatic-size generation starts. A file refused at once (missing, a folder, an
+// unknown extension, unreadable or empty) sets state.error and returns false; one that fails
+// while read sets state.error and state.load_failed later. Either way the previous model, cage
+// and edits stay. With cage edits a loaded model asks first.
 bool open_model(EditorState& s, const std::string& path);
 
 // Starts (or restarts, cancelling a running one) the full generation with state.params.

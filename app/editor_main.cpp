@@ -375,6 +375,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
 }
 
 const char* status_word(const EditorState& s) {
+  if (s.load_job.busy()) return "loading";
   if (s.generation.busy()) return "generating";
   if (s.generation_failed) return "failed";
   if (s.result) return "ready";
@@ -524,13 +525,7 @@ int main(int argc, char** argv) {
     const bool hook = !opt.screenshot.empty() || !opt.export_cage.empty();
     const std::string first = opt.mesh.empty() ? default_model_path() : opt.mesh;
     if (first.empty()) s.error = "no default model found (assets/creature.off); use File > Open";
-    else if (open_model(s, first)) {
-      if (opt.voxel_size > 0) {
-        s.params.auto_size = false;
-        s.params.voxel_size = opt.voxel_size;
-        request_generation(s);
-      }
-    } else {
+    else if (s.open_voxel_size = opt.voxel_size; !open_model(s, first)) {
       std::fprintf(stderr, "cagekit: %s\n", s.error.c_str());
       if (hook) return 1;
     }
@@ -561,14 +556,14 @@ int main(int argc, char** argv) {
     Clock::time_point frame_start = Clock::now();
     while (!s.quit) {
       // Redraw while something moves (a job, a drag, frames after input) or a test hook waits.
-      const bool working = s.generation.busy() || s.preview_job.busy() || s.deform.bind_job.busy() ||
+      const bool working = s.load_job.busy() || s.generation.busy() || s.preview_job.busy() || s.deform.bind_job.busy() ||
                            deform_dragging(s) || hook || !opt.ui_state.empty() || !g_dropped.empty() ||
                            !g_imgui_input.empty();
       begin_frame_input(window);
       // Only a background job's progress to show: frames wait twice their drawing time (at most
       // 0.25 s), or until input. A software renderer took 560 ms a frame for a 1.2M-triangle
       // model, one of the two cores the generation had.
-      const bool progress_only = (s.generation.busy() || s.preview_job.busy() || s.deform.bind_job.busy()) &&
+      const bool progress_only = (s.load_job.busy() || s.generation.busy() || s.preview_job.busy() || s.deform.bind_job.busy()) &&
                                  g_frames_to_draw == 0 && !deform_dragging(s) && g_dropped.empty() &&
                                  g_imgui_input.empty();
       if (progress_only) {
@@ -649,7 +644,7 @@ int main(int argc, char** argv) {
       // Test hook: export and screenshot once the cage has been on screen for a few frames.
       const bool ready = s.result && !s.generation.busy() && !s.preview_job.busy();
       if (hook) {
-        if (s.generation_failed && !s.generation.busy()) {
+        if ((s.generation_failed && !s.generation.busy()) || (s.load_failed && !s.load_job.busy())) {
           std::fprintf(stderr, "cagekit: %s\n", s.error.c_str());
           status = 1;
           break;

@@ -828,6 +828,14 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   // Progress and errors first: they are what the user waits for. A fixed height (a long message
   // scrolls), so that a message coming or going does not move the controls under the mouse.
   ImGui::BeginChild("status", ImVec2(0, 4.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y));
+  if (s.load_job.busy()) {
+    char overlay[160];
+    std::snprintf(overlay, sizeof overlay, "%s %s %.0f%%", s.load_job.stage().c_str(), file_name(s.loading_path).c_str(),
+                  100.0 * s.load_job.progress());
+    ImGui::ProgressBar(float(s.load_job.progress()), ImVec2(ui.panel_width - 90, 0), overlay);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel##load")) s.load_job.cancel();
+  }
   if (s.generation.busy()) {
     char overlay[96];
     std::snprintf(overlay, sizeof overlay, "%s %.0f%%", s.generation.stage().c_str(), 100.0 * s.generation.progress());

@@ -182,6 +182,17 @@ struct EditorState {
   double model_extent = 1.0;  // longest box edge
   Clock::time_point opened_at;
   bool awaiting_first_cage = false;
+  // Opening: the file is read in the background; the open model stays until the new one is in
+  // (a file that cannot be read leaves it, with the error shown).
+  struct LoadedModel {
+    std::string path;
+    std::shared_ptr<Mesh> mesh;
+    OrientedBox box;
+  };
+  LatestJob<std::shared_ptr<const LoadedModel>> load_job;
+  std::string loading_path;  // of the latest open request
+  bool load_failed = false;  // the latest open ended in an error
+  double open_voxel_size = 0.0;  // > 0: the next model opened generates at this size (--voxel-size)
 
   // Generation
   CageParams params;

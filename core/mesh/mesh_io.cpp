@@ -97,20 +97,27 @@ bool is_supported_mesh_extension(const std::string& path) {
   return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
 }
 
-Mesh load_mesh(const std::string& path) {
+void check_mesh_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("cannot open '" + path + "': no such file");
   if (fs::is_directory(path, ec)) throw Error("cannot open '" + path + "': it is a folder, not a mesh file");
   if (!is_supported_mesh_extension(path))
     throw Error("cannot open '" + path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  if (!std::ifstream(path, std::ios::binary)) throw Error("cannot open '" + path + "': permission denied or unreadable");
+  if (fs::file_size(path, ec) == 0 && !ec) throw Error("cannot open '" + path + "': the file is empty");
+}
+
+Mesh load_mesh(const std::string& path, const LoadProgress& progress) {
+  check_mesh_file(path);
   const std::string bytes = read_file(path);
   if (bytes.empty()) throw Error("cannot open '" + path + "': the file is empty");
+  const reading::Source source{bytes, path, progress};
   const std::string ext = lower_extension(path);
-  Mesh mesh = ext == ".off"   ? reading::read_off(bytes, path)
-              : ext == ".obj" ? reading::read_obj(bytes, path)
-              : ext == ".ply" ? reading::read_ply(bytes, path)
-                              : reading::read_stl(bytes, path);
+  Mesh mesh = ext == ".off"   ? reading::read_off(source)
+              : ext == ".obj" ? reading::read_obj(source)
+              : ext == ".ply" ? reading::read_ply(source)
+                              : reading::read_stl(source);
   if (mesh.V.rows() == 0) throw Error("cannot read '" + path + "': the file holds no vertices");
   return mesh;
 }

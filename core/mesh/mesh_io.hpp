@@ -2,6 +2,7 @@
 // read once, numbers with std::from_chars (exact doubles at hundreds of MB/s); OpenMesh's readers
 // read ASCII as float, slowly, and reserved what a corrupt header declared.
 #pragma once
+#include <functional>
 #include <string>
 
 #include "core/mesh/mesh.hpp"
@@ -16,7 +17,15 @@ namespace cagekit {
 // extension, NaN or infinite coordinates, coordinates beyond 1e150, and face indices out of
 // range; memory is reserved only for what the file's size can hold. Triangles with a repeated
 // vertex are dropped (they bound no area). Safe to call from several threads.
-Mesh load_mesh(const std::string& path);
+// `progress`, if given, is called now and then with the fraction read; returning false stops the
+// reading (load_mesh then throws Cancelled).
+using LoadProgress = std::function<bool(double fraction)>;
+Mesh load_mesh(const std::string& path, const LoadProgress& progress = {});
+
+// The refusals load_mesh makes before reading: a missing file, a folder, an unknown extension,
+// an unreadable or empty file (Error, the same message). Lets a caller refuse at once what it
+// then reads in the background.
+void check_mesh_file(const std::string& path);
 
 // Writes a triangle mesh; the format follows the extension (.obj .off .ply .stl, any case).
 // The file is written to a temporary sibling and renamed into place, so a failure (bad path,

@@ -38,20 +38,21 @@ bool parse_integer(std::string_view token, int64_t& value) {
   return ec == std::errc() && end == last;
 }
 
-void check_coordinate(double value, const std::string& path, const std::string& where) {
+void refuse_coordinate(double value, const std::string& path, const char* kind, int64_t number) {
+  const std::string where = std::string(kind) + " " + std::to_string(number);
   if (!std::isfinite(value))
     throw Error("cannot use '" + path + "': " + where + " has a NaN or infinite coordinate");
-  if (std::abs(value) > kMaxAbsCoordinate)
-    throw Error("cannot use '" + path + "': " + where + " has a coordinate beyond 1e150; rescale the model");
+  throw Error("cannot use '" + path + "': " + where + " has a coordinate beyond 1e150; rescale the model");
 }
 
-TokenLines::TokenLines(std::string_view text, char comment, const std::string& path, long first_line)
-    : text_(text), comment_(comment), path_(path), next_line_(first_line) {}
+TokenLines::TokenLines(const Source& source, std::string_view text, char comment, long first_line)
+    : source_(source), text_(text), comment_(comment), path_(source.path), next_line_(first_line) {}
 
 bool TokenLines::next() {
   while (at_ < text_.size()) {
     line_ = next_line_++;
     const char* base = text_.data();
+    if ((line_ & 0xffff) == 0) source_.report(size_t(base + at_ - source_.bytes.data()));
     const void* nl = std::memchr(base + at_, '\n', text_.size() - at_);
     const size_t eol = nl ? size_t(static_cast<const char*>(nl) - base) : text_.size();
     size_t end = eol;

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,16 +28,31 @@ bool parse_double(std::string_view token, double& value);
 // The whole token as a decimal integer; false for anything else, and for values beyond int64.
 bool parse_integer(std::string_view token, int64_t& value);
 
-// Throws the loader's error for a coordinate that is not finite or beyond 1e150; `where` names
-// its place ("line 12", "vertex 3").
-void check_coordinate(double value, const std::string& path, const std::string& where);
+// Throws the loader's error for a coordinate that is not finite or beyond 1e150; `kind` and
+// `number` name its place ("line", 12; "vertex", 3).
+[[noreturn]] void refuse_coordinate(double value, const std::string& path, const char* kind, int64_t number);
+inline void check_coordinate(double value, const std::string& path, const char* kind, int64_t number) {
+  if (!(std::abs(value) <= kMaxAbsCoordinate)) refuse_coordinate(value, path, kind, number);
+}
 
 // A text (the file) as lines of tokens separated by white space; from `comment` (0: none) to the
 // end of a line is ignored. Lines without a token are skipped. A NUL byte in the text is refused
 // (a text format holds none: the file is binary or corrupt).
+// What a reader reads: the file's bytes, its name for messages, and whom to tell how far it got.
+struct Source {
+  std::string_view bytes;
+  const std::string& path;
+  const std::function<bool(double)>& progress;  // may be empty
+  // Tells `progress` the fraction done (at byte `at`); throws Cancelled when it says stop.
+  void report(size_t at) const {
+    if (progress && !progress(bytes.empty() ? 1.0 : double(at) / double(bytes.size()))) throw Cancelled();
+  }
+};
+
 class TokenLines {
  public:
-  TokenLines(std::string_view text, char comment, const std::string& path, long first_line = 1);
+  // `text` is part of source.bytes (from `first_line` on); progress is reported every 64k lines.
+  TokenLines(const Source& source, std::string_view text, char comment, long first_line = 1);
   // Moves to the next line with a token; false at the end of the text.
   bool next();
   const std::vector<std::string_view>& tokens() const { return tokens_; }
@@ -45,6 +61,7 @@ class TokenLines {
   size_t offset() const { return at_; }
 
  private:
+  const Source& source_;
   std::string_view text_;
   char comment_;
   const std::string& path_;
@@ -75,12 +92,12 @@ class MeshBuilder {
   std::vector<int> corners_;
 };
 
-// One reader per format, from the file's bytes (read once by load_mesh); `path` is shown in the
-// errors. Each checks the file's structure, counts, indices and coordinates and throws Error
+// One reader per format, from the file's bytes (read once by load_mesh); its path is shown in
+// the errors. Each checks the file's structure, counts, indices and coordinates and throws Error
 // with one line that names the problem.
-Mesh read_off(std::string_view text, const std::string& path);
-Mesh read_obj(std::string_view text, const std::string& path);
-Mesh read_ply(std::string_view bytes, const std::string& path);
-Mesh read_stl(std::string_view bytes, const std::string& path);
+Mesh read_off(const Source& source);
+Mesh read_obj(const Source& source);
+Mesh read_ply(const Source& source);
+Mesh read_stl(const Source& source);
 
 }  // namespace cagekit::reading

@@ -8,9 +8,11 @@
 
 namespace cagekit::reading {
 
-Mesh read_obj(std::string_view text, const std::string& path) {
+Mesh read_obj(const Source& source) {
+  const std::string_view text = source.bytes;
+  const std::string& path = source.path;
   MeshBuilder builder;
-  TokenLines lines(text, '#', path);
+  TokenLines lines(source, text, '#');
   auto corrupt = [&](const std::string& what) {
     return Error("cannot read '" + path + "': line " + std::to_string(lines.line()) + ": " + what + " (the file is corrupt)");
   };
@@ -29,7 +31,7 @@ Mesh read_obj(std::string_view text, const std::string& path) {
       for (int k = 0; k < 3; ++k) {
         if (!parse_double(t[size_t(1 + k)], xyz[k]))
           throw corrupt("a vertex has '" + shown(t[size_t(1 + k)]) + "' for a coordinate");
-        check_coordinate(xyz[k], path, "line " + std::to_string(lines.line()));
+        check_coordinate(xyz[k], path, "line", lines.line());
       }
       builder.add_vertex(xyz[0], xyz[1], xyz[2]);
     } else if (t[0] == "f") {

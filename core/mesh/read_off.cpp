@@ -50,10 +50,10 @@ class TokenStream {
 
 class OffReader {
  public:
-  OffReader(std::string_view text, const std::string& path) : text_(text), path_(path) {}
+  explicit OffReader(const Source& source) : source_(source), text_(source.bytes), path_(source.path) {}
 
   Mesh read() {
-    TokenLines lines(text_, '#', path_);
+    TokenLines lines(source_, text_, '#');
     if (!lines.next()) throw Error("cannot read '" + path_ + "': the file holds no vertices");
     bool homogeneous = false, dimension = false;
     if (!parse_keyword(lines.tokens()[0], homogeneous, dimension))
@@ -114,7 +114,7 @@ class OffReader {
       for (int k = 0; k < 3; ++k) {
         if (!parse_double(t[size_t(k)], xyz[k]))
           throw corrupt(lines.line(), "vertex " + std::to_string(v) + " has '" + shown(t[size_t(k)]) + "' for a coordinate");
-        check_coordinate(xyz[k], path_, "line " + std::to_string(lines.line()));
+        check_coordinate(xyz[k], path_, "line", lines.line());
       }
       builder_.add_vertex(xyz[0], xyz[1], xyz[2]);
     }
@@ -150,7 +150,7 @@ class OffReader {
 
   void read_faces_by_line(std::string_view section, long first_line, bool cut_values, bool& cut) {
     builder_.clear_triangles();
-    TokenLines lines(section, '#', path_, first_line);
+    TokenLines lines(source_, section, '#', first_line);
     std::vector<int64_t> ids;
     for (int64_t f = 0; f < nf_; ++f) {
       if (!lines.next()) throw truncated("faces", nf_, f);
@@ -173,7 +173,7 @@ class OffReader {
   // True when the face lines are exactly the declared faces as one stream of tokens.
   bool read_faces_as_stream(std::string_view section, long first_line) {
     builder_.clear_triangles();
-    TokenLines lines(section, '#', path_, first_line);
+    TokenLines lines(source_, section, '#', first_line);
     TokenStream tokens(lines);
     std::vector<int64_t> ids;
     std::string_view t;
@@ -188,6 +188,7 @@ class OffReader {
     return !tokens.next(t);
   }
 
+  const Source& source_;
   std::string_view text_;
   const std::string& path_;
   int64_t nv_ = 0, nf_ = 0;
@@ -196,6 +197,6 @@ class OffReader {
 
 }  // namespace
 
-Mesh read_off(std::string_view text, const std::string& path) { return OffReader(text, path).read(); }
+Mesh read_off(const Source& source) { return OffReader(source).read(); }
 
 }  // namespace cagekit::reading

@@ -156,7 +156,8 @@ class BinaryData {
 
 class PlyReader {
  public:
-  PlyReader(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path), header_(read_header(bytes, path)) {}
+  explicit PlyReader(const Source& source)
+      : source_(source), bytes_(source.bytes), path_(source.path), header_(read_header(bytes_, path_)) {}
 
   Mesh read() {
     bool has_vertex = false;
@@ -213,7 +214,7 @@ class PlyReader {
   }
 
   void read_ascii() {
-    TokenLines lines(bytes_.substr(header_.data_offset), 0, path_);
+    TokenLines lines(source_, bytes_.substr(header_.data_offset), 0);
     std::vector<int64_t> ids;
     int64_t held = 0;
     for (const Element& e : header_.elements) {
@@ -236,7 +237,7 @@ class PlyReader {
               if (!parse_double(t[at], xyz[k]))
                 throw Error("cannot read '" + path_ + "': data line " + std::to_string(lines.line()) + " has '" +
                             shown(t[at]) + "' for a coordinate (the file is corrupt)");
-              check_coordinate(xyz[k], path_, "vertex " + std::to_string(n));
+              check_coordinate(xyz[k], path_, "vertex", n);
             }
             ++at;
             continue;
@@ -267,6 +268,7 @@ class PlyReader {
     int64_t held = 0;
     for (const Element& e : header_.elements) {
       for (int64_t n = 0; n < e.count; ++n, ++held) {
+        if ((held & 0xffff) == 0) source_.report(bytes_.size() - data.left());
         double xyz[3] = {0, 0, 0};
         for (size_t p = 0; p < e.properties.size(); ++p) {
           const Property& prop = e.properties[p];
@@ -278,7 +280,7 @@ class PlyReader {
               continue;
             }
             xyz[k] = data.value(prop.type);
-            check_coordinate(xyz[k], path_, "vertex " + std::to_string(n));
+            check_coordinate(xyz[k], path_, "vertex", n);
             continue;
           }
           if (!data.has(size_of(prop.count_type))) throw truncated(held);
@@ -306,6 +308,7 @@ class PlyReader {
     }
   }
 
+  const Source& source_;
   std::string_view bytes_;
   const std::string& path_;
   Header header_;
@@ -315,6 +318,6 @@ class PlyReader {
 
 }  // namespace
 
-Mesh read_ply(std::string_view bytes, const std::string& path) { return PlyReader(bytes, path).read(); }
+Mesh read_ply(const Source& source) { return PlyReader(source).read(); }
 
 }  // namespace cagekit::reading

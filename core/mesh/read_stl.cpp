@@ -2,6 +2,7 @@
 // ASCII ("solid", then facets of "vertex x y z" lines in "outer loop" ... "endloop"). STL lists
 // each triangle's corners by position: corners at the same position become one vertex, numbered
 // in the order they first appear. Anything else (a renamed image, say) is refused as what it is.
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -10,28 +11,26 @@
 namespace cagekit::reading {
 namespace {
 
-// Corners to vertices: an open-addressing table from a position to its vertex number.
+// Corners to vertices: an open-addressing table from a position to its vertex number, kept at
+// most half full (a closed mesh has about one vertex per six corners).
 class VertexMerger {
  public:
   VertexMerger(MeshBuilder& builder, size_t corners) : builder_(builder) {
-    size_t n = 16;
-    while (n < 2 * corners) n *= 2;
-    slots_.assign(n, -1);
-    xyz_.reserve(3 * corners / 4);
+    xyz_.reserve(corners / 2);
+    resize(std::max<size_t>(64, corners / 3));
   }
   int64_t vertex(double x, double y, double z) {
     x += 0.0, y += 0.0, z += 0.0;  // -0 and 0 are one position
-    uint64_t h = bits(x) * 0x9E3779B97F4A7C15ull ^ bits(y) * 0xC2B2AE3D27D4EB4Full ^ bits(z) * 0x165667B19E3779F9ull;
-    h ^= h >> 29;
-    for (size_t s = size_t(h) & (slots_.size() - 1);; s = (s + 1) & (slots_.size() - 1)) {
-      const int64_t v = slots_[s];
+    if (2 * (xyz_.size() / 3 + 1) > slots_.size()) resize(2 * slots_.size());
+    for (size_t s = slot(x, y, z);; s = (s + 1) & (slots_.size() - 1)) {
+      const int32_t v = slots_[s];
       if (v < 0) {
-        slots_[s] = int64_t(xyz_.size() / 3);
+        slots_[s] = int32_t(xyz_.size() / 3);
         xyz_.insert(xyz_.end(), {x, y, z});
         builder_.add_vertex(x, y, z);
         return slots_[s];
       }
-      const double* p = xyz_.data() + 3 * v;
+      const double* p = xyz_.data() + 3 * size_t(v);
       if (p[0] == x && p[1] == y && p[2] == z) return v;
     }
   }
@@ -42,8 +41,23 @@ class VertexMerger {
     std::memcpy(&b, &d, 8);
     return b;
   }
+  size_t slot(double x, double y, double z) const {
+    uint64_t h = bits(x) ^ (bits(y) * 0x9E3779B97F4A7C15ull) ^ (bits(z) * 0xC2B2AE3D27D4EB4Full);
+    h ^= h >> 33, h *= 0xff51afd7ed558ccdull, h ^= h >> 33, h *= 0xc4ceb9fe1a85ec53ull, h ^= h >> 33;  // murmur's mix
+    return size_t(h) & (slots_.size() - 1);
+  }
+  void resize(size_t at_least) {
+    size_t n = 64;
+    while (n < at_least) n *= 2;
+    slots_.assign(n, -1);
+    for (size_t v = 0; v < xyz_.size() / 3; ++v) {
+      size_t s = slot(xyz_[3 * v], xyz_[3 * v + 1], xyz_[3 * v + 2]);
+      while (slots_[s] >= 0) s = (s + 1) & (n - 1);
+      slots_[s] = int32_t(v);
+    }
+  }
   MeshBuilder& builder_;
-  std::vector<int64_t> slots_;
+  std::vector<int32_t> slots_;
   std::vector<double> xyz_;
 };
 
@@ -65,18 +79,21 @@ void check_ascii_stl(std::string_view bytes, const std::string& path) {
   throw Error("cannot read '" + path + "': not an STL file (" + what + "); open a mesh in OBJ, OFF, PLY or STL format");
 }
 
-Mesh read_binary(std::string_view bytes, const std::string& path) {
+Mesh read_binary(const Source& source) {
+  const std::string_view bytes = source.bytes;
+  const std::string& path = source.path;
   const size_t n = (bytes.size() - 84) / 50;
   MeshBuilder builder;
   builder.reserve(n / 2, n);
   VertexMerger merge(builder, 3 * n);
   for (size_t t = 0; t < n; ++t) {
+    if ((t & 0xffff) == 0) source.report(84 + 50 * t);
     const char* at = bytes.data() + 84 + 50 * t + 12;  // after the normal
     int64_t ids[3];
     for (int k = 0; k < 3; ++k) {
       float p[3];
       std::memcpy(p, at + 12 * k, 12);
-      for (float c : p) check_coordinate(c, path, "triangle " + std::to_string(t));
+      for (float c : p) check_coordinate(c, path, "triangle", t);
       ids[k] = merge.vertex(p[0], p[1], p[2]);
     }
     builder.add_polygon(ids, 3);
@@ -84,10 +101,12 @@ Mesh read_binary(std::string_view bytes, const std::string& path) {
   return builder.take();
 }
 
-Mesh read_ascii(std::string_view text, const std::string& path) {
+Mesh read_ascii(const Source& source) {
+  const std::string_view text = source.bytes;
+  const std::string& path = source.path;
   MeshBuilder builder;
   VertexMerger merge(builder, text.size() / 40);  // a "vertex" line takes 20 bytes or more
-  TokenLines lines(text, 0, path);
+  TokenLines lines(source, text, 0);
   std::vector<int64_t> loop;
   bool in_loop = false;
   while (lines.next()) {
@@ -101,7 +120,7 @@ Mesh read_ascii(std::string_view text, const std::string& path) {
         if (!parse_double(t[size_t(1 + k)], p[k]))
           throw Error("cannot read '" + path + "': line " + std::to_string(lines.line()) + ": a vertex has '" +
                       shown(t[size_t(1 + k)]) + "' for a coordinate (the file is corrupt)");
-        check_coordinate(p[k], path, "line " + std::to_string(lines.line()));
+        check_coordinate(p[k], path, "line", lines.line());
       }
       loop.push_back(merge.vertex(p[0], p[1], p[2]));
     } else if (t[0] == "outer") {
@@ -118,10 +137,10 @@ Mesh read_ascii(std::string_view text, const std::string& path) {
 
 }  // namespace
 
-Mesh read_stl(std::string_view bytes, const std::string& path) {
-  if (is_binary_stl(bytes)) return read_binary(bytes, path);
-  check_ascii_stl(bytes, path);
-  return read_ascii(bytes, path);
+Mesh read_stl(const Source& source) {
+  if (is_binary_stl(source.bytes)) return read_binary(source);
+  check_ascii_stl(source.bytes, source.path);
+  return read_ascii(source);
 }
 
 }  // namespace cagekit::reading
