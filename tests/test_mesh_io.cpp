@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/mesh/mesh_io.hpp"
+#include "core/mesh/mesh_topology.hpp"
 #include "test_shapes.hpp"
 
 using namespace cagekit;
@@ -48,7 +49,7 @@ TEST(MeshIo, RoundTripsEveryFormat) {
     save_mesh(m, path);
     const Mesh back = load_mesh(path);
     EXPECT_EQ(back.F.rows(), m.F.rows()) << ext;
-    if (std::string(ext) != ".stl") {  // STL has no shared vertices; OpenMesh re-merges them
+    if (std::string(ext) != ".stl") {  // STL has no shared vertices: corners are merged by position
       ASSERT_EQ(back.V.rows(), m.V.rows()) << ext;
       EXPECT_LT((back.V - m.V).cwiseAbs().maxCoeff(), 1e-5) << ext;
     }
@@ -236,4 +237,126 @@ TEST(MeshIo, NonStlFileNamedStlSaysItIsNotStl) {
   }
   EXPECT_EQ(load_mesh(path).F.rows(), 1);
   fs::remove(path);
+}
+
+namespace {
+
+// A little- or big-endian binary PLY of `m`: double x, y, z with an extra float property between
+// them, an "edge" element before the faces, int indices with a uchar count.
+std::string binary_ply(const Mesh& m, bool big_endian) {
+  std::ostringstream h;
+  h << "ply\nformat " << (big_endian ? "binary_big_endian" : "binary_little_endian") << " 1.0\ncomment made by a test\n"
+    << "element vertex " << m.V.rows() << "\nproperty double x\nproperty float confidence\nproperty double y\n"
+    << "property double z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\nelement face " << m.F.rows()
+    << "\nproperty list uchar int vertex_indices\nproperty uchar flags\nend_header\n";
+  std::string bytes = h.str();
+  auto put = [&](const void* p, size_t n) {
+    std::string b(static_cast<const char*>(p), n);
+    if (big_endian) std::reverse(b.begin(), b.end());
+    bytes += b;
+  };
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+    const float confidence = 0.5f;
+    put(&m.V(v, 0), 8), put(&confidence, 4), put(&m.V(v, 1), 8), put(&m.V(v, 2), 8);
+  }
+  const int edge[2] = {0, 1};
+  put(&edge[0], 4), put(&edge[1], 4);
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const unsigned char three = 3, flags = 7;
+    put(&three, 1);
+    for (int k = 0; k < 3; ++k) put(&m.F(f, k), 4);
+    put(&flags, 1);
+  }
+  return bytes;
+}
+
+}  // namespace
+
+// Binary PLY in both byte orders, with properties and elements the mesh does not use, reads as
+// the mesh it was written from, exactly (doubles); cut anywhere in its data it is truncated.
+TEST(MeshIo, BinaryPlyInBothByteOrders) {
+  const Mesh m = sphere({3e4, -2, 5}, 0.7, 2);
+  for (const bool big : {false, true}) {
+    const std::string bytes = binary_ply(m, big);
+    const Mesh back = load_mesh(write_text(big ? "big.ply" : "little.ply", bytes));
+    EXPECT_EQ(back.V, m.V) << big;
+    EXPECT_EQ(back.F, m.F) << big;
+    for (const size_t cut : {size_t(1), size_t(17), bytes.size() / 2})
+      EXPECT_NE(error_of(write_text("cut.ply", bytes.substr(0, bytes.size() - cut))).find("truncated"), std::string::npos);
+  }
+  // A header that declares more than the file holds is refused before anything is read.
+  const std::string huge = "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\n"
+                           "property float y\nproperty float z\nend_header\n" + std::string(64, '\0');
+  EXPECT_NE(error_of(write_text("huge.ply", huge)).find("truncated or its header is wrong"), std::string::npos);
+  // A list length below zero, and an index out of range.
+  std::string bad = binary_ply(m, false);
+  const size_t faces = bad.size() - size_t(m.F.rows()) * 14;
+  bad[faces + 1] = char(0xff), bad[faces + 2] = char(0xff), bad[faces + 3] = char(0xff), bad[faces + 4] = char(0x7f);
+  EXPECT_NE(error_of(write_text("bad_index.ply", bad)).find("not an index below"), std::string::npos);
+}
+
+// STL gives each triangle its corners by position: ASCII and binary STL of one mesh read as the
+// same mesh, corners at one position one vertex (first appearance order), faces as written.
+TEST(MeshIo, StlCornersBecomeSharedVertices) {
+  const Mesh m = sphere({0, 0, 0}, 1.0, 2);
+  const std::string binary = (scratch() / "ball.stl").string();
+  save_mesh(m, binary);
+  std::ostringstream ascii;
+  ascii.precision(9);
+  ascii << "solid ball\n";
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    ascii << " facet normal 0 0 0\n  outer loop\n";
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3f p = m.V.row(m.F(f, k)).cast<float>();
+      ascii << "   vertex " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    }
+    ascii << "  endloop\n endfacet\n";
+  }
+  ascii << "endsolid ball\n";
+  const Mesh a = load_mesh(binary), b = load_mesh(write_text("ascii.stl", ascii.str()));
+  ASSERT_EQ(a.V.rows(), m.V.rows());
+  EXPECT_EQ(a.F.rows(), m.F.rows());
+  EXPECT_LT((a.V - b.V).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_EQ(a.F, b.F);
+  EXPECT_EQ(check_topology(a).closed, true);
+  // Each face's corners are the original corners (to float precision).
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) EXPECT_LT((a.V.row(a.F(f, k)) - m.V.row(m.F(f, k))).cwiseAbs().maxCoeff(), 1e-6);
+  // Cut inside a facet: truncated.
+  const std::string text = ascii.str();
+  EXPECT_NE(error_of(write_text("cut.stl", text.substr(0, text.find("endloop", text.size() / 2)))).find("truncated"),
+            std::string::npos);
+}
+
+// OBJ corners as i, i/t, i/t/n, i//n and negative (relative) numbers; polygons fanned; other
+// lines ignored; a corner beyond the vertices refused.
+TEST(MeshIo, ObjCornerFormsAndPolygons) {
+  const std::string text =
+      "# a square pyramid\nmtllib x.mtl\no pyramid\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1 1.0\n"
+      "vt 0 0\nvn 0 0 1\ng sides\nusemtl grey\ns off\nf 1/1 4/1 3/1 2/1\nf 1//1 2//1 5//1\nf 2/1/1 3/1/1 5/1/1\n"
+      "f -2 -1 -3\nf 4 1 5\nl 1 2\n";
+  const Mesh m = load_mesh(write_text("pyramid.obj", text));
+  ASSERT_EQ(m.V.rows(), 5);
+  ASSERT_EQ(m.F.rows(), 6);  // the square as two triangles, four sides
+  EXPECT_EQ(m.F.row(0), Eigen::RowVector3i(0, 3, 2));
+  EXPECT_EQ(m.F.row(1), Eigen::RowVector3i(0, 2, 1));
+  EXPECT_EQ(m.F.row(4), Eigen::RowVector3i(3, 4, 2));  // -2 -1 -3 after five vertices
+  EXPECT_TRUE(check_topology(m).closed);
+  EXPECT_NE(error_of(write_text("beyond.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")).find("out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_text("word.obj", "v 0 0 zero\n")).find("'zero' for a coordinate"), std::string::npos);
+}
+
+// Loading reports progress, in order, and stops when asked.
+TEST(MeshIo, LoadingReportsProgressAndCancels) {
+  const std::string path = (scratch() / "dense.off").string();
+  save_mesh(sphere({0, 0, 0}, 1.0, 6), path);  // 40962 vertices, 81920 faces: over 64k lines
+  std::vector<double> seen;
+  const Mesh m = load_mesh(path, [&](double f) { return seen.push_back(f), true; });
+  EXPECT_EQ(m.F.rows(), 81920);
+  ASSERT_GE(seen.size(), 1u);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_GT(seen.front(), 0.0);
+  EXPECT_LE(seen.back(), 1.0);
+  EXPECT_THROW(load_mesh(path, [](double) { return false; }), Cancelled);
 }
