@@ -58,6 +58,7 @@ TriangleQuality triangle_quality(const Mesh& mesh) {
 
 ModelMeasure measure_model(const Mesh& model) {
   // Faces of some files point every which way.
+  if (is_outward_oriented(model)) return {int(model.V.rows()), volume_moments(model)};  // no copy
   return {int(model.V.rows()), volume_moments(outward_oriented(model))};
 }
 

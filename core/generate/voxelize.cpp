@@ -41,26 +41,6 @@ bool triangle_overlaps_box(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
   return true;
 }
 
-void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec3& b, const Vec3& c,
-                               const std::function<void(int, int, int)>& visit,
-                               const std::function<bool(int, int, int)>& wanted) {
-  const Vec3 ga = frame.to_grid(a), gb = frame.to_grid(b), gc = frame.to_grid(c);
-  const Vec3 lo = ga.cwiseMin(gb).cwiseMin(gc), hi = ga.cwiseMax(gb).cwiseMax(gc);
-  int i0[3], i1[3];
-  for (int k = 0; k < 3; ++k) {
-    i0[k] = std::max(0, int(std::floor(lo[k] - kOverlapTolerance)));
-    i1[k] = std::min(frame.dims[k] - 1, int(std::floor(hi[k] + kOverlapTolerance)));
-  }
-  const bool single = i0[0] == i1[0] && i0[1] == i1[1] && i0[2] == i1[2];
-  const Vec3 half = Vec3::Constant(0.5 + kOverlapTolerance);
-  for (int k = i0[2]; k <= i1[2]; ++k)
-    for (int j = i0[1]; j <= i1[1]; ++j)
-      for (int i = i0[0]; i <= i1[0]; ++i)
-        if ((!wanted || wanted(i, j, k)) &&
-            (single || triangle_overlaps_box(ga, gb, gc, Vec3(i + 0.5, j + 0.5, k + 0.5), half)))
-          visit(i, j, k);
-}
-
 Eigen::Vector3i voxel_of_point(const VoxelFrame& frame, const Vec3& p) {
   const Vec3 g = frame.to_grid(p);
   Eigen::Vector3i v;

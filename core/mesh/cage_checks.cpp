@@ -47,9 +47,12 @@ int64_t count_points_not_inside(const SurfaceMesh& sm, const Points& points) {
 
 }  // namespace
 
+bool is_outward_oriented(const Mesh& model) {
+  return model.F.rows() == 0 || (consistently_oriented(model) && signed_volume(model) >= 0.0);
+}
+
 Mesh outward_oriented(const Mesh& model) {
-  const TopologyReport topo = check_topology(model);
-  if (model.F.rows() == 0 || (topo.oriented && signed_volume(model) >= 0.0)) return model;
+  if (is_outward_oriented(model)) return model;
   namespace PMP = CGAL::Polygon_mesh_processing;
   try {
     std::vector<K::Point_3> points;
@@ -130,7 +133,7 @@ CageChecks check_cage(const Mesh& cage, const Mesh& model) {
   // triangle tested against a grid of the cage's (a tree of a million model triangles per call
   // was most of the check's time).
   {
-    const ModelClearance cage_grid(cage);
+    const ModelClearance cage_grid(cage, bounding_diagonal(cage.V) / 64.0);  // cells near a model triangle's size
     bool meets = false;
 #pragma omp parallel for schedule(dynamic, 4096) reduction(|| : meets)
     for (Eigen::Index f = 0; f < model.F.rows(); ++f)

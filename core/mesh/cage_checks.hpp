@@ -40,6 +40,8 @@ std::vector<int> self_intersecting_faces(const Mesh& closed_mesh);
 // point every which way. A model that already is consistently oriented, or that CGAL cannot
 // orient (open, non-manifold), is returned as it is.
 Mesh outward_oriented(const Mesh& model);
+// No face to turn: outward_oriented would return the model as it is.
+bool is_outward_oriented(const Mesh& model);
 
 // Points not strictly inside a closed, oriented triangle mesh (CGAL Side_of_triangle_mesh; a
 // point on the surface counts as outside). Parallel (OpenMP).

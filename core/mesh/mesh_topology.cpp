@@ -7,10 +7,12 @@
 
 namespace cagekit {
 
-TopologyReport check_topology(const Mesh& mesh) {
-  TopologyReport r;
+namespace {
+
+// The edges' part of the report: border, non-manifold and consistently oriented edges, and the
+// components of faces joined across manifold edges (r.oriented set, r.closed and r.manifold not).
+void check_edges(const Mesh& mesh, TopologyReport& r) {
   const int nf = int(mesh.F.rows()), nv = int(mesh.V.rows());
-  if (nf == 0) return r;
   // Directed edges grouped by undirected edge: bucketed by their lower vertex (a counting sort),
   // each bucket sorted by the upper one. Linear in the mesh size but for the small buckets: a
   // general sort took most of a second on a million faces.
@@ -50,8 +52,16 @@ TopologyReport check_topology(const Mesh& mesh) {
     }
     i = j;
   }
-  // Vertex fans: the faces around a vertex must form one cycle (closed) or one path, so its
-  // link (the edge opposite it in each face) must be connected. Faces per vertex in CSR form.
+  for (int f = 0; f < nf; ++f) r.components += (find(f) == f);
+  r.oriented = oriented && r.nonmanifold_edges == 0;
+}
+
+// Vertex fans: the faces around a vertex must form one cycle (closed) or one path, so its link
+// (the edge opposite it in each face) must be connected. Counts the vertices where it is not.
+int count_nonmanifold_vertices(const Mesh& mesh) {
+  const int nf = int(mesh.F.rows()), nv = int(mesh.V.rows());
+  int count = 0;
+  // Faces per vertex in CSR form.
   std::vector<int> first(size_t(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) ++first[size_t(mesh.F(f, k)) + 1];
@@ -90,13 +100,27 @@ TopologyReport check_topology(const Mesh& mesh) {
       const int a = lfind(index(e[0])), b = lfind(index(e[1]));
       if (a != b) link_parent[size_t(a)] = b, --roots;
     }
-    if (roots > 1) ++r.nonmanifold_vertices;
+    if (roots > 1) ++count;
   }
-  for (int f = 0; f < nf; ++f) r.components += (find(f) == f);
+  return count;
+}
+
+}  // namespace
+
+TopologyReport check_topology(const Mesh& mesh) {
+  TopologyReport r;
+  if (mesh.F.rows() == 0) return r;
+  check_edges(mesh, r);
+  r.nonmanifold_vertices = count_nonmanifold_vertices(mesh);
   r.closed = r.border_edges == 0 && r.nonmanifold_edges == 0;
   r.manifold = r.nonmanifold_edges == 0 && r.nonmanifold_vertices == 0;
-  r.oriented = oriented && r.nonmanifold_edges == 0;
   return r;
+}
+
+bool consistently_oriented(const Mesh& mesh) {
+  TopologyReport r;
+  if (mesh.F.rows() > 0) check_edges(mesh, r);
+  return r.oriented;
 }
 
 MeshPieces vertex_pieces(const Mesh& mesh) {

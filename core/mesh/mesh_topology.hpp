@@ -18,6 +18,8 @@ struct TopologyReport {
 };
 
 TopologyReport check_topology(const Mesh& mesh);
+// check_topology(mesh).oriented, without the vertex fans (half the time on a large mesh).
+bool consistently_oriented(const Mesh& mesh);
 
 // The mesh's vertices in connected pieces (two vertices are connected when a face holds both; a
 // vertex no face uses is a piece of its own): per piece, one of its vertices and its size.

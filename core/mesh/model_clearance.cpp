@@ -279,15 +279,15 @@ struct ModelClearance::Impl {
     return int(std::clamp(std::floor((x - lo[k]) * inv_h), 0.0, double(dims[k] - 1)));
   }
 
-  void build_grid(double mean_edge) {
+  void build_grid(double mean_edge, double cell_size) {
     const size_t n = filter.size();
     if (n == 0) return;
     lo = filter[0].lo, hi = filter[0].hi;
     for (const FilterTriangle& t : filter) lo = lo.cwiseMin(t.lo), hi = hi.cwiseMax(t.hi);
     const Vec3 ext = hi - lo;
-    // Cells about four mean edges wide, at most 4 per triangle and 2^22 in all.
-    const double cap = std::min(4.0 * double(n), double(1 << 22));
-    h = std::max({4.0 * mean_edge, ext.maxCoeff() / 1024.0, 1e-300});
+    // Cells about four mean edges wide, at most 4 per triangle and 2^22 in all (or as asked).
+    const double cap = cell_size > 0.0 ? double(1 << 22) : std::min(4.0 * double(n), double(1 << 22));
+    h = std::max({cell_size > 0.0 ? cell_size : 4.0 * mean_edge, ext.maxCoeff() / 1024.0, 1e-300});
     auto count = [&](double e) { return std::ceil(e / h); };
     while (std::max(1.0, count(ext.x())) * std::max(1.0, count(ext.y())) * std::max(1.0, count(ext.z())) > cap)
       h *= 1.25;
@@ -434,7 +434,7 @@ struct ModelClearance::Impl {
   }
 };
 
-ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>()) {
+ModelClearance::ModelClearance(const Mesh& model, double cell_size) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   std::vector<uint32_t> faces;
   faces.reserve(size_t(model.F.rows()));
@@ -464,7 +464,7 @@ ModelClearance::ModelClearance(const Mesh& model) : impl_(std::make_unique<Impl>
     f.normal_scale = e0.norm() * e1.norm();
     edges += e0.norm() + e1.norm() + (f.corner[2] - f.corner[1]).norm();
   }
-  m.build_grid(m.filter.empty() ? 0.0 : edges / (3.0 * double(m.filter.size())));
+  m.build_grid(m.filter.empty() ? 0.0 : edges / (3.0 * double(m.filter.size())), cell_size);
 }
 
 ModelClearance::~ModelClearance() = default;

@@ -15,7 +15,10 @@ namespace cagekit {
 // is certain. Queries are const and may run concurrently.
 class ModelClearance {
  public:
-  explicit ModelClearance(const Mesh& model);
+  // `cell_size`: the grid's cell edge; 0 chooses about four mean triangle edges (for queries of
+  // a dense model by regions of a few cells); a coarse mesh queried by small triangles wants
+  // smaller cells. Kept within 2^22 cells.
+  explicit ModelClearance(const Mesh& model, double cell_size = 0.0);
   ~ModelClearance();
   ModelClearance(const ModelClearance&) = delete;
   ModelClearance& operator=(const ModelClearance&) = delete;
