@@ -357,6 +357,6 @@ TEST(MeshIo, LoadingReportsProgressAndCancels) {
   ASSERT_GE(seen.size(), 1u);
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   EXPECT_GT(seen.front(), 0.0);
-  EXPECT_LE(seen.back(), 1.0);
+  EXPECT_EQ(seen.back(), 1.0);
   EXPECT_THROW(load_mesh(path, [](double) { return false; }), Cancelled);
 }

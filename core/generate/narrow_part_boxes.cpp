@@ -38,16 +38,25 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
         frame, p, p, p, [&](int i, int j, int k) { hits.push_back({local[size_t(frame.index(i, j, k))], -1 - v}); },
         narrow);
   }
-  std::sort(hits.begin(), hits.end());
+  // In (voxel, triangle) order: bucketed by voxel, each bucket sorted (a sort of all the hits
+  // took a tenth of the stage on a million triangles).
   std::vector<int> first(size_t(K) + 1, 0);
   for (const auto& h : hits) ++first[size_t(h.first) + 1];
   for (int l = 0; l < K; ++l) first[size_t(l) + 1] += first[size_t(l)];
+  {
+    std::vector<std::pair<int, int>> bucketed(hits.size());
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (const auto& h : hits) bucketed[size_t(fill[size_t(h.first)]++)] = h;
+    for (int l = 0; l < K; ++l) std::sort(bucketed.begin() + first[size_t(l)], bucketed.begin() + first[size_t(l) + 1]);
+    hits = std::move(bucketed);
+  }
 
   // The box of a set of voxels: every vertex of their triangles, and their loose vertices.
   std::vector<int> stamp(size_t(model.F.rows()), -1);
   int stamp_id = 0;
+  std::vector<Vec3> points;
   auto box_of = [&](const std::vector<int>& voxels) {
-    std::vector<Vec3> points;
+    points.clear();
     ++stamp_id;
     for (int l : voxels)
       for (int h = first[size_t(l)]; h < first[size_t(l) + 1]; ++h) {

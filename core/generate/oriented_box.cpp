@@ -53,12 +53,16 @@ OrientedBox box_in_frame(size_t n, PointAt point_at, Mat3 axes, const Vec3& mean
   std::stable_sort(order, order + 3, [&](int x, int y) { return hi[x] - lo[x] > hi[y] - lo[y]; });
   const Mat3 unsorted = axes;
   for (int k = 0; k < 3; ++k) axes.col(k) = unsorted.col(order[k]);
-  for (int k = 0; k < 2; ++k) {
-    double skew = 0.0;
-    for (size_t i = 0; i < n; ++i) {
-      const double t = axes.col(k).dot(point_at(i) - mean);
-      skew += t * t * t;
+  double skews[2] = {0.0, 0.0};  // both in one pass, each summed in point order
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 d = point_at(i) - mean;
+    for (int k = 0; k < 2; ++k) {
+      const double t = axes.col(k).dot(d);
+      skews[k] += t * t * t;
     }
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double skew = skews[k];
     Eigen::Index largest;
     axes.col(k).cwiseAbs().maxCoeff(&largest);
     scale = std::max(1e-300, scale);

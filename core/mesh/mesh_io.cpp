@@ -118,6 +118,7 @@ Mesh load_mesh(const std::string& path, const LoadProgress& progress) {
               : ext == ".obj" ? reading::read_obj(source)
               : ext == ".ply" ? reading::read_ply(source)
                               : reading::read_stl(source);
+  source.report(bytes.size());  // done
   if (mesh.V.rows() == 0) throw Error("cannot read '" + path + "': the file holds no vertices");
   return mesh;
 }

@@ -17,8 +17,8 @@ namespace cagekit {
 // extension, NaN or infinite coordinates, coordinates beyond 1e150, and face indices out of
 // range; memory is reserved only for what the file's size can hold. Triangles with a repeated
 // vertex are dropped (they bound no area). Safe to call from several threads.
-// `progress`, if given, is called now and then with the fraction read; returning false stops the
-// reading (load_mesh then throws Cancelled).
+// `progress`, if given, is called now and then with the fraction read, 1 last, from the calling
+// thread; returning false stops the reading (load_mesh then throws Cancelled).
 using LoadProgress = std::function<bool(double fraction)>;
 Mesh load_mesh(const std::string& path, const LoadProgress& progress = {});
 

@@ -7,6 +7,8 @@
 //   declared faces. Comments run from '#' to the end of a line. 4OFF, nOFF and binary OFF are
 //   refused with a message that says so.
 #include <algorithm>
+#include <cstring>
+#include <future>
 #include <string>
 
 #include "core/mesh/mesh_reading.hpp"
@@ -64,8 +66,26 @@ class OffReader {
                   " is not supported; save the model as ASCII OFF, OBJ, PLY or STL");
     read_counts(lines);
     builder_.reserve(size_t(nv_), size_t(nf_));
-    read_vertices(lines);
-    read_faces(lines.offset(), lines.line() + 1);
+    // The faces on a second thread meanwhile, from where the vertex lines end (found by a scan
+    // for line ends): the two write different parts of the builder. An error in the vertices
+    // comes first, as it would reading in order. Only the vertices report progress.
+    size_t faces_at = lines.offset();
+    long faces_line = lines.line() + 1;
+    const bool found = skip_vertex_lines(faces_at, faces_line);
+    std::future<void> faces;
+    if (found && nf_ > 0)
+      faces = std::async(std::launch::async, [&] {
+        const Source quiet{source_.bytes, source_.path, no_progress_};
+        read_faces(quiet, faces_at, faces_line);
+      });
+    try {
+      read_vertices(lines);
+    } catch (...) {
+      if (faces.valid()) faces.wait();
+      throw;
+    }
+    if (faces.valid()) faces.get();
+    else read_faces(source_, lines.offset(), lines.line() + 1);
     return builder_.take();
   }
 
@@ -102,6 +122,24 @@ class OffReader {
                   std::to_string(text_.size()) + " bytes can hold)");
   }
 
+  // Moves `at` (and `line`) past the next nv_ lines that hold a token, as TokenLines would;
+  // false when the text ends first (read_vertices then says what is wrong).
+  bool skip_vertex_lines(size_t& at, long& line) const {
+    const char* base = text_.data();
+    for (int64_t v = 0; v < nv_;) {
+      if (at >= text_.size()) return false;
+      const void* nl = std::memchr(base + at, '\n', text_.size() - at);
+      const size_t eol = nl ? size_t(static_cast<const char*>(nl) - base) : text_.size();
+      for (size_t i = at; i < eol && base[i] != '#'; ++i)
+        if (!is_space(base[i])) {
+          ++v;
+          break;
+        }
+      at = eol + 1, ++line;
+    }
+    return true;
+  }
+
   void read_vertices(TokenLines& lines) {
     for (int64_t v = 0; v < nv_; ++v) {
       if (!lines.next()) throw truncated("vertices", nv_, v);
@@ -134,23 +172,23 @@ class OffReader {
 
   // Line by line first (the common file: one face per line, nothing after its indices). Values
   // after a face's indices are either colours (cut off) or further faces (the stream).
-  void read_faces(size_t offset, long first_line) {
+  void read_faces(const Source& source, size_t offset, long first_line) {
     const std::string_view section = text_.substr(std::min(offset, text_.size()));
     bool cut = false;
     try {
-      read_faces_by_line(section, first_line, false, cut);
+      read_faces_by_line(source, section, first_line, false, cut);
       if (!cut) return;
     } catch (const Error&) {
-      if (read_faces_as_stream(section, first_line)) return;
+      if (read_faces_as_stream(source, section, first_line)) return;
       throw;
     }
-    if (read_faces_as_stream(section, first_line)) return;
-    read_faces_by_line(section, first_line, true, cut);
+    if (read_faces_as_stream(source, section, first_line)) return;
+    read_faces_by_line(source, section, first_line, true, cut);
   }
 
-  void read_faces_by_line(std::string_view section, long first_line, bool cut_values, bool& cut) {
+  void read_faces_by_line(const Source& source, std::string_view section, long first_line, bool cut_values, bool& cut) {
     builder_.clear_triangles();
-    TokenLines lines(source_, section, '#', first_line);
+    TokenLines lines(source, section, '#', first_line);
     std::vector<int64_t> ids;
     for (int64_t f = 0; f < nf_; ++f) {
       if (!lines.next()) throw truncated("faces", nf_, f);
@@ -171,9 +209,9 @@ class OffReader {
   }
 
   // True when the face lines are exactly the declared faces as one stream of tokens.
-  bool read_faces_as_stream(std::string_view section, long first_line) {
+  bool read_faces_as_stream(const Source& source, std::string_view section, long first_line) {
     builder_.clear_triangles();
-    TokenLines lines(source_, section, '#', first_line);
+    TokenLines lines(source, section, '#', first_line);
     TokenStream tokens(lines);
     std::vector<int64_t> ids;
     std::string_view t;
@@ -189,6 +227,7 @@ class OffReader {
   }
 
   const Source& source_;
+  const std::function<bool(double)> no_progress_;
   std::string_view text_;
   const std::string& path_;
   int64_t nv_ = 0, nf_ = 0;
