@@ -824,7 +824,9 @@ void side_panel(EditorState& s, PanelsUi& ui) {
                                        ImGuiWindowFlags_NoBringToFrontOnFocus);
   // Tab toggles deform mode: it must not also move the keyboard focus into a panel field.
   ImGui::PushAllowKeyboardFocus(false);
-  ImGui::TextUnformatted(s.model ? file_name(s.model_path).c_str() : "no model (File > Open)");
+  ImGui::TextUnformatted(s.model ? file_name(s.model_path).c_str()
+                         : s.load_job.busy() ? ("opening " + file_name(s.loading_path)).c_str()
+                                             : "no model (File > Open)");
   // Progress and errors first: they are what the user waits for. A fixed height (a long message
   // scrolls), so that a message coming or going does not move the controls under the mouse.
   ImGui::BeginChild("status", ImVec2(0, 4.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y));

@@ -51,6 +51,21 @@ wait_state dialog none 10
 wait_state status ready 40
 snap 1-open
 
+echo "a file that fails while it is read (in the background): its error, and the open model stays"
+CAGE_BEFORE=$(state result_vertices)
+head -c "$(( $(stat -c %s "$MODEL") / 2 ))" "$MODEL" > "$WORK/cut-in-half.off"
+press ctrl+o
+wait_state dialog open 10
+type_path "$WORK/cut-in-half.off"
+wait_state dialog none 10
+deadline=$((SECONDS + 20))
+until [[ "$(state error)" == *"cut-in-half.off"*truncated* ]]; do
+  (( SECONDS < deadline )) || fail "no 'truncated' error for the cut file (error: $(state error))"
+  sleep 0.05
+done
+[[ "$(state model)" == "$MODEL_NAME" && "$(state status)" == ready && "$(state result_vertices)" == "$CAGE_BEFORE" ]] ||
+  fail "a file that failed to load replaced the open model ($(state model), $(state status), $(state result_vertices))"
+
 [[ "$(state up)" == y ]] || fail "the up axis starts as $(state up), not y"
 press 1
 read -r EX EY EZ <<< "$(state eye_dir)"
