@@ -21,13 +21,15 @@ std::vector<OrientedBox> narrow_part_boxes(const Mesh& model, const VoxelFrame& 
   std::vector<std::pair<int, int>> hits;  // (narrow voxel, triangle or -1 - loose vertex)
   auto narrow = [&](int i, int j, int k) { return local[size_t(frame.index(i, j, k))] >= 0; };
   const Eigen::Index nf = model.F.rows();
+  const Points g = grid_coordinates(frame, model.V);
+  auto at = [&](Eigen::Index f, int k) -> Vec3 { return g.row(model.F(f, k)).transpose(); };
 #pragma omp parallel
   {
     std::vector<std::pair<int, int>> mine;  // this thread's; the order does not matter (sorted below)
 #pragma omp for schedule(dynamic, 4096) nowait
     for (Eigen::Index f = 0; f < nf; ++f)
-      for_each_overlapped_voxel(
-          frame, vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)), vertex(model, model.F(f, 2)),
+      for_each_overlapped_voxel_in_grid(
+          frame, at(f, 0), at(f, 1), at(f, 2),
           [&](int i, int j, int k) { mine.push_back({local[size_t(frame.index(i, j, k))], int(f)}); }, narrow);
 #pragma omp critical(cagekit_narrow_hits)
     hits.insert(hits.end(), mine.begin(), mine.end());

@@ -41,6 +41,13 @@ bool triangle_overlaps_box(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
   return true;
 }
 
+Points grid_coordinates(const VoxelFrame& frame, const Points& world) {
+  Points grid(world.rows(), 3);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index v = 0; v < world.rows(); ++v) grid.row(v) = frame.to_grid(world.row(v).transpose()).transpose();
+  return grid;
+}
+
 Eigen::Vector3i voxel_of_point(const VoxelFrame& frame, const Vec3& p) {
   const Vec3 g = frame.to_grid(p);
   Eigen::Vector3i v;
@@ -57,14 +64,18 @@ VoxelGrid voxelize(const Mesh& model, const VoxelFrame& frame) {
 
   if (model.F.rows() > 0) {
     const Eigen::Index nf = model.F.rows();
+    const Points g = grid_coordinates(frame, model.V);
+    auto at = [&](Eigen::Index f, int k) -> Vec3 { return g.row(model.F(f, k)).transpose(); };
 #pragma omp parallel for schedule(dynamic, 4096)
     for (Eigen::Index f = 0; f < nf; ++f) {
-      for_each_overlapped_voxel(frame, vertex(model, model.F(f, 0)), vertex(model, model.F(f, 1)),
-                                vertex(model, model.F(f, 2)), [&](int i, int j, int k) {
-                                  const int64_t id = frame.index(i, j, k);
+      for_each_overlapped_voxel_in_grid(
+          frame, at(f, 0), at(f, 1), at(f, 2),
+          [&](int i, int j, int k) {
+            const int64_t id = frame.index(i, j, k);
 #pragma omp atomic write
-                                  label[id] = surface;
-                                });
+            label[id] = surface;
+          },
+          [](int, int, int) { return true; });
     }
   }
   // Loose points (a point cloud, or stray vertices): the voxel holding each point, and its

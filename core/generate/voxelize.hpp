@@ -19,10 +19,10 @@ bool triangle_overlaps_box(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
 // Calls visit(i, j, k) for every voxel of `frame` that the triangle (world coordinates) overlaps
 // by triangle_overlaps_box with kOverlapTolerance, and that wanted(i, j, k) accepts (the others
 // are not tested). A template: it runs for every triangle of a model at every candidate size.
+// The same with the corners given in grid coordinates (frame.to_grid of the world corners).
 template <class Visit, class Wanted>
-void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec3& b, const Vec3& c,
-                               const Visit& visit, const Wanted& wanted) {
-  const Vec3 ga = frame.to_grid(a), gb = frame.to_grid(b), gc = frame.to_grid(c);
+void for_each_overlapped_voxel_in_grid(const VoxelFrame& frame, const Vec3& ga, const Vec3& gb, const Vec3& gc,
+                                       const Visit& visit, const Wanted& wanted) {
   const Vec3 lo = ga.cwiseMin(gb).cwiseMin(gc), hi = ga.cwiseMax(gb).cwiseMax(gc);
   int i0[3], i1[3];
   for (int k = 0; k < 3; ++k) {
@@ -37,10 +37,18 @@ void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec
         if (wanted(i, j, k) && (single || triangle_overlaps_box(ga, gb, gc, Vec3(i + 0.5, j + 0.5, k + 0.5), half)))
           visit(i, j, k);
 }
+template <class Visit, class Wanted>
+void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec3& b, const Vec3& c,
+                               const Visit& visit, const Wanted& wanted) {
+  for_each_overlapped_voxel_in_grid(frame, frame.to_grid(a), frame.to_grid(b), frame.to_grid(c), visit, wanted);
+}
 template <class Visit>
 void for_each_overlapped_voxel(const VoxelFrame& frame, const Vec3& a, const Vec3& b, const Vec3& c, const Visit& visit) {
   for_each_overlapped_voxel(frame, a, b, c, visit, [](int, int, int) { return true; });
 }
+
+// frame.to_grid of every row (parallel): corners shared by several triangles transformed once.
+Points grid_coordinates(const VoxelFrame& frame, const Points& world);
 
 // Voxel of `frame` containing the world point p (clamped into the grid).
 Eigen::Vector3i voxel_of_point(const VoxelFrame& frame, const Vec3& p);
