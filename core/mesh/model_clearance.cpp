@@ -2,6 +2,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <parallel/algorithm>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -239,21 +241,23 @@ uint64_t spread_bits(uint64_t x) {
 // close in space are close in memory (queries touch a few cache lines instead of many).
 std::vector<uint32_t> order_along_curve(const Mesh& model, const std::vector<uint32_t>& faces) {
   std::vector<Vec3> centroid(faces.size());
-  Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo;
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < faces.size(); ++i) {
     const Eigen::Index f = faces[i];
     const Vec3 a = vertex(model, model.F(f, 0)), b = vertex(model, model.F(f, 1)), c = vertex(model, model.F(f, 2));
     centroid[i] = Vec3(a.x() + b.x() + c.x(), a.y() + b.y() + c.y(), a.z() + b.z() + c.z()) / 3.0;
-    lo = lo.cwiseMin(centroid[i]), hi = hi.cwiseMax(centroid[i]);
   }
+  Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo;  // min and max: exact in any order
+  for (const Vec3& c : centroid) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
   const double scale = double(0x1fffff) / std::max((hi - lo).maxCoeff(), 1e-300);
   std::vector<std::pair<uint64_t, uint32_t>> key(faces.size());
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < faces.size(); ++i) {
     uint64_t code = 0;
     for (int k = 0; k < 3; ++k) code |= spread_bits(uint64_t((centroid[i][k] - lo[k]) * scale)) << k;
     key[i] = {code, faces[i]};
   }
-  std::sort(key.begin(), key.end());
+  __gnu_parallel::sort(key.begin(), key.end());  // the keys are distinct: one order for any thread count
   std::vector<uint32_t> order(faces.size());
   for (size_t i = 0; i < faces.size(); ++i) order[i] = key[i].second;
   return order;
@@ -298,6 +302,7 @@ struct ModelClearance::Impl {
     start.assign(cells + 1, 0);
     // Each triangle's cell range, computed once (dims are at most 1025 along an axis).
     std::vector<std::array<uint16_t, 6>> range(n);
+#pragma omp parallel for schedule(static)
     for (size_t i = 0; i < n; ++i) {
       const FilterTriangle& t = filter[i];
       range[i] = {uint16_t(cell(t.lo.x(), 0)), uint16_t(cell(t.hi.x(), 0)), uint16_t(cell(t.lo.y(), 1)),
@@ -436,11 +441,18 @@ struct ModelClearance::Impl {
 
 ModelClearance::ModelClearance(const Mesh& model, double cell_size) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  // The per-face work in parallel, everything order-dependent in file order: the structure is the
+  // same for any thread count.
+  std::vector<uint8_t> flat(size_t(model.F.rows()));
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index f = 0; f < model.F.rows(); ++f)
+    flat[size_t(f)] = CGAL::collinear(P(vertex(model, model.F(f, 0))), P(vertex(model, model.F(f, 1))),
+                                      P(vertex(model, model.F(f, 2))));
   std::vector<uint32_t> faces;
   faces.reserve(size_t(model.F.rows()));
   for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
     const Point a = P(vertex(model, model.F(f, 0))), b = P(vertex(model, model.F(f, 1))), c = P(vertex(model, model.F(f, 2)));
-    if (CGAL::collinear(a, b, c)) {
+    if (flat[size_t(f)]) {
       // Kept as its corner points: a degenerate triangle lies in the model's other faces or
       // is a sliver whose points must still be avoided.
       m.points.insert(m.points.end(), {a, b, c});
@@ -453,6 +465,8 @@ ModelClearance::ModelClearance(const Mesh& model, double cell_size) : impl_(std:
   double edges = 0.0;
   m.filter.resize(faces.size());
   const std::vector<uint32_t> order = order_along_curve(model, faces);
+  std::vector<double> perimeter(order.size());
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < order.size(); ++i) {
     FilterTriangle& f = m.filter[i];
     for (int k = 0; k < 3; ++k) f.corner[k] = vertex(model, model.F(order[i], k));
@@ -462,8 +476,9 @@ ModelClearance::ModelClearance(const Mesh& model, double cell_size) : impl_(std:
     f.size = (f.hi - f.lo).norm();
     f.normal = e0.cross(e1);
     f.normal_scale = e0.norm() * e1.norm();
-    edges += e0.norm() + e1.norm() + (f.corner[2] - f.corner[1]).norm();
+    perimeter[i] = e0.norm() + e1.norm() + (f.corner[2] - f.corner[1]).norm();
   }
+  for (const double p : perimeter) edges += p;  // in order: the cell size must not depend on threads
   m.build_grid(m.filter.empty() ? 0.0 : edges / (3.0 * double(m.filter.size())), cell_size);
 }
 
