@@ -12,12 +12,22 @@ std::string shown(std::string_view token, size_t max_chars) {
   return t;
 }
 
-bool parse_double(std::string_view token, double& value) {
-  const char* first = token.data();
-  const char* last = first + token.size();
+namespace {
+
+// The token without a leading '+' (which std::from_chars does not take); false when nothing
+// that can be a number is left ("", "+", "+-1").
+bool number_chars(std::string_view token, const char*& first, const char*& last) {
+  first = token.data(), last = first + token.size();
   const bool plus = first != last && *first == '+';
   if (plus) ++first;
-  if (first == last || (plus && *first == '-')) return false;
+  return first != last && !(plus && *first == '-');
+}
+
+}  // namespace
+
+bool parse_double(std::string_view token, double& value) {
+  const char *first, *last;
+  if (!number_chars(token, first, last)) return false;
   const auto [end, ec] = std::from_chars(first, last, value);
   if (end != last) return false;
   if (ec == std::errc::result_out_of_range) {  // strtod's answer: +-HUGE_VAL or a tiny value
@@ -29,11 +39,8 @@ bool parse_double(std::string_view token, double& value) {
 }
 
 bool parse_integer(std::string_view token, int64_t& value) {
-  const char* first = token.data();
-  const char* last = first + token.size();
-  const bool plus = first != last && *first == '+';
-  if (plus) ++first;
-  if (first == last || (plus && *first == '-')) return false;
+  const char *first, *last;
+  if (!number_chars(token, first, last)) return false;
   const auto [end, ec] = std::from_chars(first, last, value);
   return ec == std::errc() && end == last;
 }
