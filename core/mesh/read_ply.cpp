@@ -187,14 +187,15 @@ class PlyReader {
   }
 
   // The least the declared elements take (ASCII: two bytes a value and line; binary: their
-  // fixed-size values and list lengths); a header that declares more than the file holds is
-  // refused before anything is reserved for it.
+  // fixed-size values and list lengths, and a byte for an element without properties, so that
+  // a count of billions of nothings is no loop of billions); a header that declares more than
+  // the file holds is refused before anything is reserved for it.
   void check_size() {
     double least = 0.0;
     for (const Element& e : header_.elements) {
       double per = 0.0;
       for (const Property& p : e.properties) per += header_.ascii ? 2.0 : double(size_of(p.list ? p.count_type : p.type));
-      least += double(e.count) * std::max(per, header_.ascii ? 2.0 : 0.0);
+      least += double(e.count) * std::max(per, header_.ascii ? 2.0 : 1.0);
     }
     if (least > double(bytes_.size() - header_.data_offset) || vertices_ > INT32_MAX)
       throw Error("cannot read '" + path_ + "': the file is truncated or its header is wrong (its elements take at least " +
