@@ -1,10 +1,12 @@
 // libFuzzer target: bytes -> a mesh file (format picked by the first byte) -> load_mesh ->
 // generate_cage at a coarse resolution. Any crash, sanitizer report or hang is a bug; clean
-// cagekit::Error exceptions are the expected outcome for most inputs.
+// cagekit::Error exceptions are the expected outcome for most inputs. With CAGEKIT_FUZZ_LOAD_ONLY
+// set, inputs are only loaded (thousands a second instead of a few: for the readers).
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "core/generate/generate_cage.hpp"
@@ -22,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   try {
     const cagekit::Mesh m = cagekit::load_mesh(path);
-    if (m.V.rows() <= 20000) {
+    static const bool load_only = std::getenv("CAGEKIT_FUZZ_LOAD_ONLY") != nullptr;
+    if (!load_only && m.V.rows() <= 20000) {
       cagekit::GenerateOptions opt;
       opt.resolution = 6 + data[0] % 10;  // small grids: many inputs per second
       (void)cagekit::generate_cage(m, opt);
