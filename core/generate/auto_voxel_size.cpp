@@ -4,6 +4,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <mutex>
 
 #include "core/generate/decompose.hpp"
 #include "core/generate/voxelize.hpp"
@@ -37,9 +38,26 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     if (f <= 0.0 || f == inf) return inf;
     return f < opt.mu0 ? std::log(opt.mu0 / f) : std::log(f / opt.mu1);
   };
-  auto evaluate = [&](double s) {
-    const VoxelGrid grid = voxelize(model, make_voxel_frame(box, s));
-    const Decomposition parts = decompose(model, grid);
+  // Layers of every evaluated size; shared with a guess that may still run when this returns.
+  struct Store {
+    std::mutex mutex;
+    std::map<double, std::shared_ptr<const SizeLayers>> layers;
+  };
+  const auto store = std::make_shared<Store>();
+  auto taken = [](Store& st) {
+    std::lock_guard<std::mutex> lock(st.mutex);
+    return st.layers;
+  };
+  auto evaluate = [&, store](double s) {
+    auto layers = std::make_shared<SizeLayers>();
+    layers->grid = voxelize(model, make_voxel_frame(box, s));
+    layers->parts = decompose(model, layers->grid);
+    const VoxelGrid& grid = layers->grid;
+    const Decomposition& parts = layers->parts;
+    {
+      std::lock_guard<std::mutex> lock(store->mutex);
+      store->layers[s] = layers;
+    }
     AutoSizeIteration step;
     step.voxel_size = s;
     step.narrow_parts = parts.narrow_parts;
@@ -127,6 +145,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     if (distance(step.f) == 0.0 && step.partial_volume <= (1.0 + opt.volume_tolerance) * least_seen) {
       result.converged = true;
       result.voxel_size = s;
+      result.layers = taken(*store);
       return result;
     }
     // f in range but partial cages holding much more than a finer grid's count as too coarse.
@@ -164,6 +183,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
         result.finest_candidate = step.voxel_size;
     }
   if (result.iterations.empty()) result.voxel_size = std::sqrt(fine * coarse);
+  result.layers = taken(*store);
   return result;
 }
 

@@ -2,10 +2,14 @@
 // guidance function f(s) = mean over narrow-part boxes of (shortest box edge) / s is in [mu0, mu1].
 #pragma once
 #include <functional>
+#include <map>
+#include <memory>
 #include <vector>
 
-#include "core/mesh/mesh.hpp"
+#include "core/generate/decompose.hpp"
 #include "core/generate/oriented_box.hpp"
+#include "core/generate/voxel_grid.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace cagekit {
 
@@ -29,11 +33,21 @@ struct AutoSizeIteration {
   double largest_box_share = 0.0;  // the largest narrow box's volume / the model box's
 };
 
+// A size's voxels and parts as a step computed them: the method's first two stages at that size
+// (the same model, box and size give the same grid and parts), for the run that follows.
+struct SizeLayers {
+  VoxelGrid grid;
+  Decomposition parts;
+};
+
 struct AutoSizeResult {
   double voxel_size = 0.0;            // the chosen size
   bool converged = false;             // f(voxel_size) in [mu0, mu1]
   double finest_candidate = 0.0;      // not converged: the finest step the choice considered
   std::vector<AutoSizeIteration> iterations;
+  // Every evaluated size's layers, by size (a few MB each on a million-triangle model: a caller
+  // takes the ones it uses and clears the map).
+  std::map<double, std::shared_ptr<const SizeLayers>> layers;
 };
 
 // f uses, like the paper, the PCA box of the model vertices inside each narrow part (P_j^n).

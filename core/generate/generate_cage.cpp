@@ -115,7 +115,8 @@ namespace {
 // not in another). The model's clearance structure, in grid coordinates too, builds on a second
 // thread meanwhile.
 void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::function<void(double, const char*)>& step,
-                  double from, double to, SharedMeasure& measure, CageResult& r) {
+                  double from, double to, SharedMeasure& measure, CageResult& r,
+                  const std::shared_ptr<const SizeLayers>& layers = nullptr) {
   Stopwatch clock;
   auto at = [&](double t) { return from + t * (to - from); };
   const VoxelFrame frame = make_voxel_frame(r.model_box, r.voxel_size);
@@ -125,11 +126,11 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
       return std::make_unique<ModelClearance>(world_to_grid(frame, model));
     });
   step(at(0.0), "voxelizing");
-  r.grid = voxelize(model, frame);
+  r.grid = layers ? layers->grid : voxelize(model, frame);  // the auto-size step's, if it computed them
   r.ms.voxelize += clock.lap();
 
   step(at(0.1), "decomposing");
-  r.parts = decompose(model, r.grid);
+  r.parts = layers ? layers->parts : decompose(model, r.grid);
   r.ms.decompose += clock.lap();
 
   step(at(0.2), "building partial cages");
@@ -352,6 +353,17 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   const double finest =
       r.auto_sized && !r.auto_size.converged && opt.refine && !tighten_beside ? r.auto_size.finest_candidate : 0.0;
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
+  // The auto-size steps at the sizes carried on computed their voxels and parts already.
+  std::shared_ptr<const SizeLayers> chosen_layers, fine_layers;
+  if (r.auto_sized) {
+    auto taken = [&](double s) {
+      const auto it = r.auto_size.layers.find(s);
+      return it == r.auto_size.layers.end() ? nullptr : it->second;
+    };
+    chosen_layers = taken(r.voxel_size);
+    if (second) fine_layers = taken(finest);
+    r.auto_size.layers.clear();
+  }
   SharedMeasure measure(model);
   // The model's measure for E_c (orienting a 1.2M-triangle model takes 0.3 s) on the second
   // core, which the single-size method leaves idle after the clearance structure is built.
@@ -371,14 +383,14 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
         if (first_done) step(fraction, stage);
       };
       try {
-        cage_at_size(model, method_opt, fine_step, 0.6, 0.9, measure, fine);
+        cage_at_size(model, method_opt, fine_step, 0.6, 0.9, measure, fine, fine_layers);
       } catch (const Error&) {  // a failure at the finer size keeps the first cage
         fine.cage = Mesh();
       }
     });
   }
   try {
-    cage_at_size(model, method_opt, step, 0.3, second ? 0.6 : 0.9, measure, r);
+    cage_at_size(model, method_opt, step, 0.3, second ? 0.6 : 0.9, measure, r, chosen_layers);
   } catch (...) {
     stop_fine = true;  // fine_run's destructor waits for it
     throw;
@@ -410,7 +422,7 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
       if (tight.cage.V.rows() == 0 || tight.cage.V.rows() > r.tighten_target) {
         // No tightened cage within the budget: the method's own refined cage, as without tightening.
         step(0.85, "refining");
-        cage_at_size(model, opt, step, 0.85, 0.9, measure, r);
+        cage_at_size(model, opt, step, 0.85, 0.9, measure, r, chosen_layers);
         r.method_volume = std::abs(signed_volume(r.cage));
       }
     } else {
