@@ -38,7 +38,8 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     if (f <= 0.0 || f == inf) return inf;
     return f < opt.mu0 ? std::log(opt.mu0 / f) : std::log(f / opt.mu1);
   };
-  // Layers of every evaluated size; shared with a guess that may still run when this returns.
+  // Layers of every evaluated size, by size (a guess still running may add one after the result
+  // has taken them: it is dropped with the store).
   struct Store {
     std::mutex mutex;
     std::map<double, std::shared_ptr<const SizeLayers>> layers;
