@@ -113,12 +113,18 @@ press Escape
 wait_state dialog none 10
 
 echo "resize the side panel by its edge"
+# Each step waits for frames (under load a fixed sleep let the press come before the hover).
 W0=$(state panel_width) SX=$(state splitter)
-xdotool mousemove --window "$WIN" "$SX" 500; sleep 0.15
+xdotool mousemove --window "$WIN" "$SX" 500
+f=$(state frame); sleep 0.05; wait_frames "$f" 2
 xdotool mousedown 1
-for i in 1 2 3 4; do xdotool mousemove --window "$WIN" $(( SX + 20 * i )) 500; sleep 0.1; done
+f=$(state frame); sleep 0.05; wait_frames "$f" 2
+for i in 1 2 3 4; do
+  xdotool mousemove --window "$WIN" $(( SX + 20 * i )) 500
+  f=$(state frame); sleep 0.03; wait_frames "$f" 1
+done
 xdotool mouseup 1
-sleep 0.3
+f=$(state frame); sleep 0.05; wait_frames "$f" 2
 W1=$(state panel_width)
 (( W1 >= W0 + 60 && W1 <= W0 + 100 )) || fail "dragging the panel's edge by 80 px made it $W1 px wide (was $W0)"
 quit_editor
