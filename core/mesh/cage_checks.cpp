@@ -148,9 +148,6 @@ CageChecks check_cage(const Mesh& cage, const Mesh& model) {
     c.vertices_outside = count_points_not_inside(sm, model.V);
   } else {
     const MeshPieces pieces = vertex_pieces(model);
-    Points representatives(Eigen::Index(pieces.representative.size()), 3);
-    for (size_t i = 0; i < pieces.representative.size(); ++i)
-      representatives.row(Eigen::Index(i)) = model.V.row(pieces.representative[i]);
     c.vertices_outside = 0;
     CGAL::Side_of_triangle_mesh<SurfaceMesh, K> inside(sm);
     for (size_t i = 0; i < pieces.representative.size(); ++i)

@@ -77,6 +77,7 @@ class MeshBuilder {
   void reserve(size_t vertices, size_t triangles);
   void add_vertex(double x, double y, double z) { xyz_.insert(xyz_.end(), {x, y, z}); }
   size_t vertices() const { return xyz_.size() / 3; }
+  const double* vertex(size_t i) const { return xyz_.data() + 3 * i; }  // x, y, z of vertex i
   // Corner indices must be valid (readers check them against their own counts).
   void add_polygon(const int64_t* ids, size_t n) {
     for (size_t k = 1; k + 1 < n; ++k) add_triangle(int(ids[0]), int(ids[k]), int(ids[k + 1]));

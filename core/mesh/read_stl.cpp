@@ -16,21 +16,19 @@ namespace {
 class VertexMerger {
  public:
   VertexMerger(MeshBuilder& builder, size_t corners) : builder_(builder) {
-    xyz_.reserve(corners / 2);
     resize(std::max<size_t>(64, corners / 3));
   }
   int64_t vertex(double x, double y, double z) {
     x += 0.0, y += 0.0, z += 0.0;  // -0 and 0 are one position
-    if (2 * (xyz_.size() / 3 + 1) > slots_.size()) resize(2 * slots_.size());
+    if (2 * (builder_.vertices() + 1) > slots_.size()) resize(2 * slots_.size());
     for (size_t s = slot(x, y, z);; s = (s + 1) & (slots_.size() - 1)) {
       const int32_t v = slots_[s];
       if (v < 0) {
-        slots_[s] = int32_t(xyz_.size() / 3);
-        xyz_.insert(xyz_.end(), {x, y, z});
+        slots_[s] = int32_t(builder_.vertices());
         builder_.add_vertex(x, y, z);
         return slots_[s];
       }
-      const double* p = xyz_.data() + 3 * size_t(v);
+      const double* p = builder_.vertex(size_t(v));
       if (p[0] == x && p[1] == y && p[2] == z) return v;
     }
   }
@@ -50,15 +48,15 @@ class VertexMerger {
     size_t n = 64;
     while (n < at_least) n *= 2;
     slots_.assign(n, -1);
-    for (size_t v = 0; v < xyz_.size() / 3; ++v) {
-      size_t s = slot(xyz_[3 * v], xyz_[3 * v + 1], xyz_[3 * v + 2]);
+    for (size_t v = 0; v < builder_.vertices(); ++v) {
+      const double* p = builder_.vertex(v);
+      size_t s = slot(p[0], p[1], p[2]);
       while (slots_[s] >= 0) s = (s + 1) & (n - 1);
       slots_[s] = int32_t(v);
     }
   }
   MeshBuilder& builder_;
   std::vector<int32_t> slots_;
-  std::vector<double> xyz_;
 };
 
 bool is_binary_stl(std::string_view bytes) {
