@@ -25,21 +25,23 @@ if(CAGEKIT_BUILD_EDITOR)
   find_package(Threads REQUIRED)
 endif()
 
-# The editor driven by real X input events under Xvfb (tests/editor/xdotool_test.sh).
+# The editor driven by real X input events under Xvfb (tests/editor/xdotool_test.sh), each test
+# on an X server of its own (tests/editor/with_xvfb.sh). They take the lock "x_display" in turn:
+# two of them started together under `xvfb-run -a` once lost their X connections in CI.
 if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
-  find_program(CAGEKIT_XVFB_RUN xvfb-run)
+  find_program(CAGEKIT_XVFB Xvfb)
   find_program(CAGEKIT_XDOTOOL xdotool)
   find_program(CAGEKIT_CONVERT convert)
-  if(CAGEKIT_XVFB_RUN AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
+  if(CAGEKIT_XVFB AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
     enable_testing()
     add_test(NAME editor_xdotool
       COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/xdotool_test.sh
               $<TARGET_FILE:cagekit> $<TARGET_FILE:cagekit-cli> ${CAGEKIT_DATA_DIR}/cow.off
               ${CMAKE_BINARY_DIR}/editor-test)
-    set_tests_properties(editor_xdotool PROPERTIES LABELS editor TIMEOUT 120)
+    set_tests_properties(editor_xdotool PROPERTIES LABELS editor TIMEOUT 120 RESOURCE_LOCK x_display)
   endif()
   find_program(CAGEKIT_PYTHON3 python3)
-  if(CAGEKIT_XVFB_RUN AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND CAGEKIT_PYTHON3 AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
+  if(CAGEKIT_XVFB AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND CAGEKIT_PYTHON3 AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)
     # tests/editor/NAME_test.sh EDITOR cow.off WORKDIR, label "editor".
     foreach(name deform     # live deformation: bind, drag a cage vertex, export, undo
                  navigation # camera schemes, the Preferences dialog, the resizable side panel
@@ -48,7 +50,7 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
       add_test(NAME editor_${name}
         COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/${name}_test.sh
                 $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-${name}-test)
-      set_tests_properties(editor_${name} PROPERTIES LABELS editor TIMEOUT 150)
+      set_tests_properties(editor_${name} PROPERTIES LABELS editor TIMEOUT 150 RESOURCE_LOCK x_display)
     endforeach()
   endif()
 endif()

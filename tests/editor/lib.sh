@@ -6,9 +6,16 @@ fail() {
   echo "FAIL: $*" >&2
   echo "--- ui state:" >&2; cat "$STATE" >&2 || true
   echo "--- editor log:" >&2; cat "$LOG" >&2 || true
+  if [[ -n "${XVFB_PID:-}" ]]; then
+    if kill -0 "$XVFB_PID" 2>/dev/null; then echo "--- X server $DISPLAY (pid $XVFB_PID) is running" >&2
+    else echo "--- X server $DISPLAY (pid $XVFB_PID) has exited" >&2; fi
+    echo "--- X server log:" >&2; tail -n 40 "$XVFB_LOG" >&2 || true
+  fi
   [[ -n "$PID" ]] && kill "$PID" 2>/dev/null || true
   exit 1
 }
+# A failed xdotool call (no X server to talk to, say) ends the test with the full report.
+xdotool() { command xdotool "$@" || fail "xdotool $* failed (status $?)"; }
 snap() { if [[ -n "${CAGEKIT_TEST_SNAPSHOTS:-}" ]]; then import -window root "$WORK/step-$1.png"; fi; }
 state() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$STATE" 2>/dev/null || true; }
 # Waits (up to $3 s) until the ui-state line $1 reads $2.

@@ -13,7 +13,8 @@ WORK=${4:-$(mktemp -d /tmp/cagekit-editor-test.XXXXXX)}
 
 if [[ -z "${CAGEKIT_IN_XVFB:-}" ]]; then
   export CAGEKIT_IN_XVFB=1 LIBGL_ALWAYS_SOFTWARE=1
-  exec timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" "$0" "$EDITOR" "$CLI" "$MODEL" "$WORK"
+  mkdir -p "$WORK"
+  exec timeout 120 "$(dirname "$0")/with_xvfb.sh" 1280x800 "$WORK/xvfb.log" "$0" "$EDITOR" "$CLI" "$MODEL" "$WORK"
 fi
 
 mkdir -p "$WORK"
