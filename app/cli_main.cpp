@@ -40,6 +40,20 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// "name 0.685", or "name n/a" when the model has no volume (no faces: a point cloud).
+std::string measure(const char* name, double value) {
+  char text[64];
+  if (std::isfinite(value)) std::snprintf(text, sizeof text, "%s %.3f", name, value);
+  else std::snprintf(text, sizeof text, "%s n/a", name);
+  return text;
+}
+
+void note_point_cloud(const std::string& path, const Mesh& model) {
+  if (model.F.rows() == 0)
+    std::fprintf(stderr, "cagekit-cli: note: '%s' has no faces: its points are caged as a point cloud, and the "
+                 "volume ratio, S and E_c (which need the model's volume) are not defined\n", path.c_str());
+}
+
 double now_ms() {
   using namespace std::chrono;
   return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
@@ -76,7 +90,9 @@ struct Loaded {
 Loaded load(const std::string& path) {
   const double t0 = now_ms();
   Loaded l;
-  l.mesh = load_mesh(path);
+  std::vector<std::string> warnings;
+  l.mesh = load_mesh(path, {}, &warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "cagekit-cli: warning: %s\n", w.c_str());
   l.info.path = path;
   l.info.vertices = int(l.mesh.V.rows());
   l.info.faces = int(l.mesh.F.rows());
@@ -167,11 +183,13 @@ int run_generate(int argc, char** argv) {
 
   const Evaluation& e = result.evaluation;
   const Eigen::Vector3i g = result.grid.frame.interior_dims();
-  std::printf("%s: %d vertices -> cage %d vertices, %d faces; voxel %.4g (%dx%dx%d%s), %d broad + %d narrow parts, union %s%s, E_c %.3f, %.0f ms; %s\n",
+  note_point_cloud(mesh_path, model.mesh);
+  std::printf("%s: %d vertices -> cage %d vertices, %d faces; voxel %.4g (%dx%dx%d%s), %d broad + %d narrow parts, union %s%s, %s, %.0f ms; %s\n",
               mesh_path.c_str(), model.info.vertices, e.cage_vertices, e.cage_faces, result.voxel_size,
               g.x(), g.y(), g.z(), !result.auto_sized ? "" : result.auto_finalists.empty() ? ", auto" : ", auto, better of 2 sizes", result.parts.broad_parts,
               result.parts.narrow_parts, result.union_path.c_str(),
-              result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(), e.quality, total,
+              result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(),
+              measure("E_c", e.quality).c_str(), total,
               e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
   if (!result.vertex_budget_met && (!opt.refine || opt.delta < 0.0))
     std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: refinement is off "
@@ -207,9 +225,10 @@ int run_evaluate(int argc, char** argv) {
   const double ms = now_ms() - t0;
   if (!report_path.empty())
     write_file_atomically(report_path, evaluation_report_json(model.info, cage_path, e, ms));
-  std::printf("%s in %s: cage %d vertices, %d faces, volume ratio %.3f, S %.3f, E_c %.3f; %s\n",
-              mesh_path.c_str(), cage_path.c_str(), e.cage_vertices, e.cage_faces, e.volume_ratio,
-              e.similarity, e.quality,
+  note_point_cloud(mesh_path, model.mesh);
+  std::printf("%s in %s: cage %d vertices, %d faces, %s, %s, %s; %s\n", mesh_path.c_str(), cage_path.c_str(),
+              e.cage_vertices, e.cage_faces, measure("volume ratio", e.volume_ratio).c_str(),
+              measure("S", model.mesh.F.rows() > 0 ? e.similarity : NAN).c_str(), measure("E_c", e.quality).c_str(),
               e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
   return e.checks.all_pass() ? 0 : 3;
 }

@@ -53,10 +53,19 @@ bool open_model(EditorState& s, const std::string& path) {
   s.load_failed = false;
   s.loading_path = path;
   s.load_job.request([path](const LatestJob<std::shared_ptr<const EditorState::LoadedModel>>::Progress& p) {
-    auto mesh = std::make_shared<Mesh>(load_mesh(path, [&p](double f) { return p(0.95 * f, "reading"); }));
+    std::vector<std::string> warnings;
+    auto mesh = std::make_shared<Mesh>(load_mesh(path, [&p](double f) { return p(0.95 * f, "reading"); }, &warnings));
     if (!p(0.95, "checking the model")) throw Cancelled();
     const OrientedBox box = validated_model_box(*mesh);
-    return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box});
+    std::string notice;
+    for (std::string w : warnings) {  // the file's name for its path: the status area is narrow
+      if (const size_t at = w.find("'" + path + "'"); at != std::string::npos) w.replace(at, path.size() + 2, file_name(path));
+      notice += (notice.empty() ? "" : "\n") + w;
+    }
+    if (mesh->F.rows() == 0)
+      notice += std::string(notice.empty() ? "" : "\n") + file_name(path) +
+                " has no faces: its points are caged as a point cloud (they are not drawn)";
+    return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box, notice});
   });
   return true;
 }
@@ -129,9 +138,16 @@ void collect_jobs(EditorState& s) {
     if (o->value) {
       const std::shared_ptr<const EditorState::LoadedModel> m = *o->value;
       // Another model throws the cage edits away: ask first.
-      confirm_discard_edits(s, [&s, m]() { show_model(s, m->path, m->mesh, m->box); });
+      confirm_discard_edits(s, [&s, m]() {
+        show_model(s, m->path, m->mesh, m->box);
+        s.notice = m->notice;
+      });
     } else if (!o->cancelled) {
-      s.error = o->error;  // the open model stays
+      // The open model stays. The file's name for its path: the status area is narrow.
+      s.error = o->error;
+      const std::string quoted = "'" + s.loading_path + "'";
+      if (const size_t at = s.error.find(quoted); at != std::string::npos)
+        s.error.replace(at, quoted.size(), "'" + file_name(s.loading_path) + "'");
       s.load_failed = true;
     }
   }

@@ -337,7 +337,10 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
         case GLFW_KEY_3: s.camera.set_view(render::ViewPreset::Side); break;
         case GLFW_KEY_7: s.camera.set_view(render::ViewPreset::Top); break;
         case GLFW_KEY_N: ui.panel_hidden = !ui.panel_hidden; break;
-        case GLFW_KEY_ESCAPE: cancel_generation(s); break;
+        case GLFW_KEY_ESCAPE:  // what runs: reading a model, generating, binding
+          s.load_job.cancel();
+          cancel_generation(s);
+          break;
         default: break;
       }
     }

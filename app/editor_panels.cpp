@@ -500,8 +500,12 @@ void stats_section(const EditorState& s) {
               static_cast<long long>(r->grid.count(VoxelClass::Inner)), static_cast<long long>(r->grid.count(VoxelClass::Outer)));
   ImGui::TextWrapped("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
   ImGui::TextWrapped("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
-  ImGui::TextWrapped("cage: %d vertices, %d faces, volume ratio %.3f, from the %s", int(r->cage.V.rows()),
-                     int(r->cage.F.rows()), r->evaluation.volume_ratio, r->cage_source.c_str());
+  if (std::isfinite(r->evaluation.volume_ratio))
+    ImGui::TextWrapped("cage: %d vertices, %d faces, volume ratio %.3f, from the %s", int(r->cage.V.rows()),
+                       int(r->cage.F.rows()), r->evaluation.volume_ratio, r->cage_source.c_str());
+  else
+    ImGui::TextWrapped("cage: %d vertices, %d faces, from the %s", int(r->cage.V.rows()), int(r->cage.F.rows()),
+                       r->cage_source.c_str());
   ImGui::TextWrapped("union: %s", r->union_path.c_str());
   if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
   ImGui::TextWrapped("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
@@ -844,12 +848,16 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     ImGui::ProgressBar(float(s.generation.progress()), ImVec2(ui.panel_width - 90, 0), overlay);
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) cancel_generation(s);
-  } else if (s.result) {
+  } else if (s.result && s.error.empty()) {  // an error takes the area
     ImGui::PushTextWrapPos(0.0f);  // wraps at the panel's edge (TextColored alone runs past it)
-    ImGui::TextColored(s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1),
-                       "%s: %d vertices, volume ratio %.3f, E_c %.3f",
-                       deform_bound(s) && s.deform.source != "generated" ? "generated cage" : "cage ready",
-                       int(s.result->cage.V.rows()), s.result->evaluation.volume_ratio, s.result->evaluation.quality);
+    const ImVec4 colour = s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1);
+    const char* what = deform_bound(s) && s.deform.source != "generated" ? "generated cage" : "cage ready";
+    if (std::isfinite(s.result->evaluation.volume_ratio))
+      ImGui::TextColored(colour, "%s: %d vertices, volume ratio %.3f, E_c %.3f", what, int(s.result->cage.V.rows()),
+                         s.result->evaluation.volume_ratio, s.result->evaluation.quality);
+    else  // no faces (a point cloud, not drawn): no volume to compare
+      ImGui::TextColored(colour, "%s: %d vertices around the model's points (the model has no faces: no volume "
+                         "ratio or E_c)", what, int(s.result->cage.V.rows()));
     ImGui::PopTextWrapPos();
   }
   if (deform_bound(s) && s.deform.source != "generated")

@@ -188,6 +188,7 @@ struct EditorState {
     std::string path;
     std::shared_ptr<Mesh> mesh;
     OrientedBox box;
+    std::string notice;  // what the reader found odd, or that the model has no faces; shown once it opens
   };
   LatestJob<std::shared_ptr<const LoadedModel>> load_job;
   std::string loading_path;  // of the latest open request

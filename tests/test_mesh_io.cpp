@@ -4,6 +4,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <random>
 #include <set>
@@ -359,4 +360,110 @@ TEST(MeshIo, LoadingReportsProgressAndCancels) {
   EXPECT_GT(seen.front(), 0.0);
   EXPECT_EQ(seen.back(), 1.0);
   EXPECT_THROW(load_mesh(path, [](double) { return false; }), Cancelled);
+}
+
+namespace {
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void expect_same_mesh(const Mesh& got, const Mesh& want, const std::string& what) {
+  ASSERT_EQ(got.V.rows(), want.V.rows()) << what;
+  ASSERT_EQ(got.F.rows(), want.F.rows()) << what;
+  EXPECT_LT((got.V - want.V).cwiseAbs().maxCoeff(), 1e-5) << what;
+  EXPECT_EQ(got.F, want.F) << what;
+}
+
+}  // namespace
+
+// What writers produce besides the plain forms: a UTF-8 byte-order mark, OFF without its unused
+// edge count or with a lowercase keyword, old Mac line ends (CR alone), ASCII STL in capitals,
+// binary STL with its count left at 0 or a few bytes of padding. Each reads as the mesh written.
+TEST(MeshIo, WritersVariantsReadAsTheMesh) {
+  const Mesh m = sphere({1, 2, 3}, 0.5, 2);
+  std::map<std::string, std::string> file;
+  for (const char* ext : {".obj", ".off", ".ply", ".stl"}) {
+    const std::string path = (scratch() / (std::string("plain") + ext)).string();
+    save_mesh(m, path);
+    file[ext] = read_bytes(path);
+  }
+  const Mesh from_stl = load_mesh(write_text("plain-copy.stl", file[".stl"]));
+  for (const char* ext : {".obj", ".off", ".ply"})
+    expect_same_mesh(load_mesh(write_text(std::string("bom") + ext, "\xEF\xBB\xBF" + file[ext])), m, std::string("BOM ") + ext);
+
+  std::string off = file[".off"];
+  const size_t counts_end = off.find('\n', off.find('\n') + 1);  // "OFF\nV F E\n" as written
+  const std::string counts = off.substr(off.find('\n') + 1, counts_end - off.find('\n') - 1);
+  const std::string no_edges = "OFF\n" + counts.substr(0, counts.rfind(' ')) + off.substr(counts_end);
+  expect_same_mesh(load_mesh(write_text("no-edges.off", no_edges)), m, "OFF without the edge count");
+  expect_same_mesh(load_mesh(write_text("lower.off", "off" + off.substr(3))), m, "lowercase off");
+  for (const char* ext : {".obj", ".off"}) {
+    std::string cr = file[ext];
+    std::replace(cr.begin(), cr.end(), '\n', '\r');
+    expect_same_mesh(load_mesh(write_text(std::string("cr") + ext, cr)), m, std::string("CR line ends ") + ext);
+  }
+
+  // ASCII STL in capitals, with a byte-order mark.
+  std::ostringstream ascii;
+  ascii.precision(9);
+  ascii << "\xEF\xBB\xBFSOLID BALL\n";
+  for (Eigen::Index f = 0; f < from_stl.F.rows(); ++f) {
+    ascii << "FACET NORMAL 0 0 0\nOUTER LOOP\n";
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3f p = from_stl.V.row(from_stl.F(f, k)).cast<float>();
+      ascii << "VERTEX " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    }
+    ascii << "ENDLOOP\nENDFACET\n";
+  }
+  ascii << "ENDSOLID BALL\n";
+  expect_same_mesh(load_mesh(write_text("caps.stl", ascii.str())), from_stl, "ASCII STL in capitals");
+  std::string count0 = file[".stl"];
+  std::fill(count0.begin() + 80, count0.begin() + 84, '\0');
+  expect_same_mesh(load_mesh(write_text("count0.stl", count0)), from_stl, "binary STL, count 0");
+  expect_same_mesh(load_mesh(write_text("padded.stl", file[".stl"] + std::string(4, '\0'))), from_stl, "binary STL, padded");
+}
+
+// Headers whose counts do not match the data. Data after the declared elements is read as
+// declared (as other readers do: CGAL's prim.off has a triangle past its face count) and said in
+// a warning, so it is not lost silently; a binary STL cut short says it is truncated.
+TEST(MeshIo, DataPastTheDeclaredCountsIsWarnedAbout) {
+  const Mesh m = sphere({1, 2, 3}, 0.5, 2);
+  const Eigen::Index nf = m.F.rows(), fewer = nf - 5;
+  for (const char* ext : {".off", ".ply", ".stl"}) save_mesh(m, (scratch() / (std::string("ball") + ext)).string());
+  auto load_warned = [](const std::string& path, Eigen::Index faces, const std::string& warning) {
+    std::vector<std::string> warnings;
+    const Mesh got = load_mesh(path, {}, &warnings);
+    EXPECT_EQ(got.F.rows(), faces) << path;
+    ASSERT_EQ(warnings.size(), 1u) << path;
+    EXPECT_NE(warnings[0].find(warning), std::string::npos) << warnings[0];
+  };
+  std::string off = read_bytes((scratch() / "ball.off").string());
+  const std::string declared = " " + std::to_string(nf) + " ";
+  ASSERT_NE(off.find(declared), std::string::npos);
+  off.replace(off.find(declared), declared.size(), " " + std::to_string(fewer) + " ");
+  load_warned(write_text("fewer.off", off), fewer, "holds more after the " + std::to_string(fewer) + " faces its header declares");
+  std::string ply = read_bytes((scratch() / "ball.ply").string());
+  const std::string face_line = "element face " + std::to_string(nf);
+  ASSERT_NE(ply.find(face_line), std::string::npos);
+  ply.replace(ply.find(face_line), face_line.size(), "element face " + std::to_string(fewer));
+  load_warned(write_text("fewer.ply", ply), fewer, "after the elements its header declares");
+  for (const bool big : {false, true}) {
+    const std::string bin = binary_ply(m, big);
+    load_warned(write_text("extra.ply", bin + "junk"), nf, "holds more (4 bytes)");
+    std::vector<std::string> warnings;
+    EXPECT_EQ(load_mesh(write_text("newline.ply", bin + "\n"), {}, &warnings).F.rows(), nf);
+    EXPECT_TRUE(warnings.empty()) << big;  // a line end after the data is padding
+  }
+  // The plain files warn about nothing.
+  for (const char* ext : {".off", ".ply", ".stl"}) {
+    std::vector<std::string> warnings;
+    (void)load_mesh((scratch() / (std::string("ball") + ext)).string(), {}, &warnings);
+    EXPECT_TRUE(warnings.empty()) << ext;
+  }
+  const std::string stl = read_bytes((scratch() / "ball.stl").string());
+  const std::string cut = error_of(write_text("cut-binary.stl", stl.substr(0, stl.size() / 2)));
+  EXPECT_NE(cut.find("declares " + std::to_string(nf) + " triangles"), std::string::npos) << cut;
+  EXPECT_NE(cut.find("truncated"), std::string::npos) << cut;
 }

@@ -117,7 +117,8 @@ int main(int argc, char** argv) {
     const TopologyReport topo = check_topology(m);
     if (m.F.rows() == 0 || topo.border_edges > 0) {  // closed: no border (non-manifold edges are fine)
       std::lock_guard<std::mutex> lock(results);
-      skipped.push_back(name + " (open: " + std::to_string(topo.border_edges) + " border edges)");
+      skipped.push_back(name + (m.F.rows() == 0 ? std::string(" (no faces: a point cloud)")
+                                                : " (open: " + std::to_string(topo.border_edges) + " border edges)"));
       return;
     }
     int lo = 1 << 30, hi = 0;

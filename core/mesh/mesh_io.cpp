@@ -108,17 +108,27 @@ void check_mesh_file(const std::string& path) {
   if (fs::file_size(path, ec) == 0 && !ec) throw Error("cannot open '" + path + "': the file is empty");
 }
 
-Mesh load_mesh(const std::string& path, const LoadProgress& progress) {
+Mesh load_mesh(const std::string& path, const LoadProgress& progress, std::vector<std::string>* warnings) {
   check_mesh_file(path);
   const std::string bytes = read_file(path);
   if (bytes.empty()) throw Error("cannot open '" + path + "': the file is empty");
-  const reading::Source source{bytes, path, progress};
   const std::string ext = lower_extension(path);
+  // A UTF-8 byte-order mark before a text header is skipped; an OFF or OBJ file with old Mac
+  // line ends (CR alone) is read with them as line ends.
+  std::string_view text = bytes;
+  if (ext != ".stl" && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::string lines_ended;
+  if ((ext == ".off" || ext == ".obj") && text.find('\n') == std::string_view::npos && text.find('\r') != std::string_view::npos) {
+    lines_ended = std::string(text);
+    std::replace(lines_ended.begin(), lines_ended.end(), '\r', '\n');
+    text = lines_ended;
+  }
+  const reading::Source source{text, path, progress, warnings};
   Mesh mesh = ext == ".off"   ? reading::read_off(source)
               : ext == ".obj" ? reading::read_obj(source)
               : ext == ".ply" ? reading::read_ply(source)
                               : reading::read_stl(source);
-  source.report(bytes.size());  // done
+  source.report(text.size());  // done
   if (mesh.V.rows() == 0) throw Error("cannot read '" + path + "': the file holds no vertices");
   return mesh;
 }

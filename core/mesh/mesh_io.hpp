@@ -3,6 +3,7 @@
 // read ASCII as float, slowly, and reserved what a corrupt header declared.
 #pragma once
 #include <functional>
+#include <vector>
 #include <string>
 
 #include "core/mesh/mesh.hpp"
@@ -20,7 +21,9 @@ namespace cagekit {
 // `progress`, if given, is called now and then with the fraction read, 1 last, from the calling
 // thread; returning false stops the reading (load_mesh then throws Cancelled).
 using LoadProgress = std::function<bool(double fraction)>;
-Mesh load_mesh(const std::string& path, const LoadProgress& progress = {});
+// `warnings`, if given, gets a sentence for each thing read that looks wrong but is no reason to
+// refuse the file (data after the elements its header declares: ignored, as other readers do).
+Mesh load_mesh(const std::string& path, const LoadProgress& progress = {}, std::vector<std::string>* warnings = nullptr);
 
 // The refusals load_mesh makes before reading: a missing file, a folder, an unknown extension,
 // an unreadable or empty file (Error, the same message). Lets a caller refuse at once what it

@@ -43,6 +43,10 @@ struct Source {
   std::string_view bytes;
   const std::string& path;
   const std::function<bool(double)>& progress;  // may be empty
+  std::vector<std::string>* warnings = nullptr;  // what was read but looks wrong; may be null
+  void warn(std::string what) const {
+    if (warnings) warnings->push_back(std::move(what));
+  }
   // Tells `progress` the fraction done (at byte `at`); throws Cancelled when it says stop.
   void report(size_t at) const {
     if (progress && !progress(bytes.empty() ? 1.0 : double(at) / double(bytes.size()))) throw Cancelled();

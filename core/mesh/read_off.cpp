@@ -1,11 +1,12 @@
 // ASCII OFF and its variants with extras after each position (COFF, NOFF, STOFF, ...):
 //   the keyword; the vertex, face and edge counts (three tokens, on the keyword's line or after
-//   it); one vertex per line, its first three numbers the position (the rest of the line is the
-//   variant's colour, normal or texture coordinates); then the faces, a vertex count k and k
-//   indices, one face per line, values after the indices (colours) ignored. Faces that share
-//   lines (one stream of counts and indices) are read as such when the stream holds exactly the
-//   declared faces. Comments run from '#' to the end of a line. 4OFF, nOFF and binary OFF are
-//   refused with a message that says so.
+//   it; the unused edge count may be left out); one vertex per line, its first three numbers
+//   the position (the rest of the line is the variant's colour, normal or texture coordinates);
+//   then the faces, a vertex count k and k indices, one face per line, values after the indices
+//   (colours) ignored. Faces that share lines (one stream of counts and indices) are read as
+//   such when the stream holds exactly the declared faces. Lines after the declared faces are
+//   ignored with a warning (the counts are wrong). Comments run from '#' to the end of a
+//   line. 4OFF, nOFF and binary OFF are refused with a message that says so.
 #include <algorithm>
 #include <cstring>
 #include <future>
@@ -28,7 +29,7 @@ bool parse_keyword(std::string_view k, bool& homogeneous, bool& dimension) {
   skip("N");
   homogeneous = skip("4");
   dimension = skip("n");
-  return k == "OFF";
+  return k == "OFF" || k == "off";
 }
 
 // The tokens of the lines, one after the other.
@@ -86,6 +87,9 @@ class OffReader {
     }
     if (faces.valid()) faces.get();
     else read_faces(source_, lines.offset(), lines.line() + 1);
+    if (more_from_line_ > 0)
+      source_.warn("'" + path_ + "' holds more after the " + std::to_string(nf_) + " faces its header declares (from line " +
+                   std::to_string(more_from_line_) + "); that part is ignored: check the header's counts");
     return builder_.take();
   }
 
@@ -104,7 +108,14 @@ class OffReader {
     (void)tokens.next(t);  // the keyword
     int64_t counts[3] = {0, 0, 0};
     for (int64_t& c : counts) {
+      const bool line_start = tokens.line_done();
       if (!tokens.next(t)) throw Error("cannot read '" + path_ + "': the file is truncated (it ends in its header)");
+      // Some writers leave out the edge count: a line of three or more values after the vertex
+      // and face counts is the first vertex.
+      if (&c == &counts[2] && line_start && lines.tokens().size() >= 3) {
+        first_vertex_read_ = true;
+        break;
+      }
       if (!parse_integer(t, c))
         throw corrupt(lines.line(), "the header's vertex, face and edge counts are not three whole numbers ('" +
                                         shown(t) + "')");
@@ -112,7 +123,7 @@ class OffReader {
         throw Error("cannot read '" + path_ + "': its header declares a negative count (" + std::string(t) +
                     "); the file is corrupt");
     }
-    if (!tokens.line_done()) throw corrupt(lines.line(), "values after the vertex, face and edge counts");
+    if (!first_vertex_read_ && !tokens.line_done()) throw corrupt(lines.line(), "values after the vertex, face and edge counts");
     nv_ = counts[0], nf_ = counts[1];
     // A count the file cannot hold would reserve memory for nothing (a vertex line holds at
     // least 6 bytes, a face line 8).
@@ -126,7 +137,7 @@ class OffReader {
   // false when the text ends first (read_vertices then says what is wrong).
   bool skip_vertex_lines(size_t& at, long& line) const {
     const char* base = text_.data();
-    for (int64_t v = 0; v < nv_;) {
+    for (int64_t v = first_vertex_read_ ? 1 : 0; v < nv_;) {
       if (at >= text_.size()) return false;
       const void* nl = std::memchr(base + at, '\n', text_.size() - at);
       const size_t eol = nl ? size_t(static_cast<const char*>(nl) - base) : text_.size();
@@ -142,7 +153,7 @@ class OffReader {
 
   void read_vertices(TokenLines& lines) {
     for (int64_t v = 0; v < nv_; ++v) {
-      if (!lines.next()) throw truncated("vertices", nv_, v);
+      if (!(v == 0 && first_vertex_read_) && !lines.next()) throw truncated("vertices", nv_, v);
       const auto& t = lines.tokens();
       if (t.size() < 3) {
         if (lines.offset() >= text_.size()) throw truncated("vertices", nv_, v);  // the last line, cut
@@ -188,6 +199,7 @@ class OffReader {
 
   void read_faces_by_line(const Source& source, std::string_view section, long first_line, bool cut_values, bool& cut) {
     builder_.clear_triangles();
+    more_from_line_ = 0;
     TokenLines lines(source, section, '#', first_line);
     std::vector<int64_t> ids;
     for (int64_t f = 0; f < nf_; ++f) {
@@ -206,6 +218,7 @@ class OffReader {
         if (!index(t[size_t(1 + i)], ids[size_t(i)])) throw bad_index(lines.line(), f, t[size_t(1 + i)]);
       builder_.add_polygon(ids.data(), ids.size());
     }
+    if (lines.next()) more_from_line_ = lines.line();
   }
 
   // True when the face lines are exactly the declared faces as one stream of tokens.
@@ -231,6 +244,8 @@ class OffReader {
   std::string_view text_;
   const std::string& path_;
   int64_t nv_ = 0, nf_ = 0;
+  bool first_vertex_read_ = false;  // the header had no edge count: its next line, vertex 0, is read
+  long more_from_line_ = 0;          // a line after the declared faces (read by line), or 0
   MeshBuilder builder_;
 };
 

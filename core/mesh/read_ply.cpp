@@ -3,7 +3,8 @@
 // types and name) lines with known types, and end_header. The positions are the x, y and z
 // properties of the "vertex" element; the polygons the "vertex_indices" (or "vertex_index")
 // list of the "face" element; other elements and properties are skipped. ASCII PLY holds one
-// element per line: a file with fewer lines than its header declares elements is truncated.
+// element per line: a file with fewer lines than its header declares elements is truncated; data
+// after them is ignored with a warning.
 #include <array>
 #include <cstring>
 #include <map>
@@ -261,6 +262,14 @@ class PlyReader {
         if (e.name == "vertex") builder_.add_vertex(xyz[0], xyz[1], xyz[2]);
       }
     }
+    if (lines.next()) more_than_declared("data line " + std::to_string(lines.line()) + " on");
+  }
+
+  // Data after the declared elements: the header's counts are wrong or the file is corrupt (a
+  // file cut short is refused as truncated; this one is read as declared, with a warning).
+  void more_than_declared(const std::string& what) const {
+    source_.warn("'" + path_ + "' holds more (" + what + ") after the elements its header declares; that part is " +
+                 "ignored: check the header's counts");
   }
 
   void read_binary() {
@@ -307,6 +316,10 @@ class PlyReader {
         if (e.name == "vertex") builder_.add_vertex(xyz[0], xyz[1], xyz[2]);
       }
     }
+    // Line ends or zero bytes after the data are padding.
+    const std::string_view rest = bytes_.substr(bytes_.size() - data.left());
+    if (rest.find_first_not_of(std::string_view("\r\n \t\0", 5)) != std::string_view::npos)
+      more_than_declared(std::to_string(rest.size()) + " bytes");
   }
 
   const Source& source_;

@@ -1,8 +1,11 @@
-// STL, binary (80-byte header, a triangle count, 50 bytes a triangle: the size says which) or
-// ASCII ("solid", then facets of "vertex x y z" lines in "outer loop" ... "endloop"). STL lists
+// STL, binary (80-byte header, a triangle count, 50 bytes a triangle: the size says which; a
+// count of 0 with whole triangles after it, or under 50 bytes of padding, are taken too) or
+// ASCII ("solid", then facets of "vertex x y z" lines in "outer loop" ... "endloop", keywords in
+// any case). STL lists
 // each triangle's corners by position: corners at the same position become one vertex, numbered
 // in the order they first appear. Anything else (a renamed image, say) is refused as what it is.
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <string>
 
@@ -59,28 +62,42 @@ class VertexMerger {
   std::vector<int32_t> slots_;
 };
 
-bool is_binary_stl(std::string_view bytes) {
-  if (bytes.size() < 84) return false;
+// The triangle count in a binary STL's header (little-endian, as the format and x86).
+uint32_t declared_triangles(std::string_view bytes) {
   uint32_t triangles = 0;
-  std::memcpy(&triangles, bytes.data() + 80, 4);  // little-endian, as the format and x86
-  return 84.0 + 50.0 * double(triangles) == double(bytes.size());
+  std::memcpy(&triangles, bytes.data() + 80, 4);
+  return triangles;
 }
 
-void check_ascii_stl(std::string_view bytes, const std::string& path) {
-  const size_t start = bytes.find_first_not_of(" \t\r\n");
-  if (start != std::string_view::npos && bytes.compare(start, 5, "solid") == 0 &&
-      (bytes.find("facet", start) != std::string_view::npos || bytes.find("endsolid", start + 5) != std::string_view::npos))
-    return;
+bool same_letters(std::string_view token, std::string_view lower_keyword) {
+  return token.size() == lower_keyword.size() &&
+         std::equal(token.begin(), token.end(), lower_keyword.begin(),
+                    [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+}
+
+// "solid" in any case (after a UTF-8 byte-order mark and blanks), then a facet or endsolid in
+// the first 64 KiB.
+bool looks_ascii(std::string_view bytes) {
+  size_t start = bytes.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  start = bytes.find_first_not_of(" \t\r\n", start);
+  if (start == std::string_view::npos) return false;
+  std::string head(bytes.substr(start, 65536));
+  for (char& c : head) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return head.compare(0, 5, "solid") == 0 &&
+         (head.find("facet") != std::string::npos || head.find("endsolid", 5) != std::string::npos);
+}
+
+Error not_stl(std::string_view bytes, const std::string& path) {
   std::string what = "it is neither ASCII STL (\"solid\" and facets) nor binary STL (84 bytes plus 50 a triangle)";
   if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) what = "it is a PNG image";
   else if (bytes.compare(0, 3, "\xff\xd8\xff") == 0) what = "it is a JPEG image";
-  throw Error("cannot read '" + path + "': not an STL file (" + what + "); open a mesh in OBJ, OFF, PLY or STL format");
+  return Error("cannot read '" + path + "': not an STL file (" + what + "); open a mesh in OBJ, OFF, PLY or STL format");
 }
 
-Mesh read_binary(const Source& source) {
+// The first n triangles (the caller checked the size).
+Mesh read_binary(const Source& source, size_t n) {
   const std::string_view bytes = source.bytes;
   const std::string& path = source.path;
-  const size_t n = (bytes.size() - 84) / 50;
   MeshBuilder builder;
   builder.reserve(n / 2, n);
   VertexMerger merge(builder, 3 * n);
@@ -109,7 +126,7 @@ Mesh read_ascii(const Source& source) {
   bool in_loop = false;
   while (lines.next()) {
     const auto& t = lines.tokens();
-    if (t[0] == "vertex") {
+    if (same_letters(t[0], "vertex")) {
       if (!in_loop || t.size() < 4)
         throw Error("cannot read '" + path + "': line " + std::to_string(lines.line()) +
                     ": a vertex outside an outer loop or with fewer than three coordinates (the file is corrupt)");
@@ -121,10 +138,10 @@ Mesh read_ascii(const Source& source) {
         check_coordinate(p[k], path, "line", lines.line());
       }
       loop.push_back(merge.vertex(p[0], p[1], p[2]));
-    } else if (t[0] == "outer") {
+    } else if (same_letters(t[0], "outer")) {
       in_loop = true;
       loop.clear();
-    } else if (t[0] == "endloop") {
+    } else if (same_letters(t[0], "endloop")) {
       builder.add_polygon(loop.data(), loop.size());
       in_loop = false;
     }
@@ -136,9 +153,21 @@ Mesh read_ascii(const Source& source) {
 }  // namespace
 
 Mesh read_stl(const Source& source) {
-  if (is_binary_stl(source.bytes)) return read_binary(source);
-  check_ascii_stl(source.bytes, source.path);
-  return read_ascii(source);
+  const std::string_view bytes = source.bytes;
+  const size_t size = bytes.size();
+  const double declared_size = size >= 84 ? 84.0 + 50.0 * double(declared_triangles(bytes)) : 0.0;
+  if (size >= 84 && declared_size == double(size)) return read_binary(source, declared_triangles(bytes));
+  if (looks_ascii(bytes)) return read_ascii(source);
+  if (size < 84 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 || bytes.compare(0, 3, "\xff\xd8\xff") == 0)
+    throw not_stl(bytes, source.path);
+  // Binary with a size that does not match its count: a count left at 0 (streaming writers), a
+  // few bytes of padding, or else a file cut short or no STL at all.
+  const size_t whole = (size - 84) / 50;
+  if (declared_triangles(bytes) == 0 && (size - 84) % 50 == 0) return read_binary(source, whole);
+  if (declared_size < double(size) && double(size) - declared_size < 50.0) return read_binary(source, declared_triangles(bytes));
+  throw Error("cannot read '" + source.path + "': as binary STL its header declares " +
+              std::to_string(declared_triangles(bytes)) + " triangles, and the file has room for " + std::to_string(whole) +
+              (declared_size > double(size) ? ": the file is truncated or is not STL" : ": its triangle count is wrong or it is not STL"));
 }
 
 }  // namespace cagekit::reading
