@@ -70,10 +70,13 @@ double parse_number(const std::string& flag, const char* text) {
 // `what` names `moved` in the message, `rule` ends it.
 void check_moves_cage(const Mesh& moved, const std::string& what, const Mesh& cage, const std::string& cage_path,
                       const char* rule) {
-  if (moved.V.rows() != cage.V.rows() || moved.F.rows() != cage.F.rows() || moved.F != cage.F)
+  if (moved.V.rows() != cage.V.rows() || moved.F.rows() != cage.F.rows())
     throw Error(what + " does not match the cage '" + cage_path + "': it has " + std::to_string(moved.V.rows()) +
                 " vertices and " + std::to_string(moved.F.rows()) + " faces (cage: " + std::to_string(cage.V.rows()) +
-                " and " + std::to_string(cage.F.rows()) + ") or other faces; " + rule);
+                " and " + std::to_string(cage.F.rows()) + "); " + rule);
+  if (moved.F != cage.F)
+    throw Error(what + " does not match the cage '" + cage_path + "': the same counts, but its faces use other vertex " +
+                "numbers (STL keeps no vertex order: save both as OBJ, OFF or PLY); " + rule);
 }
 
 Coordinates parse_coordinates(const std::string& c) {

@@ -57,15 +57,12 @@ bool open_model(EditorState& s, const std::string& path) {
     auto mesh = std::make_shared<Mesh>(load_mesh(path, [&p](double f) { return p(0.95 * f, "reading"); }, &warnings));
     if (!p(0.95, "checking the model")) throw Cancelled();
     const OrientedBox box = validated_model_box(*mesh);
-    std::string notice;
-    for (std::string w : warnings) {  // the file's name for its path: the status area is narrow
-      if (const size_t at = w.find("'" + path + "'"); at != std::string::npos) w.replace(at, path.size() + 2, file_name(path));
-      notice += (notice.empty() ? "" : "\n") + w;
+    std::string warning;
+    for (std::string w : warnings) {  // shown under the file's name: "the file" for its path
+      if (const size_t at = w.find("'" + path + "'"); at != std::string::npos) w.replace(at, path.size() + 2, "the file");
+      warning += (warning.empty() ? "" : "\n") + w;
     }
-    if (mesh->F.rows() == 0)
-      notice += std::string(notice.empty() ? "" : "\n") + file_name(path) +
-                " has no faces: its points are caged as a point cloud (they are not drawn)";
-    return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box, notice});
+    return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box, warning});
   });
   return true;
 }
@@ -140,7 +137,7 @@ void collect_jobs(EditorState& s) {
       // Another model throws the cage edits away: ask first.
       confirm_discard_edits(s, [&s, m]() {
         show_model(s, m->path, m->mesh, m->box);
-        s.notice = m->notice;
+        s.model_warning = m->warning;
       });
     } else if (!o->cancelled) {
       // The open model stays. The file's name for its path: the status area is narrow.

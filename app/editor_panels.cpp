@@ -831,6 +831,11 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   ImGui::TextUnformatted(s.model ? file_name(s.model_path).c_str()
                          : s.load_job.busy() ? ("opening " + file_name(s.loading_path)).c_str()
                                              : "no model (File > Open)");
+  if (s.model && !s.model_warning.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.75f, 0.3f, 1));
+    ImGui::TextWrapped("%s", s.model_warning.c_str());
+    ImGui::PopStyleColor();
+  }
   // Progress and errors first: they are what the user waits for. A fixed height (a long message
   // scrolls), so that a message coming or going does not move the controls under the mouse.
   ImGui::BeginChild("status", ImVec2(0, 4.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y));

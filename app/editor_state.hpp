@@ -188,10 +188,11 @@ struct EditorState {
     std::string path;
     std::shared_ptr<Mesh> mesh;
     OrientedBox box;
-    std::string notice;  // what the reader found odd, or that the model has no faces; shown once it opens
+    std::string warning;  // what the reader found odd (data past the header's counts), or ""
   };
   LatestJob<std::shared_ptr<const LoadedModel>> load_job;
   std::string loading_path;  // of the latest open request
+  std::string model_warning;  // the reader's warning about the open model, shown under its name
   bool load_failed = false;  // the latest open ended in an error
   double open_voxel_size = 0.0;  // > 0: the next model opened generates at this size (--voxel-size)
 
