@@ -287,3 +287,41 @@ TEST(Cli, DeformReportSaysWhenTheDeformedCageFolds) {
     if (cage.F(f, 0) == 0 || cage.F(f, 1) == 0 || cage.F(f, 2) == 0) EXPECT_EQ(inverted.count(int(f)), 1u) << "face " << f;
   EXPECT_NE(err.find("the deformed cage folds"), std::string::npos) << err;
 }
+
+// A model without faces is caged as a point cloud; the run says so and prints no number for the
+// measures that need the model's volume (they printed "nan"). A file with data past its declared
+// faces warns that the rest was ignored.
+TEST(Cli, PointCloudAndDataPastTheCountsAreSaid) {
+  const fs::path points = scratch() / "points.off", cage = scratch() / "points-cage.obj";
+  {
+    std::ofstream out(points);
+    out << "OFF\n8 0 0\n";
+    for (int i = 0; i < 8; ++i) out << (i & 1) << " " << ((i >> 1) & 1) << " " << ((i >> 2) & 1) << "\n";
+  }
+  const std::string out_file = (scratch() / "stdout.txt").string();
+  const std::string err_file = (scratch() / "stderr.txt").string();
+  auto run_out = [&](const std::string& args, std::string* err) {  // as run, keeping the output
+    const int status = std::system((std::string(CAGEKIT_CLI) + " " + args + " >" + out_file + " 2>" + err_file).c_str());
+    *err = slurp(err_file);
+    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out_file));
+  };
+  std::string err;
+  auto [code, out] = run_out("generate " + points.string() + " -o " + cage.string(), &err);
+  ASSERT_EQ(code, 0) << err;
+  EXPECT_NE(err.find("has no faces: its points are caged as a point cloud"), std::string::npos) << err;
+  EXPECT_NE(out.find("E_c n/a"), std::string::npos) << out;
+  EXPECT_EQ(out.find("nan"), std::string::npos) << out;
+  std::tie(code, out) = run_out("evaluate " + points.string() + " " + cage.string(), &err);
+  EXPECT_EQ(code, 0) << err;
+  EXPECT_NE(out.find("volume ratio n/a, S n/a, E_c n/a"), std::string::npos) << out;
+
+  // cow.off with its face count lowered by one: the last face is past the count.
+  std::string text = slurp(cow);
+  const size_t counts = text.find("5804");
+  ASSERT_NE(counts, std::string::npos);
+  text.replace(counts, 4, "5803");
+  const fs::path short_count = scratch() / "short-count.off";
+  std::ofstream(short_count) << text;
+  std::tie(code, out) = run_out("generate " + short_count.string() + " -o " + (scratch() / "c.obj").string(), &err);
+  EXPECT_NE(err.find("warning: '" + short_count.string() + "' holds more after the 5803 faces"), std::string::npos) << err;
+}
