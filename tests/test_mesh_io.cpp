@@ -242,6 +242,27 @@ TEST(MeshIo, NonStlFileNamedStlSaysItIsNotStl) {
 
 namespace {
 
+// ASCII STL of `m` (corners as floats, 9 digits), keywords in lowercase or in capitals.
+std::string ascii_stl(const Mesh& m, bool capitals) {
+  auto word = [capitals](std::string w) {
+    if (capitals) std::transform(w.begin(), w.end(), w.begin(), [](char c) { return char(std::toupper(c)); });
+    return w;
+  };
+  std::ostringstream ascii;
+  ascii.precision(9);
+  ascii << word("solid ball\n");
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    ascii << word(" facet normal 0 0 0\n  outer loop\n");
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3f p = m.V.row(m.F(f, k)).cast<float>();
+      ascii << word("   vertex ") << p.x() << " " << p.y() << " " << p.z() << "\n";
+    }
+    ascii << word("  endloop\n endfacet\n");
+  }
+  ascii << word("endsolid ball\n");
+  return ascii.str();
+}
+
 // A little- or big-endian binary PLY of `m`: double x, y, z with an extra float property between
 // them, an "edge" element before the faces, int indices with a uchar count.
 std::string binary_ply(const Mesh& m, bool big_endian) {
@@ -302,19 +323,8 @@ TEST(MeshIo, StlCornersBecomeSharedVertices) {
   const Mesh m = sphere({0, 0, 0}, 1.0, 2);
   const std::string binary = (scratch() / "ball.stl").string();
   save_mesh(m, binary);
-  std::ostringstream ascii;
-  ascii.precision(9);
-  ascii << "solid ball\n";
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    ascii << " facet normal 0 0 0\n  outer loop\n";
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3f p = m.V.row(m.F(f, k)).cast<float>();
-      ascii << "   vertex " << p.x() << " " << p.y() << " " << p.z() << "\n";
-    }
-    ascii << "  endloop\n endfacet\n";
-  }
-  ascii << "endsolid ball\n";
-  const Mesh a = load_mesh(binary), b = load_mesh(write_text("ascii.stl", ascii.str()));
+  const std::string ascii = ascii_stl(m, false);
+  const Mesh a = load_mesh(binary), b = load_mesh(write_text("ascii.stl", ascii));
   ASSERT_EQ(a.V.rows(), m.V.rows());
   EXPECT_EQ(a.F.rows(), m.F.rows());
   EXPECT_LT((a.V - b.V).cwiseAbs().maxCoeff(), 1e-7);
@@ -324,8 +334,7 @@ TEST(MeshIo, StlCornersBecomeSharedVertices) {
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)
     for (int k = 0; k < 3; ++k) EXPECT_LT((a.V.row(a.F(f, k)) - m.V.row(m.F(f, k))).cwiseAbs().maxCoeff(), 1e-6);
   // Cut inside a facet: truncated.
-  const std::string text = ascii.str();
-  EXPECT_NE(error_of(write_text("cut.stl", text.substr(0, text.find("endloop", text.size() / 2)))).find("truncated"),
+  EXPECT_NE(error_of(write_text("cut.stl", ascii.substr(0, ascii.find("endloop", ascii.size() / 2)))).find("truncated"),
             std::string::npos);
 }
 
@@ -405,20 +414,8 @@ TEST(MeshIo, WritersVariantsReadAsTheMesh) {
     expect_same_mesh(load_mesh(write_text(std::string("cr") + ext, cr)), m, std::string("CR line ends ") + ext);
   }
 
-  // ASCII STL in capitals, with a byte-order mark.
-  std::ostringstream ascii;
-  ascii.precision(9);
-  ascii << "\xEF\xBB\xBFSOLID BALL\n";
-  for (Eigen::Index f = 0; f < from_stl.F.rows(); ++f) {
-    ascii << "FACET NORMAL 0 0 0\nOUTER LOOP\n";
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3f p = from_stl.V.row(from_stl.F(f, k)).cast<float>();
-      ascii << "VERTEX " << p.x() << " " << p.y() << " " << p.z() << "\n";
-    }
-    ascii << "ENDLOOP\nENDFACET\n";
-  }
-  ascii << "ENDSOLID BALL\n";
-  expect_same_mesh(load_mesh(write_text("caps.stl", ascii.str())), from_stl, "ASCII STL in capitals");
+  expect_same_mesh(load_mesh(write_text("caps.stl", "\xEF\xBB\xBF" + ascii_stl(from_stl, true))), from_stl,
+                   "ASCII STL in capitals, with a byte-order mark");
   std::string count0 = file[".stl"];
   std::fill(count0.begin() + 80, count0.begin() + 84, '\0');
   expect_same_mesh(load_mesh(write_text("count0.stl", count0)), from_stl, "binary STL, count 0");
