@@ -3,8 +3,8 @@
 // read ASCII as float, slowly, and reserved what a corrupt header declared.
 #pragma once
 #include <functional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "core/mesh/mesh.hpp"
 

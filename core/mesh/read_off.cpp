@@ -107,12 +107,13 @@ class OffReader {
     std::string_view t;
     (void)tokens.next(t);  // the keyword
     int64_t counts[3] = {0, 0, 0};
-    for (int64_t& c : counts) {
+    for (int i = 0; i < 3; ++i) {
+      int64_t& c = counts[i];
       const bool line_start = tokens.line_done();
       if (!tokens.next(t)) throw Error("cannot read '" + path_ + "': the file is truncated (it ends in its header)");
       // Some writers leave out the edge count: a line of three or more values after the vertex
       // and face counts is the first vertex.
-      if (&c == &counts[2] && line_start && lines.tokens().size() >= 3) {
+      if (i == 2 && line_start && lines.tokens().size() >= 3) {
         first_vertex_read_ = true;
         break;
       }

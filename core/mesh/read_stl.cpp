@@ -1,9 +1,9 @@
 // STL, binary (80-byte header, a triangle count, 50 bytes a triangle: the size says which; a
 // count of 0 with whole triangles after it, or under 50 bytes of padding, are taken too) or
 // ASCII ("solid", then facets of "vertex x y z" lines in "outer loop" ... "endloop", keywords in
-// any case). STL lists
-// each triangle's corners by position: corners at the same position become one vertex, numbered
-// in the order they first appear. Anything else (a renamed image, say) is refused as what it is.
+// any case). STL lists each triangle's corners by position: corners at the same position become
+// one vertex, numbered in the order they first appear. Anything else (a renamed image, say) is
+// refused as what it is.
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -87,10 +87,17 @@ bool looks_ascii(std::string_view bytes) {
          (head.find("facet") != std::string::npos || head.find("endsolid", 5) != std::string::npos);
 }
 
+// "a PNG image" or "a JPEG image" for a file that starts as one, else null.
+const char* image_kind(std::string_view bytes) {
+  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return "a PNG image";
+  if (bytes.compare(0, 3, "\xff\xd8\xff") == 0) return "a JPEG image";
+  return nullptr;
+}
+
 Error not_stl(std::string_view bytes, const std::string& path) {
-  std::string what = "it is neither ASCII STL (\"solid\" and facets) nor binary STL (84 bytes plus 50 a triangle)";
-  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) what = "it is a PNG image";
-  else if (bytes.compare(0, 3, "\xff\xd8\xff") == 0) what = "it is a JPEG image";
+  const char* image = image_kind(bytes);
+  const std::string what = image ? std::string("it is ") + image
+                                 : "it is neither ASCII STL (\"solid\" and facets) nor binary STL (84 bytes plus 50 a triangle)";
   return Error("cannot read '" + path + "': not an STL file (" + what + "); open a mesh in OBJ, OFF, PLY or STL format");
 }
 
@@ -155,18 +162,18 @@ Mesh read_ascii(const Source& source) {
 Mesh read_stl(const Source& source) {
   const std::string_view bytes = source.bytes;
   const size_t size = bytes.size();
-  const double declared_size = size >= 84 ? 84.0 + 50.0 * double(declared_triangles(bytes)) : 0.0;
-  if (size >= 84 && declared_size == double(size)) return read_binary(source, declared_triangles(bytes));
+  const uint32_t n = size >= 84 ? declared_triangles(bytes) : 0;
+  const double declared_size = 84.0 + 50.0 * double(n);
+  if (size >= 84 && declared_size == double(size)) return read_binary(source, n);
   if (looks_ascii(bytes)) return read_ascii(source);
-  if (size < 84 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 || bytes.compare(0, 3, "\xff\xd8\xff") == 0)
-    throw not_stl(bytes, source.path);
+  if (size < 84 || image_kind(bytes)) throw not_stl(bytes, source.path);
   // Binary with a size that does not match its count: a count left at 0 (streaming writers), a
   // few bytes of padding, or else a file cut short or no STL at all.
   const size_t whole = (size - 84) / 50;
-  if (declared_triangles(bytes) == 0 && (size - 84) % 50 == 0) return read_binary(source, whole);
-  if (declared_size < double(size) && double(size) - declared_size < 50.0) return read_binary(source, declared_triangles(bytes));
-  throw Error("cannot read '" + source.path + "': as binary STL its header declares " +
-              std::to_string(declared_triangles(bytes)) + " triangles, and the file has room for " + std::to_string(whole) +
+  if (n == 0 && (size - 84) % 50 == 0) return read_binary(source, whole);
+  if (declared_size < double(size) && double(size) - declared_size < 50.0) return read_binary(source, n);
+  throw Error("cannot read '" + source.path + "': as binary STL its header declares " + std::to_string(n) +
+              " triangles, and the file has room for " + std::to_string(whole) +
               (declared_size > double(size) ? ": the file is truncated or is not STL" : ": its triangle count is wrong or it is not STL"));
 }
 
