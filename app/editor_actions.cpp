@@ -58,10 +58,8 @@ bool open_model(EditorState& s, const std::string& path) {
     if (!p(0.95, "checking the model")) throw Cancelled();
     const OrientedBox box = validated_model_box(*mesh);
     std::string warning;
-    for (std::string w : warnings) {  // shown under the file's name: "the file" for its path
-      if (const size_t at = w.find("'" + path + "'"); at != std::string::npos) w.replace(at, path.size() + 2, "the file");
-      warning += (warning.empty() ? "" : "\n") + w;
-    }
+    for (const std::string& w : warnings)  // shown under the file's name
+      warning += (warning.empty() ? "" : "\n") + without_path(w, path, "the file");
     return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box, warning});
   });
   return true;
@@ -140,11 +138,8 @@ void collect_jobs(EditorState& s) {
         s.model_warning = m->warning;
       });
     } else if (!o->cancelled) {
-      // The open model stays. The file's name for its path: the status area is narrow.
-      s.error = o->error;
-      const std::string quoted = "'" + s.loading_path + "'";
-      if (const size_t at = s.error.find(quoted); at != std::string::npos)
-        s.error.replace(at, quoted.size(), "'" + file_name(s.loading_path) + "'");
+      // The open model stays.
+      s.error = without_path(o->error, s.loading_path, "'" + file_name(s.loading_path) + "'");
       s.load_failed = true;
     }
   }

@@ -139,6 +139,12 @@ std::string parent_dir(const std::string& path) {
 
 std::string file_name(const std::string& path) { return fs::path(path).filename().string(); }
 
+std::string without_path(std::string message, const std::string& path, const std::string& instead) {
+  const std::string quoted = "'" + path + "'";
+  if (const size_t at = message.find(quoted); at != std::string::npos) message.replace(at, quoted.size(), instead);
+  return message;
+}
+
 std::string replace_extension(const std::string& path, const std::string& ext) {
   return fs::path(path).replace_extension(ext).string();
 }

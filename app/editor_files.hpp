@@ -37,6 +37,8 @@ std::vector<DirEntry> list_mesh_dir(const std::string& dir);
 std::string absolute_path(const std::string& path);
 std::string parent_dir(const std::string& path);
 std::string file_name(const std::string& path);
+// `message` with its first '`path`' (a loader's quoted path) replaced by `instead`: the panel is narrow.
+std::string without_path(std::string message, const std::string& path, const std::string& instead);
 // `path` with its extension replaced by `ext` (with dot).
 std::string replace_extension(const std::string& path, const std::string& ext);
 std::string lower_extension(const std::string& path);  // ".obj", "" when none
