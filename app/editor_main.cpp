@@ -426,6 +426,9 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   std::string error = s.error.empty() ? "-" : s.error.substr(0, 160);
   std::replace(error.begin(), error.end(), '\n', ' ');
   appendf(out, "error %s\n", error.c_str());
+  std::string warning = s.model_warning.empty() ? "-" : s.model_warning.substr(0, 160);
+  std::replace(warning.begin(), warning.end(), '\n', ' ');
+  appendf(out, "model_warning %s\n", warning.c_str());
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
   appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
           s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Drives the real editor with X input events under Xvfb and Mesa's software OpenGL:
-# open a model by path (Ctrl+O), wait for the cage, toggle layers by key, drag the voxel-size
-# slider, export the cage (Ctrl+E, twice), save a screenshot (F12), quit (Ctrl+Q). Then checks that the
-# exported cage passes `cagekit-cli evaluate` and that the screenshot is not one flat colour.
+# Drives the real editor with X input events under Xvfb and Mesa's software OpenGL: open a model
+# with a face past its header's count (the warning), open a model by path (Ctrl+O), wait for the
+# cage, toggle layers by key, drag the voxel-size slider, export the cage (Ctrl+E, twice), save a
+# screenshot (F12), quit (Ctrl+Q). Then checks that the exported cage passes `cagekit-cli
+# evaluate` and that the screenshot is not one flat colour.
 # The editor's --ui-state file tells where the slider is and when a dialog or the cage is ready.
 # usage: xdotool_test.sh EDITOR CLI MODEL [WORKDIR]
 # CAGEKIT_TEST_SNAPSHOTS=1 saves the screen after each step into WORKDIR.
@@ -43,13 +44,25 @@ WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no 
 xdotool mousemove --window "$WIN" 800 400
 wait_state dialog none 10
 
-echo "open $MODEL_NAME by path (Ctrl+O)"
+echo "a file with a face past its header's count opens with a warning under its name"
+python3 -c "import sys; l = open(sys.argv[1]).read().split('\n'); h = l[1].split(); h[1] = str(int(h[1]) - 1); l[1] = ' '.join(h); open(sys.argv[2], 'w').write('\n'.join(l))" \
+  "$MODEL" "$WORK/one-face-past.off"
+[[ "$(sed -n 1p "$MODEL")" == OFF ]] || fail "the test expects an OFF model with its counts on line 2"
+press ctrl+o
+wait_state dialog open 10
+type_path "$WORK/one-face-past.off"
+wait_state model one-face-past.off 20
+[[ "$(state model_warning)" == "the file holds more after the "*" faces its header declares"* ]] ||
+  fail "no warning for the face past the count (model_warning: $(state model_warning))"
+
+echo "open $MODEL_NAME by path (Ctrl+O): the warning goes with the model it was about"
 press ctrl+o
 wait_state dialog open 10
 type_path "$MODEL"
 wait_state model "$MODEL_NAME" 10
 wait_state dialog none 10
 wait_state status ready 40
+wait_state model_warning - 5
 snap 1-open
 
 echo "a file that fails while it is read (in the background): its error, and the open model stays"
