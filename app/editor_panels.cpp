@@ -24,7 +24,7 @@ const char* kShortcutsText =
     "Ctrl+E: export the cage\n"
     "F12: save a screenshot of the viewport\n"
     "Ctrl+Q: quit\n"
-    "Esc: cancel the running generation or bind\n"
+    "Esc: cancel reading a model, the running generation or bind\n"
     "F: frame the model    N: hide / show the side panel    View > Z up: for Z-up models (remembered)\n"
     "1 / 3 / 7: front / side / top view (Ctrl: back / other side / bottom)\n"
     "Camera, the same in every mode (Edit > Preferences > Navigation, remembered):\n"
@@ -57,6 +57,14 @@ const char* kShortcutsText =
     "  An edit while the time sits on a key goes into that key (undoable)\n";
 
 namespace {
+
+// "E_c 0.685", or "E_c n/a" for a model without faces (no volume to measure).
+std::string measured(const char* name, double value) {
+  char text[64];
+  if (std::isfinite(value)) std::snprintf(text, sizeof text, "%s %.3f", name, value);
+  else std::snprintf(text, sizeof text, "%s n/a", name);
+  return text;
+}
 
 const char* kFormats[] = {"OBJ", "OFF", "PLY", "STL"};
 const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
@@ -476,8 +484,8 @@ void cage_section(EditorState& s, PanelsUi& ui) {
         if ((f.voxel_size == s.result->voxel_size) == bool(kept)) finalists.push_back(&f);
   for (size_t i = 0; i < 2; ++i) {
     if (i < finalists.size())
-      ImGui::TextDisabled("%s %.4g: %d vertices, E_c %.3f", i == 0 ? "kept" : "tried", finalists[i]->voxel_size,
-                          finalists[i]->cage_vertices, finalists[i]->quality);
+      ImGui::TextDisabled("%s %.4g: %d vertices, %s", i == 0 ? "kept" : "tried", finalists[i]->voxel_size,
+                          finalists[i]->cage_vertices, measured("E_c", finalists[i]->quality).c_str());
     else
       ImGui::TextDisabled(i == 0 && s.result && s.result->auto_sized ? "one size carried through" : " ");
   }
@@ -534,7 +542,8 @@ void stats_section(const EditorState& s) {
     ImGui::EndTable();
   }
   const Evaluation& e = r->evaluation;
-  ImGui::Text("E_c %.3f  (Vc/Vm %.3f, S %.3f)", e.quality, e.volume_ratio, e.similarity);
+  if (std::isfinite(e.quality)) ImGui::Text("E_c %.3f  (Vc/Vm %.3f, S %.3f)", e.quality, e.volume_ratio, e.similarity);
+  else ImGui::TextWrapped("E_c, Vc/Vm and S: n/a (the model has no faces, so no volume)");
   ImGui::Text("triangles: smallest angle %.1f deg, median aspect %.2f", e.min_angle_degrees, e.median_aspect_ratio);
   const CageChecks& c = e.checks;
   pass_fail("closed", c.closed);

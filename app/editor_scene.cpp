@@ -77,6 +77,7 @@ void EditorScene::upload_deformed(EditorState& s) {
 void EditorScene::upload_model(const EditorState& s) {
   if (!s.model) {
     model_.clear();
+    model_points_.clear();
     uploaded_model_ = nullptr;
     return;
   }
@@ -85,6 +86,10 @@ void EditorScene::upload_model(const EditorState& s) {
     model_.update_colors(colors);
   } else {
     model_.upload_smooth(*s.model, colors, legend::kModel);
+    // A model without faces (a point cloud) is drawn as its points.
+    render::LineData points;
+    if (s.model->F.rows() == 0) render::add_mesh_points(*s.model, legend::kModel, points);
+    model_points_.upload(points.points, points.colors);
     uploaded_model_ = s.model.get();
   }
 }
@@ -185,6 +190,7 @@ void EditorScene::draw(const EditorState& s, float aspect) {
     const render::TriangleBatch& m = deformed ? deformed_ : model_;
     renderer_.draw_shaded(m);
     if (l.wireframe) renderer_.draw_wireframe(m, legend::kWire);
+    if (!deformed) renderer_.draw_points(model_points_, 3.0f);
   }
   if (l.voxels) {
     if (l.voxels_surface) renderer_.draw_voxels(voxels_surface_, frame_, slice, s.voxel_shrink);

@@ -48,6 +48,7 @@ class EditorScene {
 
   render::Renderer renderer_;
   render::TriangleBatch model_;
+  render::LineBatch model_points_;  // a model without faces: its points
   const Mesh* uploaded_model_ = nullptr;
   render::VoxelBatch voxels_surface_, voxels_inner_, voxels_outer_, inner_groups_, broad_groups_;
   render::LineBatch obbs_;
