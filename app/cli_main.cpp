@@ -40,14 +40,6 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "name 0.685", or "name n/a" when the model has no volume (no faces: a point cloud).
-std::string measure(const char* name, double value) {
-  char text[64];
-  if (std::isfinite(value)) std::snprintf(text, sizeof text, "%s %.3f", name, value);
-  else std::snprintf(text, sizeof text, "%s n/a", name);
-  return text;
-}
-
 void note_point_cloud(const std::string& path, const Mesh& model) {
   if (model.F.rows() == 0)
     std::fprintf(stderr, "cagekit-cli: note: '%s' has no faces: its points are caged as a point cloud, and the "
@@ -192,7 +184,7 @@ int run_generate(int argc, char** argv) {
               g.x(), g.y(), g.z(), !result.auto_sized ? "" : result.auto_finalists.empty() ? ", auto" : ", auto, better of 2 sizes", result.parts.broad_parts,
               result.parts.narrow_parts, result.union_path.c_str(),
               result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(),
-              measure("E_c", e.quality).c_str(), total,
+              measure_text("E_c", e.quality).c_str(), total,
               e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
   if (!result.vertex_budget_met && (!opt.refine || opt.delta < 0.0))
     std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: refinement is off "
@@ -230,8 +222,8 @@ int run_evaluate(int argc, char** argv) {
     write_file_atomically(report_path, evaluation_report_json(model.info, cage_path, e, ms));
   note_point_cloud(mesh_path, model.mesh);
   std::printf("%s in %s: cage %d vertices, %d faces, %s, %s, %s; %s\n", mesh_path.c_str(), cage_path.c_str(),
-              e.cage_vertices, e.cage_faces, measure("volume ratio", e.volume_ratio).c_str(),
-              measure("S", model.mesh.F.rows() > 0 ? e.similarity : NAN).c_str(), measure("E_c", e.quality).c_str(),
+              e.cage_vertices, e.cage_faces, measure_text("volume ratio", e.volume_ratio).c_str(),
+              measure_text("S", model.mesh.F.rows() > 0 ? e.similarity : NAN).c_str(), measure_text("E_c", e.quality).c_str(),
               e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
   return e.checks.all_pass() ? 0 : 3;
 }

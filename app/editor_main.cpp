@@ -423,12 +423,12 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
           ui.panel_hidden ? 0 : 1, s.layers.model ? 1 : 0, s.layers.voxels ? 1 : 0, s.layers.inner_groups ? 1 : 0,
           s.layers.obbs ? 1 : 0);
   if (s.result) appendf(out, "result_vertices %d\n", int(s.result->cage.V.rows()));
-  std::string error = s.error.empty() ? "-" : s.error.substr(0, 160);
-  std::replace(error.begin(), error.end(), '\n', ' ');
-  appendf(out, "error %s\n", error.c_str());
-  std::string warning = s.model_warning.empty() ? "-" : s.model_warning.substr(0, 160);
-  std::replace(warning.begin(), warning.end(), '\n', ' ');
-  appendf(out, "model_warning %s\n", warning.c_str());
+  auto one_line = [](const std::string& text) {  // "-" for none, at most 160 characters
+    std::string line = text.empty() ? "-" : text.substr(0, 160);
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    return line;
+  };
+  appendf(out, "error %s\nmodel_warning %s\n", one_line(s.error).c_str(), one_line(s.model_warning).c_str());
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
   appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
           s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());

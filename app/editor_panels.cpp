@@ -58,14 +58,6 @@ const char* kShortcutsText =
 
 namespace {
 
-// "E_c 0.685", or "E_c n/a" for a model without faces (no volume to measure).
-std::string measured(const char* name, double value) {
-  char text[64];
-  if (std::isfinite(value)) std::snprintf(text, sizeof text, "%s %.3f", name, value);
-  else std::snprintf(text, sizeof text, "%s n/a", name);
-  return text;
-}
-
 const char* kFormats[] = {"OBJ", "OFF", "PLY", "STL"};
 const char* kFormatExt[] = {".obj", ".off", ".ply", ".stl"};
 const char* kExportSuffix[] = {"_cage", "_deformed", "_deformed_cage"};  // per export target
@@ -485,7 +477,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   for (size_t i = 0; i < 2; ++i) {
     if (i < finalists.size())
       ImGui::TextDisabled("%s %.4g: %d vertices, %s", i == 0 ? "kept" : "tried", finalists[i]->voxel_size,
-                          finalists[i]->cage_vertices, measured("E_c", finalists[i]->quality).c_str());
+                          finalists[i]->cage_vertices, measure_text("E_c", finalists[i]->quality).c_str());
     else
       ImGui::TextDisabled(i == 0 && s.result && s.result->auto_sized ? "one size carried through" : " ");
   }
@@ -869,7 +861,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     if (std::isfinite(s.result->evaluation.volume_ratio))
       ImGui::TextColored(colour, "%s: %d vertices, volume ratio %.3f, E_c %.3f", what, int(s.result->cage.V.rows()),
                          s.result->evaluation.volume_ratio, s.result->evaluation.quality);
-    else  // no faces (a point cloud, not drawn): no volume to compare
+    else  // no faces (a point cloud, drawn as its points): no volume to compare
       ImGui::TextColored(colour, "%s: %d vertices around the model's points (the model has no faces: no volume "
                          "ratio or E_c)", what, int(s.result->cage.V.rows()));
     ImGui::PopTextWrapPos();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 #include <limits>
 
@@ -54,6 +55,13 @@ TriangleQuality triangle_quality(const Mesh& mesh) {
   std::nth_element(aspect.begin(), aspect.begin() + aspect.size() / 2, aspect.end());
   q.median_aspect_ratio = aspect[aspect.size() / 2];
   return q;
+}
+
+std::string measure_text(const char* name, double value) {
+  char text[64];
+  if (std::isfinite(value)) std::snprintf(text, sizeof text, "%s %.3f", name, value);
+  else std::snprintf(text, sizeof text, "%s n/a", name);
+  return text;
 }
 
 ModelMeasure measure_model(const Mesh& model) {

@@ -1,5 +1,7 @@
 // Cage quality E_c (paper, section 4) and the enclosure checks.
 #pragma once
+#include <string>
+
 #include "core/mesh/cage_checks.hpp"
 #include "core/mesh/mesh.hpp"
 #include "core/evaluate/shape_similarity.hpp"
@@ -21,6 +23,10 @@ struct Evaluation {
 };
 
 Evaluation evaluate_cage(const Mesh& cage, const Mesh& model);
+
+// "name 0.685" (3 decimals), or "name n/a" for a measure that is not defined (NaN: the model has
+// no faces, so no volume), for printing.
+std::string measure_text(const char* name, double value);
 
 // What E_c needs of the model, computed once when several cages are compared.
 struct ModelMeasure {

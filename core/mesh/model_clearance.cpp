@@ -451,11 +451,10 @@ ModelClearance::ModelClearance(const Mesh& model, double cell_size) : impl_(std:
   std::vector<uint32_t> faces;
   faces.reserve(size_t(model.F.rows()));
   for (Eigen::Index f = 0; f < model.F.rows(); ++f) {
-    const Point a = P(vertex(model, model.F(f, 0))), b = P(vertex(model, model.F(f, 1))), c = P(vertex(model, model.F(f, 2)));
     if (flat[size_t(f)]) {
       // Kept as its corner points: a degenerate triangle lies in the model's other faces or
       // is a sliver whose points must still be avoided.
-      m.points.insert(m.points.end(), {a, b, c});
+      for (int k = 0; k < 3; ++k) m.points.push_back(P(vertex(model, model.F(f, k))));
     } else {
       faces.push_back(uint32_t(f));
     }
