@@ -369,9 +369,21 @@ int run_animate(int argc, char** argv) {
     check_writable(out_path);
   }
   if (!report_path.empty()) check_writable(report_path);
-  for (const std::string& input : {mesh_path, cage_path})
+  std::vector<std::string> inputs{mesh_path, cage_path};
+  if (!animation_path.empty()) inputs.push_back(animation_path);
+  for (const auto& key : keys) inputs.push_back(key.second);
+  for (const std::string& input : inputs)
     if (same_file(out_path, input) || (!report_path.empty() && same_file(report_path, input)))
       throw Error("cannot write over the input '" + input + "': give the output another name");
+  if (to_folder) {  // frames already there would be overwritten or left stale beside the new ones
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(out_path, ec)) {
+      const std::string name = entry.path().filename().string();
+      if ((name.rfind("frame_", 0) == 0 || name.rfind("cage_", 0) == 0) && entry.path().extension() == ".obj")
+        throw Error("the folder '" + out_path + "' already holds frames (" + name +
+                    "): give a new or empty folder, or remove its frame_*.obj and cage_*.obj files");
+    }
+  }
 
   const double t0 = now_ms();
   const Loaded model = load(mesh_path), cage = load(cage_path);
@@ -379,6 +391,9 @@ int run_animate(int argc, char** argv) {
   if (!animation_path.empty()) animation = load_animation(animation_path, animation.cage_vertices(), animation.cage_faces());
   for (const auto& [t, pose] : keys) animation.set_key(t, pose_of(cage.mesh, cage_path, pose));
   if (interpolation_given || animation_path.empty()) animation.interpolation = interpolation;
+  check_export_size(animation, fps, model.mesh.V.rows(), model.mesh.F.rows(), !to_folder,
+                    bind.coordinates == Coordinates::MeanValue && animation.interpolation == Interpolation::Linear,
+                    out_path);
   const double t1 = now_ms();
   const CageDeformer deformer(cage.mesh, model.mesh.V, bind);
   const double t2 = now_ms();

@@ -40,10 +40,13 @@ double timeline_length(const AnimationState& a) {
   return std::max(2.0, a.animation.empty() ? 0.0 : a.animation.end() + 1.0);
 }
 
+bool animation_unsaved(const EditorState& s) { return !s.anim.animation.empty() && s.anim.animation != s.anim.saved; }
+
 void reset_animation(EditorState& s) {
   AnimationState& a = s.anim;
   const Mesh* cage = s.deform.rest.get();
   a.animation = cage ? CageAnimation(int(cage->V.rows()), int(cage->F.rows())) : CageAnimation();
+  a.saved = a.animation;
   a.time = 0.0;
   a.playing = false;
   a.status.clear();
@@ -160,6 +163,7 @@ void save_animation_file(EditorState& s) {
   try {
     const std::string path = s.anim.file + ".json";
     save_animation(s.anim.animation, path);
+    s.anim.saved = s.anim.animation;
     s.anim.status = "saved " + path;
   } catch (const std::exception& e) {
     s.anim.status = e.what();
@@ -173,6 +177,7 @@ void load_animation_file(EditorState& s) {
     CageAnimation loaded = load_animation(path, int(s.deform.rest->V.rows()), int(s.deform.rest->F.rows()));
     push_undo(s, s.deform.cage);
     s.anim.animation = std::move(loaded);  // only once it read whole: a bad file keeps the keys
+    s.anim.saved = s.anim.animation;
     s.anim.status = "loaded " + path + ": " + std::to_string(s.anim.animation.keys().size()) + " keys";
     set_animation_time(s, s.anim.animation.start());
   } catch (const std::exception& e) {

@@ -12,6 +12,8 @@ double timeline_length(const AnimationState& a);
 // Every frame (UI thread): playback advances the time and poses the cage; an edit made while the
 // time sits on a key goes into that key (once the gesture or tool is over).
 void update_animation(EditorState& s);
+// Keys that the animation's .json does not hold (none saved yet, or changed since the save or load).
+bool animation_unsaved(const EditorState& s);
 // A new binding of another cage: the animation starts over for it (same cage: kept).
 void reset_animation(EditorState& s);
 // Moves the time (stops playback) and poses the cage there when there are keys.

@@ -414,7 +414,7 @@ int first_selected(const EditorState& s) {
 }
 
 void confirm_discard_edits(EditorState& s, std::function<void()> action) {
-  if (!deform_edited(s)) {
+  if (!deform_edited(s) && !animation_unsaved(s)) {
     action();
     return;
   }

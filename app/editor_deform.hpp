@@ -29,9 +29,10 @@ bool deform_edited(const EditorState& s); // the cage is off its rest positions:
 int selected_count(const EditorState& s);
 int first_selected(const EditorState& s); // -1 if none
 
-// Runs `action` now when there are no edits; otherwise asks first (modal, see draw_panels).
+// Runs `action` now when nothing would be lost; otherwise asks first (modal, see draw_panels).
+// Lost would be: cage edits (the cage off rest) and animation keys not saved to their .json.
 void confirm_discard_edits(EditorState& s, std::function<void()> action);
-// Quits, after asking when the cage has edits (Ctrl+Q, the menu, the window's close button).
+// Quits, after asking when there is unsaved work (Ctrl+Q, the menu, the window's close button).
 void request_quit(EditorState& s);
 
 // Sets the current cage positions and updates the model: one weight column per moved vertex

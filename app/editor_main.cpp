@@ -430,6 +430,7 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   };
   appendf(out, "error %s\nmodel_warning %s\n", one_line(s.error).c_str(), one_line(s.model_warning).c_str());
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
+  appendf(out, "anim_unsaved %d\ncage_edited %d\n", animation_unsaved(s) ? 1 : 0, deform_edited(s) ? 1 : 0);
   appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
           s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());
   if (deform_bound(s)) {

@@ -781,26 +781,33 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   DeformState& d = s.deform;
   if (d.ask_discard) {
     d.ask_discard = false;
-    ImGui::OpenPopup("Discard cage edits?");
+    ImGui::OpenPopup("Discard unsaved work?");
     ui.discard_opened_frame = ImGui::GetFrameCount();
   }
   centre_next_dialog();
-  if (!ImGui::BeginPopupModal("Discard cage edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!ImGui::BeginPopupModal("Discard unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ui.dialog = "discard";
   // Keys count from the frame after the dialog opened: the Enter that submitted a path or a
   // voxel size (and so asked) must not also answer, throwing the edits away unseen.
   const bool keys = ImGui::GetFrameCount() > ui.discard_opened_frame;
+  const bool edited = deform_edited(s), unsaved_keys = animation_unsaved(s);
   const int edits = int(d.undo.size());  // as the Deform panel counts
-  if (edits > 0)
-    ImGui::Text("The cage has %d edit%s. Going on throws %s away.", edits, edits == 1 ? "" : "s", edits == 1 ? "it" : "them");
-  else
-    ImGui::Text("The cage is deformed (loaded so). Going on throws that away.");
-  ImGui::TextDisabled("(A new model or a new cage replaces the edited one; quitting ends them.)");
-  if (!d.exported_to.empty() && d.exported_cage.rows() == d.cage.rows() && d.exported_cage == d.cage)
-    ImGui::TextDisabled("This deformation is exported: %s", d.exported_to.c_str());
-  else
-    ImGui::TextDisabled("Export the deformed model or cage first to keep the edits.");
-  if (ImGui::Button("Discard edits (Enter)") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false))) {
+  ImGui::TextUnformatted("Going on throws this away:");
+  if (edited) {
+    if (edits > 0) ImGui::BulletText("the cage's pose: %d edit%s", edits, edits == 1 ? "" : "s");
+    else ImGui::BulletText("the cage's pose (loaded so)");
+    if (!d.exported_to.empty() && d.exported_cage.rows() == d.cage.rows() && d.exported_cage == d.cage)
+      ImGui::TextDisabled("  this pose is exported: %s", d.exported_to.c_str());
+    else
+      ImGui::TextDisabled("  export the deformed model or cage to keep it");
+  }
+  if (unsaved_keys) {
+    const int n = int(s.anim.animation.keys().size());
+    ImGui::BulletText("the animation: %d key%s, not saved to %s.json", n, n == 1 ? "" : "s",
+                      file_name(s.anim.file).c_str());
+  }
+  ImGui::TextDisabled("(A new model or a new cage replaces the cage and its animation; quitting ends them.)");
+  auto go_on = [&]() {
     auto action = std::move(d.pending_discard);
     d.pending_discard = nullptr;
     d.undo.clear();
@@ -808,7 +815,23 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
     if (deform_bound(s)) set_cage_positions(s, d.rest->V, true);
     ImGui::CloseCurrentPopup();
     if (action) action();
+  };
+  if (unsaved_keys) {
+    if (ImGui::Button("Save animation, then go on")) {
+      save_animation_file(s);
+      if (animation_unsaved(s)) {  // the save failed (its error is in the Animation panel): stay
+        s.error = "the animation was not saved: " + s.anim.status;
+        d.pending_discard = nullptr;
+        ImGui::CloseCurrentPopup();
+      } else {
+        go_on();
+      }
+    }
+    hook_item(ui, "discard_save");
+    ImGui::SameLine();
   }
+  if (ImGui::Button("Discard (Enter)") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false)))
+    go_on();
   ImGui::SameLine();
   if (ImGui::Button("Keep editing") || (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false))) {
     d.pending_discard = nullptr;

@@ -166,6 +166,7 @@ struct DeformState {
 // The cage animation of deform mode (editor_animation.hpp): keys, the current time, playback.
 struct AnimationState {
   CageAnimation animation;       // of the bound cage (reset when another cage is bound)
+  CageAnimation saved;           // as last saved to or loaded from its .json (or started empty)
   double time = 0.0;             // seconds
   bool playing = false, loop = true;
   float fps = 24.0f;

@@ -151,6 +151,17 @@ TEST(CageAnimation, FileRoundTripsAndBadFilesAreRefused) {
     EXPECT_EQ(b.keys()[k].time, a.keys()[k].time);
     EXPECT_EQ(b.keys()[k].pose, a.keys()[k].pose);  // 17 digits: the same doubles
   }
+  // Equality is what tells the editor the keys are saved: the file's keys are, a changed one is not.
+  EXPECT_TRUE(b == a);
+  CageAnimation changed = b;
+  Points pose = changed.keys()[1].pose;
+  pose(0, 0) = std::nextafter(pose(0, 0), 1e300);
+  changed.set_key(changed.keys()[1].time, pose);
+  EXPECT_TRUE(changed != a);
+  changed.interpolation = Interpolation::Linear;
+  changed.set_key(changed.keys()[1].time, a.keys()[1].pose);
+  EXPECT_TRUE(changed != a);  // the interpolation differs
+  EXPECT_TRUE(CageAnimation(nv, nf) != CageAnimation(nv + 1, nf));
   const std::string good = animation_to_json(a);
   auto refused = [&](const std::string& text, const std::string& says, int vertices, int faces) {
     try {

@@ -191,6 +191,43 @@ TEST(Cli, AnimateWritesGlbAndFramesAndRefusesBadKeys) {
   EXPECT_FALSE(fs::exists(never));
 }
 
+// Issue 29: an output folder that holds inputs or earlier frames is refused (nothing changes in
+// it), and so is a frame count no export can take, before any binding.
+TEST(Cli, AnimateRefusesAFolderWithFramesAndAHugeFrameCount) {
+  const fs::path cage = scratch() / "anim2-cage.off", pf = scratch() / "anim2-pf";
+  fs::remove_all(pf);
+  fs::create_directories(pf);
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
+  cagekit::Mesh c = cagekit::load_mesh(cage.string());
+  cagekit::save_mesh(c, (pf / "cage_0000.obj").string());
+  c.V.row(2) += Eigen::RowVector3d(0.05, 0.05, 0.0);
+  const fs::path pose = pf / "frame_0001.obj";
+  cagekit::save_mesh(c, pose.string());
+  const std::string pose_before = slurp(pose), rest_before = slurp(pf / "cage_0000.obj");
+  std::string err;
+  // The bug: the pose and the rest cage, inputs in the output folder, were overwritten by frames.
+  EXPECT_EQ(run("animate " + cow + " " + (pf / "cage_0000.obj").string() + " --key 1 " + pose.string() + " -o " +
+                pf.string() + "/ --cage-frames", &err), 1);
+  EXPECT_NE(err.find("already holds frames"), std::string::npos) << err;
+  EXPECT_EQ(slurp(pose), pose_before);
+  EXPECT_EQ(slurp(pf / "cage_0000.obj"), rest_before);
+  EXPECT_EQ(std::distance(fs::directory_iterator(pf), fs::directory_iterator()), 2);
+  // 1e9 s at 24 fps: 2.4e10 frames. Refused at once, whatever the output.
+  const fs::path out = scratch() / "anim2-out", glb = scratch() / "anim2.glb";
+  fs::remove_all(out);
+  fs::remove(glb);
+  const std::string keys = " --key 0 " + cage.string() + " --key 1e9 " + pose.string();
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + keys + " -o " + out.string() + "/", &err), 1);
+  EXPECT_NE(err.find("frames, more than the 100000"), std::string::npos) << err;
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + keys + " --interpolation smooth -o " + glb.string(), &err), 1);
+  EXPECT_NE(err.find("frames"), std::string::npos) << err;
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + keys + " --coordinates green -o " + glb.string(), &err), 1);
+  EXPECT_FALSE(fs::exists(glb));
+  EXPECT_FALSE(fs::exists(out / "frame_0000.obj"));
+  // Linear mean value coordinates need one target per key only: the long span is fine there.
+  EXPECT_EQ(run("animate " + cow + " " + cage.string() + keys + " -o " + glb.string(), &err), 0) << err;
+}
+
 TEST(Cli, DeformRefusesACageWithOtherVerticesOrFaces) {
   const fs::path cage = scratch() / "cow-cage2.off", other = scratch() / "other.off", out = scratch() / "never2.off";
   ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);

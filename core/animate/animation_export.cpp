@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
 #include <tiny_gltf.h>
 
@@ -71,6 +72,49 @@ int add_positions(tinygltf::Model& m, const Points& p) {
 
 }  // namespace
 
+int64_t frame_count(const CageAnimation& animation, double fps) {
+  if (animation.empty() || !(fps > 0.0)) return 0;
+  const double whole = std::floor((animation.end() - animation.start()) * fps + 1e-9);
+  if (!(whole < 1e15)) return std::numeric_limits<int64_t>::max();
+  const int64_t frames = int64_t(whole) + 1;
+  return frames + (animation.start() + double(frames - 1) / fps < animation.end() - 1e-9 ? 1 : 0);
+}
+
+void check_export_size(const CageAnimation& animation, double fps, int64_t model_vertices, int64_t model_faces,
+                       bool glb, bool exact, const std::string& folder) {
+  const int64_t frames = frame_count(animation, fps);
+  const double span = animation.end() - animation.start();
+  auto gb = [](double bytes) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g GB", bytes / 1e9);
+    return std::string(buf);
+  };
+  if (frames > kMaxExportFrames && !(glb && exact))
+    throw Error("the animation spans " + std::to_string(span) + " s: at " + std::to_string(fps) + " fps that is " +
+                (frames == std::numeric_limits<int64_t>::max() ? std::string("too many") : std::to_string(frames)) +
+                " frames, more than the " + std::to_string(kMaxExportFrames) +
+                " an export takes; lower the frame rate or the keys' times");
+  if (glb) {
+    // Positions as float per sample, and a weight per sample and target in the animation.
+    const double samples = exact ? double(animation.keys().size()) : double(frames);
+    const double bytes = samples * double(model_vertices) * 12.0 + samples * samples * 4.0 + double(model_faces) * 12.0;
+    if (bytes > 2147483648.0)
+      throw Error("the .glb would take about " + gb(bytes) + " (" + std::to_string(int64_t(samples)) +
+                  " morph targets of " + std::to_string(model_vertices) +
+                  " vertices), more than 2 GB; lower the frame rate, shorten the animation, or export OBJ frames");
+    return;
+  }
+  // An OBJ frame: about 36 bytes a vertex line, 22 a face line.
+  const double bytes = double(frames) * (double(model_vertices) * 36.0 + double(model_faces) * 22.0);
+  std::error_code ec;
+  std::filesystem::path at = folder.empty() ? std::filesystem::path(".") : std::filesystem::path(folder);
+  while (!at.empty() && !std::filesystem::exists(at, ec)) at = at.parent_path();
+  const std::filesystem::space_info space = std::filesystem::space(at.empty() ? "." : at, ec);
+  if (!ec && bytes > double(space.available))
+    throw Error("the " + std::to_string(frames) + " OBJ frames would take about " + gb(bytes) + ", the disk has " +
+                gb(double(space.available)) + " free; lower the frame rate or shorten the animation");
+}
+
 std::vector<double> frame_times(const CageAnimation& animation, double fps) {
   std::vector<double> times;
   if (animation.empty() || !(fps > 0.0)) return times;
@@ -85,6 +129,7 @@ AnimationExport export_glb(const Mesh& model, const CageDeformer& deformer, cons
   check_exportable(model, deformer, animation, fps);
   AnimationExport out;
   out.exact = deformer.coordinates() == Coordinates::MeanValue && animation.interpolation == Interpolation::Linear;
+  check_export_size(animation, fps, model.V.rows(), model.F.rows(), true, out.exact);
   std::vector<double> times;
   if (out.exact)
     for (const CageKey& k : animation.keys()) times.push_back(k.time);
@@ -175,6 +220,7 @@ AnimationExport export_glb(const Mesh& model, const CageDeformer& deformer, cons
 AnimationExport export_obj_frames(const Mesh& model, const CageDeformer& deformer, const CageAnimation& animation,
                                   double fps, const std::string& folder, bool cage_frames) {
   check_exportable(model, deformer, animation, fps);
+  check_export_size(animation, fps, model.V.rows(), model.F.rows(), false, false, folder);
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (!std::filesystem::is_directory(folder, ec)) throw Error("cannot write to '" + folder + "': not a folder");

@@ -22,6 +22,17 @@ struct AnimationExport {
 // span is not a whole number of frames, the last frame is at the last key, closer to the one
 // before it.
 std::vector<double> frame_times(const CageAnimation& animation, double fps);
+// How many times frame_times gives, without making them (0 without keys or fps).
+int64_t frame_count(const CageAnimation& animation, double fps);
+
+// At most this many frames (69 minutes at 24 fps) in an export.
+constexpr int64_t kMaxExportFrames = 100000;
+// Checks, before any work, that an export of `animation` on a model of `model_vertices` vertices
+// and `model_faces` faces fits: at most kMaxExportFrames frames; a .glb (`glb`, exact when `exact`:
+// one target per key) of at most 2 GiB; OBJ frames (into `folder`) within the free space of its
+// disk. Error saying how many frames and bytes it would take and what to change otherwise.
+void check_export_size(const CageAnimation& animation, double fps, int64_t model_vertices, int64_t model_faces,
+                       bool glb, bool exact, const std::string& folder = ".");
 
 // `model` bound to the animation's cage by `deformer`. Mean value coordinates with linear
 // interpolation: one morph target per key (the deformation is linear in the cage, so glTF's

@@ -44,6 +44,17 @@ int CageAnimation::set_key(double time, const Points& pose) {
   return index;
 }
 
+bool CageAnimation::operator==(const CageAnimation& other) const {
+  if (vertices_ != other.vertices_ || faces_ != other.faces_ || interpolation != other.interpolation ||
+      keys_.size() != other.keys_.size())
+    return false;
+  for (size_t k = 0; k < keys_.size(); ++k) {
+    const CageKey &a = keys_[k], &b = other.keys_[k];
+    if (a.time != b.time || a.pose.rows() != b.pose.rows() || a.pose != b.pose) return false;
+  }
+  return true;
+}
+
 void CageAnimation::remove_key(int index) {
   if (index < 0 || index >= int(keys_.size())) throw Error("no key " + std::to_string(index));
   keys_.erase(keys_.begin() + index);

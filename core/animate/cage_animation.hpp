@@ -51,6 +51,11 @@ class CageAnimation {
   // exactly. Error when there are no keys.
   Points pose_at(double time) const;
 
+  // Same cage counts, interpolation and keys (times and poses bit for bit): what tells whether
+  // the animation changed since it was saved.
+  bool operator==(const CageAnimation& other) const;
+  bool operator!=(const CageAnimation& other) const { return !(*this == other); }
+
  private:
   int vertices_ = 0, faces_ = 0;
   std::vector<CageKey> keys_;  // strictly increasing times

@@ -103,11 +103,32 @@ read -r OX OY <<< "$(state anim_frames)"
 click_at "$OX" "$OY"; sleep 0.2
 for _ in $(seq 100); do [[ -e "${BASE}_frames/frame_0024.obj" ]] && break; sleep 0.1; done
 snap 2-exported
+
+echo "bug 1 (issue 25): the cage at rest on the first key, keys not saved: Ctrl+Q asks, naming the animation"
+xdotool mousemove --window "$WIN" 820 120
+press Down; press Down
+wait_state anim_time 0.000 10
+wait_state cage_edited 0 10
+wait_state anim_unsaved 1 10
 press ctrl+q
-wait_state dialog discard 10   # the cage was edited: asked first
-press Return
+wait_state dialog discard 10
+snap 3-discard-keys
+press Escape   # keep editing: nothing lost
+wait_state dialog none 10
+wait_state anim_keys 2 10
+echo "Ctrl+Q again, 'Save animation, then go on': the keys are saved, then the editor quits"
+press ctrl+q
+wait_state dialog discard 10
+read -r SVX SVY <<< "$(state discard_save)"
+[[ -n "$SVX" ]] || fail "the discard dialog offers no Save of the animation"
+click_at "$SVX" "$SVY"
 wait_quit
 PID=
+python3 - "$BASE.json" <<'PY' || fail "$BASE.json does not hold the two keys"
+import json, sys
+a = json.load(open(sys.argv[1]))
+sys.exit(0 if len(a["keys"]) == 2 else 1)
+PY
 
 [[ "$(head -c 4 "$BASE.glb")" == glTF ]] || fail "$BASE.glb is not a glTF binary"
 N=$(ls "${BASE}_frames" | wc -l)
