@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cerrno>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -13,6 +16,7 @@
 #include "core/animate/cage_animation.hpp"
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/cage_folds.hpp"
+#include "core/edit/edit_script.hpp"
 #include "core/evaluate/evaluate.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -33,6 +37,8 @@ const char* kUsage =
     "  cagekit-cli animate MESH CAGE (--key T POSE ... | --animation A.json) -o OUT.glb | -o FOLDER/\n"
     "                       [--fps N] [--interpolation linear|smooth] [--coordinates mvc|green]\n"
     "                       [--cage-frames] [--report R.json]\n"
+    "  cagekit-cli edit MESH CAGE -o OUT.(obj|off|ply|stl) --ops OPS.json [--mirror auto|x|y|z|off]\n"
+    "                       [--mirror-tolerance F] [--report R.json]\n"
     "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
     "             1 bad input or failure (message on stderr); 2 bad command line (any bad option value)\n";
 
@@ -428,6 +434,110 @@ int run_animate(int argc, char** argv) {
   return 0;
 }
 
+// Applies OPS.json's edits to CAGE in order and writes the result when it passes every check.
+int run_edit(int argc, char** argv) {
+  std::string mesh_path, cage_path, out_path, report_path, ops_path, mirror = "off";
+  double tolerance = 0.02;  // of the model's bounding-box diagonal
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-o" || a == "--output") out_path = value();
+    else if (a == "--report") report_path = value();
+    else if (a == "--ops") ops_path = value();
+    else if (a == "--mirror") {
+      mirror = value();
+      if (mirror != "auto" && mirror != "x" && mirror != "y" && mirror != "z" && mirror != "off")
+        throw UsageError("--mirror takes auto, x, y, z or off, got '" + mirror + "'");
+    } else if (a == "--mirror-tolerance") {
+      tolerance = parse_number(a, value());
+      if (!(tolerance >= 0.0) || tolerance > 1.0) throw UsageError("--mirror-tolerance needs a fraction of the model's size, 0 to 1");
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (mesh_path.empty()) mesh_path = a;
+    else if (cage_path.empty()) cage_path = a;
+    else throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (cage_path.empty()) throw UsageError("edit needs MESH and CAGE");
+  if (out_path.empty()) throw UsageError("edit needs -o OUT");
+  if (ops_path.empty()) throw UsageError("edit needs --ops OPS.json");
+  check_writable(out_path);
+  if (!report_path.empty()) check_writable(report_path);
+  for (const std::string& input : {mesh_path, cage_path, ops_path})
+    if (same_file(out_path, input) || (!report_path.empty() && same_file(report_path, input)))
+      throw Error("cannot write over the input '" + input + "': give the output another name");
+  if (!report_path.empty() && same_file(report_path, out_path)) throw Error("the report and the cage are the same file");
+
+  const double t0 = now_ms();
+  const Loaded model = load(mesh_path), cage = load(cage_path);
+  if (cage.mesh.F.rows() == 0) throw Error("'" + cage_path + "' has no faces: a cage must be a closed triangle mesh");
+  std::ifstream in(ops_path, std::ios::binary);
+  if (!in) throw Error("cannot read '" + ops_path + "': " + std::strerror(errno));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<EditOp> ops = parse_edit_ops(text.str(), ops_path);
+
+  std::optional<MirrorPlane> plane;
+  const double diag = bounding_diagonal(model.mesh.V);
+  if (mirror != "off") {
+    const int axis = mirror == "auto" ? best_mirror_axis(cage.mesh.V, model.mesh.V, tolerance * diag)
+                                      : mirror == "x" ? 0 : mirror == "y" ? 1 : 2;
+    plane = axis_mirror_plane(model.mesh.V, axis);
+    mirror = std::string(1, "xyz"[axis]);
+  }
+  // Every op's result is kept: when the last fails a check, the op that broke it is named.
+  std::vector<Mesh> states{cage.mesh};
+  int mirrored = 0;
+  for (size_t n = 0; n < ops.size(); ++n) {
+    bool was_mirrored = false;
+    try {
+      states.push_back(apply_edit_op(states.back(), ops[n], plane, tolerance * diag, &was_mirrored).cage);
+    } catch (const EditRefused& e) {
+      const std::string where = "'" + ops_path + "', op " + std::to_string(n + 1) + " (" + edit_op_name(ops[n].kind) + ")";
+      if (e.names_nothing) throw Error(where + ": " + e.what());
+      std::fprintf(stderr, "cagekit-cli: %s refused: %s; nothing written\n", where.c_str(), e.what());
+      return 3;
+    }
+    mirrored += was_mirrored ? 1 : 0;
+  }
+  const CageChecks final_checks = check_cage(states.back(), model.mesh);
+  const double t1 = now_ms();
+  int broke = 0;  // the op after the last state that passed (0: none broke it)
+  std::string broke_what;
+  if (!final_checks.all_pass()) {
+    int last_good = -1;
+    for (int k = int(states.size()) - 2; k >= 0 && last_good < 0; --k)
+      if (check_cage(states[size_t(k)], model.mesh).all_pass()) last_good = k;
+    broke = last_good + 1;
+    broke_what = final_checks.failures();
+  }
+  if (!report_path.empty()) {
+    std::ostringstream j;
+    j << "{\"model\": {\"vertices\": " << model.info.vertices << ", \"faces\": " << model.info.faces
+      << "}, \"cage\": {\"vertices\": " << cage.mesh.V.rows() << ", \"faces\": " << cage.mesh.F.rows()
+      << "}, \"ops\": " << ops.size() << ", \"mirror\": \"" << mirror << "\", \"mirrored_ops\": " << mirrored
+      << ", \"result\": {\"vertices\": " << states.back().V.rows() << ", \"faces\": " << states.back().F.rows()
+      << "}, \"checks\": {\"all_pass\": " << (final_checks.all_pass() ? "true" : "false") << ", \"failures\": \""
+      << broke_what << "\", \"broken_by_op\": " << broke << "}, \"written\": "
+      << (final_checks.all_pass() ? "true" : "false") << ", \"timings_ms\": {\"total\": " << t1 - t0 << "}}\n";
+    write_file_atomically(report_path, j.str());
+  }
+  if (!final_checks.all_pass()) {
+    if (broke == 0)
+      std::fprintf(stderr, "cagekit-cli: the input cage already fails: %s; nothing written\n", broke_what.c_str());
+    else
+      std::fprintf(stderr, "cagekit-cli: '%s', op %d (%s) broke a guarantee: %s; nothing written\n", ops_path.c_str(),
+                   broke, edit_op_name(ops[size_t(broke - 1)].kind), broke_what.c_str());
+    return 3;
+  }
+  save_mesh(states.back(), out_path);
+  std::printf("%s: %zu ops (%d mirrored, mirror %s) -> cage %d vertices, %d faces -> %s; all checks pass\n",
+              cage_path.c_str(), ops.size(), mirrored, mirror.c_str(), int(states.back().V.rows()),
+              int(states.back().F.rows()), out_path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -443,6 +553,7 @@ int main(int argc, char** argv) {
     if (cmd == "evaluate") return run_evaluate(argc - 2, argv + 2);
     if (cmd == "deform") return run_deform(argc - 2, argv + 2);
     if (cmd == "animate") return run_animate(argc - 2, argv + 2);
+    if (cmd == "edit") return run_edit(argc - 2, argv + 2);
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "cagekit-cli: %s\n%s", e.what(), kUsage);

@@ -11,6 +11,7 @@ add_library(core STATIC
   mesh/read_stl.cpp
   mesh/mesh_topology.cpp
   mesh/subdivide.cpp
+  mesh/unit_scale.cpp          # coordinates by a power of two near their size (exact)
   mesh/cage_checks.cpp         # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)
   mesh/model_clearance.cpp     # CGAL (AABB tree, exact predicates)
   # generate/: the method, voxels to refined cage, then tightening
@@ -28,6 +29,10 @@ add_library(core STATIC
   generate/tighten_cage.cpp
   generate/auto_voxel_size.cpp
   generate/generate_cage.cpp
+  # edit/: edits of a cage as a mesh, with vertex maps; mirror partners
+  edit/cage_edit.cpp
+  edit/mirror_pairs.cpp
+  edit/edit_script.cpp         # the ops file of cagekit-cli edit
   # evaluate/: E_c, its shape similarity, the JSON reports
   evaluate/shape_similarity.cpp
   evaluate/evaluate.cpp

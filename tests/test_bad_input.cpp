@@ -189,6 +189,31 @@ std::vector<Case> corpus() {
                  pc.V = test::sphere({0, 0, 0}, 1.0, 4).V;
                  return off_text(pc);
                }(), Expect::Cage});
+  // Issue 29: extreme magnitudes of a real model (crashes and a hang before), and a binary STL
+  // with coordinates up to 2e38 (valid floats: a crash inside the wrap).
+  {
+    const Mesh cow = load_mesh(test::cgal_model("cow.off"));
+    for (const char* scale : {"1e-300", "1e-30", "1e30", "1e100", "1e149"}) {
+      Mesh m = cow;
+      m.V *= std::stod(scale);
+      c.push_back({std::string("cow_scaled_") + scale + ".off", off_text(m), Expect::Cage});
+    }
+    // Tiny and huge parts in one model: beside the cow, a copy 1e6 times larger.
+    const Mesh mixed = test::concatenate(cow, test::transformed(cow, Mat3::Identity() * 1e6, {3e6, 0, 0}));
+    c.push_back({"cow_mixed_magnitudes.off", off_text(mixed), Expect::Cage});
+    Mesh huge = cow;
+    huge.V *= 2e38 / huge.V.cwiseAbs().maxCoeff();
+    std::string stl(80, ' ');
+    auto put = [&stl](const auto& value) { stl.append(reinterpret_cast<const char*>(&value), sizeof value); };
+    put(uint32_t(huge.F.rows()));
+    for (Eigen::Index f = 0; f < huge.F.rows(); ++f) {
+      for (int k = 0; k < 3; ++k) put(0.0f);  // the normal
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a) put(float(huge.V(huge.F(f, k), a)));
+      put(uint16_t(0));
+    }
+    c.push_back({"cow_2e38.stl", stl, Expect::Cage});
+  }
   return c;
 }
 

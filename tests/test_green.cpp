@@ -156,7 +156,7 @@ TEST_P(GreenReal, FloatWeightsAgreeWithTheReference) {
   for (Eigen::Index p = 0; p < b.model.V.rows(); p += std::max<Eigen::Index>(1, b.model.V.rows() / 150)) {
     const GreenCoordinates ref = green_coordinates(b.cage, vertex(b.model, int(p)));
     worst = std::max(worst, (d.weights().row(p).cast<double>().transpose() - ref.phi).cwiseAbs().maxCoeff());
-    worst = std::max(worst, (d.face_weights().row(p).cast<double>().transpose() - ref.psi).cwiseAbs().maxCoeff() / diag);
+    worst = std::max(worst, (d.face_weights().row(p).cast<double>().transpose() * d.unit() - ref.psi).cwiseAbs().maxCoeff() / diag);
   }
   EXPECT_LT(worst, 1e-5) << GetParam();
 }

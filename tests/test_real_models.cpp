@@ -105,6 +105,28 @@ INSTANTIATE_TEST_SUITE_P(CgalData, PoseStability,
                          ::testing::Values("cow", "elephant", "armadillo", "hand", "dragknob", "tripod", "rotor"),
                          [](const auto& info) { return info.param; });
 
+// Issue 29: a model's cage does not depend on its units. The cow scaled by 1e-100 .. 1e149 (it
+// crashed inside CGAL at 1e100, ran past a minute at 1e-300 and got a 16-vertex hull at 1e-100)
+// gets the cow's cage, scaled: the same counts, the same volume ratio, every check passing. A
+// power of two is the cow's own cage bit for bit (the stages divide by one, exactly).
+TEST(ScaleInvariance, ScaledCowGetsTheCowsCageScaled) {
+  const Mesh cow = load_mesh(cgal_model("cow.off"));
+  const CageResult reference = generate_cage(cow, GenerateOptions{});
+  ASSERT_TRUE(reference.evaluation.checks.all_pass());
+  for (const double scale : {1e-300, 1e-100, 1e-30, 1e30, 1e100, 1e149, 0x1p+200}) {
+    Mesh scaled = cow;
+    scaled.V *= scale;
+    const CageResult r = generate_cage(scaled, GenerateOptions{});
+    EXPECT_TRUE(r.evaluation.checks.all_pass()) << scale << ": " << r.evaluation.checks.failures();
+    EXPECT_EQ(r.cage.V.rows(), reference.cage.V.rows()) << scale;
+    EXPECT_EQ(r.cage.F.rows(), reference.cage.F.rows()) << scale;
+    EXPECT_NEAR(r.evaluation.volume_ratio, reference.evaluation.volume_ratio, 1e-6) << scale;
+    EXPECT_NEAR(r.voxel_size / scale, reference.voxel_size, 1e-9 * reference.voxel_size) << scale;
+    EXPECT_TRUE(r.cage.V.allFinite()) << scale;
+    if (scale == 0x1p+200) EXPECT_TRUE(r.cage.V == reference.cage.V * scale);
+  }
+}
+
 // The same model and options give the same cage, bit for bit, however often they run in one
 // process (the editor regenerates): the union's coordinates came from CGAL's interval
 // approximations, narrowed or not depending on the order CGAL worked in, which follows memory

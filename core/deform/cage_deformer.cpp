@@ -1,4 +1,5 @@
 #include "core/deform/cage_deformer.hpp"
+#include "core/mesh/unit_scale.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -60,9 +61,15 @@ void bind_rows(Eigen::Index np, Eigen::Index columns, const BindOptions& options
 
 }  // namespace
 
-CageDeformer::CageDeformer(const Mesh& cage, const Points& model, const BindOptions& options)
-    : coordinates_(options.coordinates), rest_cage_(cage) {
-  check_bindable_cage(cage);
+CageDeformer::CageDeformer(const Mesh& world_cage, const Points& world_model, const BindOptions& options)
+    : coordinates_(options.coordinates), rest_cage_(world_cage) {
+  check_bindable_cage(world_cage);
+  // Bound at the unit scale (unit_scale.hpp): the weights are scale-free, Green's psi is in
+  // units of `unit_` (face_term makes up for it, see there).
+  unit_ = unit_scale(world_cage.V, world_model);
+  rest_unit_ = scaled_down(world_cage, unit_);
+  const Mesh& cage = rest_unit_;
+  const Points model = unit_ == 1.0 ? world_model : Points(world_model / unit_);
   const Eigen::Index np = model.rows(), nc = cage.V.rows(), nf = cage.F.rows();
   weights_.resize(np, nc);
   if (coordinates_ == Coordinates::MeanValue) {
@@ -96,15 +103,18 @@ Points CageDeformer::deform(const Points& cage_positions) const {
   if (cage_positions.rows() != weights_.cols())
     throw Error("the deformed cage has " + std::to_string(cage_positions.rows()) +
                 " vertices but the bound cage has " + std::to_string(weights_.cols()));
-  const Eigen::MatrixXf c = cage_positions.cast<float>();
+  // At the unit scale, so that float holds any magnitude the readers take.
+  const Eigen::MatrixXf c = (cage_positions / unit_).cast<float>();
   Eigen::MatrixXf out;
   deform_into(c, out);
-  return out.cast<double>();
+  return out.cast<double>() * unit_;
 }
 
 Eigen::Vector3f CageDeformer::face_term(const Eigen::MatrixXf& cage, int j) const {
-  const int a = rest_cage_.F(j, 0), b = rest_cage_.F(j, 1), c = rest_cage_.F(j, 2);
-  return green_face_term(vertex(rest_cage_, a), vertex(rest_cage_, b), vertex(rest_cage_, c),
+  // The stretch of `cage` against the rest cage at the unit scale: `unit_` times the stretch
+  // against the rest cage, which makes psi (bound at the unit scale) act in the cage's units.
+  const int a = rest_unit_.F(j, 0), b = rest_unit_.F(j, 1), c = rest_unit_.F(j, 2);
+  return green_face_term(vertex(rest_unit_, a), vertex(rest_unit_, b), vertex(rest_unit_, c),
                          cage.row(a).transpose().cast<double>(), cage.row(b).transpose().cast<double>(),
                          cage.row(c).transpose().cast<double>())
       .cast<float>();

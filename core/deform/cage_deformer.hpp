@@ -44,7 +44,10 @@ class CageDeformer {
   // weights, or Green's phi).
   const Eigen::MatrixXf& weights() const { return weights_; }
   // Green's psi: #model x #faces (column j multiplies face j's stretched normal); empty for MVC.
+  // A length: in units of unit() (psi in model units is unit() times it; kept so, a float holds
+  // it at any magnitude the readers take).
   const Eigen::MatrixXf& face_weights() const { return face_weights_; }
+  double unit() const { return unit_; }  // unit_scale of the cage and model bound (a power of two)
   int64_t weight_bytes() const { return int64_t(weights_.size() + face_weights_.size()) * int64_t(sizeof(float)); }
 
   // Model positions for the given cage positions (same vertex count as the rest cage; Error
@@ -64,6 +67,8 @@ class CageDeformer {
 
   Coordinates coordinates_ = Coordinates::MeanValue;
   Mesh rest_cage_;
+  Mesh rest_unit_;      // rest_cage_ divided by unit_: what the weights were computed on
+  double unit_ = 1.0;   // unit_scale of the cage and model bound
   Eigen::MatrixXf weights_, face_weights_;
   std::vector<std::vector<int>> vertex_faces_;  // Green: the faces around each cage vertex
   bool encloses_ = true;

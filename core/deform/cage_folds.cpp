@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "core/mesh/cage_checks.hpp"
+#include "core/mesh/unit_scale.hpp"
 
 namespace cagekit {
 
@@ -12,7 +13,9 @@ CageFolds find_cage_folds(const Mesh& rest, const Points& deformed) {
     throw Error("the deformed cage has " + std::to_string(deformed.rows()) + " vertices, the cage " +
                 std::to_string(rest.V.rows()));
   CageFolds folds;
-  Mesh moved{deformed, rest.F};
+  // Each at its unit scale (unit_scale.hpp): the answers are the same, without under- or overflow.
+  const Mesh moved = scaled_down(Mesh{deformed, rest.F}, unit_scale(deformed));
+  const Points rest_unit = rest.V / unit_scale(rest.V);
   folds.intersecting_faces = self_intersecting_faces(moved);
   folds.self_intersecting = !folds.intersecting_faces.empty();
   for (Eigen::Index f = 0; f < rest.F.rows(); ++f) {
@@ -21,7 +24,7 @@ CageFolds find_cage_folds(const Mesh& rest, const Points& deformed) {
                  c = V.row(rest.F(f, 2)).transpose();
       return Vec3((b - a).cross(c - a));
     };
-    if (!(normal(rest.V).dot(normal(deformed)) > 0.0)) folds.inverted_faces.push_back(int(f));
+    if (!(normal(rest_unit).dot(normal(moved.V)) > 0.0)) folds.inverted_faces.push_back(int(f));
   }
   std::set_union(folds.intersecting_faces.begin(), folds.intersecting_faces.end(), folds.inverted_faces.begin(),
                  folds.inverted_faces.end(), std::back_inserter(folds.folded));

@@ -1,4 +1,5 @@
 #include "core/evaluate/evaluate.hpp"
+#include "core/mesh/unit_scale.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -70,8 +71,13 @@ ModelMeasure measure_model(const Mesh& model) {
   return {int(model.V.rows()), volume_moments(outward_oriented(model))};
 }
 
-Evaluation evaluate_cage(const Mesh& cage, const Mesh& model) {
+Evaluation evaluate_cage(const Mesh& world_cage, const Mesh& world_model) {
+  // At the unit scale (unit_scale.hpp): volumes of a model near 1e150 overflow otherwise.
+  const double unit = unit_scale(world_cage.V, world_model.V);
+  const Mesh cage = scaled_down(world_cage, unit), model = scaled_down(world_model, unit);
   Evaluation e = evaluate_quality(cage, measure_model(model));
+  e.model_volume *= unit * unit * unit;
+  e.cage_volume *= unit * unit * unit;
   e.checks = check_cage(cage, model);
   return e;
 }

@@ -8,11 +8,13 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <sstream>
 
 #include "core/mesh/cage_checks.hpp"
 #include "core/generate/convex_hull_cage.hpp"
 #include "core/mesh/mesh_topology.hpp"
 #include "core/mesh/model_clearance.hpp"
+#include "core/mesh/unit_scale.hpp"
 #include "core/generate/voxelize.hpp"
 #include "core/generate/wrap_model.hpp"
 
@@ -85,15 +87,30 @@ void frame_to_world(const OrientedBox& box, VoxelGrid& grid, Decomposition& part
   }
 }
 
+// Multiplies the lengths of the layers by `unit` (a power of two: exact).
+void scale_layers(double unit, OrientedBox& box, VoxelGrid& grid, Decomposition& parts) {
+  auto scale_box = [unit](OrientedBox& b) {
+    b.center *= unit;
+    b.half_extents *= unit;
+  };
+  scale_box(box);
+  grid.frame.origin *= unit;
+  grid.frame.voxel_size *= unit;
+  for (OrientedBox& b : parts.narrow_boxes) scale_box(b);
+}
+
 }  // namespace
 
-VoxelLayers compute_voxel_layers(const Mesh& model, double voxel_size) {
+VoxelLayers compute_voxel_layers(const Mesh& world_model, double voxel_size) {
+  const double unit = unit_scale(world_model.V);  // as generate_cage works
+  const Mesh model = scaled_down(world_model, unit);
   VoxelLayers layers;
   layers.model_box = validated_model_box(model);
-  const Mesh local = world_to_box(layers.model_box, model);  // as generate_cage works
-  layers.grid = voxelize(local, make_voxel_frame(own_frame(layers.model_box), voxel_size));
+  const Mesh local = world_to_box(layers.model_box, model);
+  layers.grid = voxelize(local, make_voxel_frame(own_frame(layers.model_box), voxel_size / unit));
   layers.parts = decompose(local, layers.grid);
   frame_to_world(layers.model_box, layers.grid, layers.parts);
+  scale_layers(unit, layers.model_box, layers.grid, layers.parts);
   return layers;
 }
 
@@ -277,7 +294,10 @@ TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int
 
 }  // namespace
 
-CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, const ProgressCallback& progress) {
+namespace {
+
+// generate_cage on a model whose largest coordinate is about 1 (see unit_scale.hpp).
+CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions& opt, const ProgressCallback& progress) {
   auto step = [&](double fraction, const char* stage) {
     if (progress && !progress(fraction, stage)) throw Cancelled();
   };
@@ -475,6 +495,53 @@ CageResult generate_cage(const Mesh& world_model, const GenerateOptions& opt, co
   }
   r.ms.total = total.lap();
   step(1.0, "done");
+  return r;
+}
+
+// Multiplies every length of `r` by `unit` (a power of two: exact), volumes by its cube.
+void scale_result(CageResult& r, double unit) {
+  scale_layers(unit, r.model_box, r.grid, r.parts);
+  r.voxel_size *= unit;
+  r.auto_size.voxel_size *= unit;
+  r.auto_size.finest_candidate *= unit;
+  for (AutoSizeIteration& it : r.auto_size.iterations) {
+    it.voxel_size *= unit;
+    it.partial_volume *= unit * unit * unit;
+  }
+  for (SizeFinalist& f : r.auto_finalists) f.voxel_size *= unit;
+  r.initial_cage.V *= unit;
+  r.cage.V *= unit;
+  const double cube = unit * unit * unit;
+  r.method_volume *= cube;
+  r.tightened_volume *= cube;
+  r.evaluation.model_volume *= cube;
+  r.evaluation.cage_volume *= cube;
+}
+
+}  // namespace
+
+CageResult generate_cage(const Mesh& model, const GenerateOptions& options, const ProgressCallback& progress) {
+  // Options in model units go to the unit scale with the model; the fractions of its size stay.
+  const double unit = unit_scale(model.V);
+  const Mesh scaled = scaled_down(model, unit);
+  if (options.voxel_size != 0.0) {  // its errors in the model's units
+    OrientedBox box = validated_model_box(scaled);
+    box.center *= unit;
+    box.half_extents *= unit;
+    (void)make_voxel_frame(box, options.voxel_size);
+    const double longest = 2.0 * box.half_extents.maxCoeff();
+    if (options.voxel_size > longest) {
+      std::ostringstream msg;
+      msg << "voxel size " << options.voxel_size << " is larger than the model (its longest box edge is "
+          << longest << "): give at most that";
+      throw Error(msg.str());
+    }
+  }
+  GenerateOptions opt = options;
+  opt.voxel_size /= unit;
+  if (opt.delta > 0.0) opt.delta /= unit;
+  CageResult r = generate_at_unit_scale(scaled, opt, progress);
+  scale_result(r, unit);
   return r;
 }
 

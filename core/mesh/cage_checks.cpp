@@ -1,4 +1,5 @@
 #include "core/mesh/cage_checks.hpp"
+#include "core/mesh/unit_scale.hpp"
 
 #include <algorithm>
 
@@ -117,7 +118,11 @@ std::vector<int> self_intersecting_faces(const Mesh& closed_mesh) {
   return faces;
 }
 
-CageChecks check_cage(const Mesh& cage, const Mesh& model) {
+CageChecks check_cage(const Mesh& world_cage, const Mesh& world_model) {
+  // At the unit scale (exact, see unit_scale.hpp): the same answers without overflow.
+  const double unit = unit_scale(world_cage.V, world_model.V);
+  if (unit != 1.0) return check_cage(scaled_down(world_cage, unit), scaled_down(world_model, unit));
+  const Mesh &cage = world_cage, &model = world_model;
   CageChecks c;
   const TopologyReport topo = check_topology(cage);
   c.closed = topo.closed;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -136,6 +137,11 @@ Mesh load_mesh(const std::string& path, const LoadProgress& progress, std::vecto
 void save_mesh(const Mesh& mesh, const std::string& path) {
   if (!is_supported_mesh_extension(path))
     throw Error("cannot write '" + path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  // Nothing written that load_mesh refuses.
+  for (Eigen::Index i = 0; i < mesh.V.size(); ++i)
+    if (!(std::abs(mesh.V.data()[i]) <= reading::kMaxAbsCoordinate))
+      throw Error("cannot write '" + path + "': a coordinate (" + std::to_string(mesh.V.data()[i]) +
+                  ") is beyond the 1e150 that cagekit reads; rescale the model");
   write_mesh_text(mesh, path);
 }
 
