@@ -228,6 +228,86 @@ TEST(Cli, AnimateRefusesAFolderWithFramesAndAHugeFrameCount) {
   EXPECT_EQ(run("animate " + cow + " " + cage.string() + keys + " -o " + glb.string(), &err), 0) << err;
 }
 
+// edit (issue 24): each op on a roomy cage around the cow (an icosphere) is written and passes
+// `evaluate`; each refusal exits as documented with nothing written.
+TEST(Cli, EditAppliesEachOpAndRefusesWhatBreaksAGuarantee) {
+  const cagekit::Mesh model = cagekit::load_mesh(cow);
+  const Eigen::RowVector3d centre = 0.5 * (model.V.colwise().minCoeff() + model.V.colwise().maxCoeff());
+  const double reach = (model.V.rowwise() - centre).rowwise().norm().maxCoeff();
+  const cagekit::Mesh ball = cagekit::test::sphere(centre.transpose(), 1.3 * reach, 1);
+  const fs::path cage = scratch() / "edit-cage.off", ops = scratch() / "ops.json", out = scratch() / "edited.off",
+                 report = scratch() / "edit.json";
+  cagekit::save_mesh(ball, cage.string());
+  const int a = ball.F(0, 0), b = ball.F(0, 1), c = ball.F(0, 2), n = int(ball.V.rows());
+  auto edit = [&](const std::string& json, std::string* err, const std::string& extra = "") {
+    std::ofstream(ops) << json;
+    fs::remove(out);
+    return run("edit " + cow + " " + cage.string() + " -o " + out.string() + " --ops " + ops.string() + extra, err);
+  };
+  auto num = [](int v) { return std::to_string(v); };
+  auto pt = [](const Eigen::RowVector3d& p) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "[" << p.x() << ", " << p.y() << ", " << p.z() << "]";
+    return s.str();
+  };
+  std::string err;
+  const std::vector<std::pair<std::string, int>> good = {  // an op and the vertex count it gives
+      {"{\"op\": \"move\", \"vertex\": 3, \"to\": " + pt(centre + 1.1 * (ball.V.row(3) - centre)) + "}", n},
+      {"{\"op\": \"split_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}", n + 1},
+      {"{\"op\": \"subdivide_face\", \"face\": [" + num(a) + ", " + num(b) + ", " + num(c) + "]}", n + 1},
+      {"{\"op\": \"collapse_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}", n - 1},
+      {"{\"op\": \"delete_vertex\", \"vertex\": 5}", n - 1},
+      {"{\"op\": \"flip_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}", n},
+  };
+  for (const auto& [op, vertices] : good) {
+    ASSERT_EQ(edit("[" + op + "]", &err, " --report " + report.string()), 0) << op << "\n" << err;
+    EXPECT_EQ(cagekit::load_mesh(out.string()).V.rows(), vertices) << op;
+    EXPECT_EQ(run("evaluate " + cow + " " + out.string(), &err), 0) << op << "\n" << err;
+    EXPECT_NE(slurp(report).find("\"all_pass\": true"), std::string::npos) << slurp(report);
+  }
+  // Ops in sequence use the numbers of the cage as it is then: the split's new vertex is n.
+  EXPECT_EQ(edit("[{\"op\": \"split_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}, {\"op\": \"move\", \"vertex\": " +
+                     num(n) + ", \"to\": " + pt(centre + 1.05 * (0.5 * (ball.V.row(a) + ball.V.row(b)) - centre)) + "}]",
+                 &err), 0) << err;
+  // Mirrored: a move of a vertex off the plane x = centre moves its partner too.
+  int v = 0;
+  while (std::abs(ball.V(v, 0) - centre.x()) < 1e-3 * reach) ++v;
+  ASSERT_EQ(edit("[{\"op\": \"move\", \"vertex\": " + num(v) + ", \"to\": " + pt(centre + 1.1 * (ball.V.row(v) - centre)) +
+                     "}]", &err, " --mirror x --report " + report.string()), 0) << err;
+  EXPECT_NE(slurp(report).find("\"mirrored_ops\": 1"), std::string::npos) << slurp(report);
+  const cagekit::Mesh mirrored = cagekit::load_mesh(out.string());
+  EXPECT_EQ(((mirrored.V - ball.V).rowwise().norm().array() > 1e-9).count(), 2);  // the vertex and its partner
+
+  // Refusals: a guarantee broken (exit 3, the op named), nothing written.
+  EXPECT_EQ(edit("[{\"op\": \"split_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}, {\"op\": \"move\", \"vertex\": 7, "
+                 "\"to\": " + pt(centre) + "}]", &err), 3);
+  EXPECT_NE(err.find("op 2 (move) broke a guarantee: model vertices outside"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(edit("[{\"op\": \"subdivide_face\", \"face\": [" + num(a) + ", " + num(b) + ", " + num(c) +
+                 "]}, {\"op\": \"collapse_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}]", &err), 3);
+  EXPECT_NE(err.find("op 2 (collapse_edge) refused"), std::string::npos) << err;
+  EXPECT_NE(err.find("non-manifold"), std::string::npos) << err;
+  EXPECT_EQ(edit("[{\"op\": \"subdivide_face\", \"face\": [" + num(a) + ", " + num(b) + ", " + num(c) +
+                 "]}, {\"op\": \"flip_edge\", \"edge\": [" + num(a) + ", " + num(n) + "]}]", &err), 3);
+  EXPECT_NE(err.find("it is an edge already"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  // A bad ops file: exit 1 with the op's position.
+  EXPECT_EQ(edit("[{\"op\": \"split_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}, {\"op\": \"twist\"}]", &err), 1);
+  EXPECT_NE(err.find("op 2: unknown op 'twist'"), std::string::npos) << err;
+  EXPECT_EQ(edit("[{\"op\": \"delete_vertex\", \"vertex\": 5000}]", &err), 1);
+  EXPECT_NE(err.find("op 1 (delete_vertex): vertex 5000 does not exist"), std::string::npos) << err;
+  std::set<int> around_a{a};  // a and its neighbours
+  for (Eigen::Index f = 0; f < ball.F.rows(); ++f)
+    if ((ball.F.row(f).array() == a).any()) around_a.insert(ball.F.row(f).data(), ball.F.row(f).data() + 3);
+  int far = 0;
+  while (around_a.count(far)) ++far;
+  EXPECT_EQ(edit("[{\"op\": \"flip_edge\", \"edge\": [" + num(a) + ", " + num(far) + "]}]", &err), 1);
+  EXPECT_NE(err.find("is not an edge"), std::string::npos) << err;
+  EXPECT_EQ(edit("[]", &err, " --mirror w"), 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, DeformRefusesACageWithOtherVerticesOrFaces) {
   const fs::path cage = scratch() / "cow-cage2.off", other = scratch() / "other.off", out = scratch() / "never2.off";
   ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);

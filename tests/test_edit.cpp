@@ -3,7 +3,9 @@
 // any pose along; mirrored ops edit the partner too.
 #include <gtest/gtest.h>
 
+#include "core/deform/cage_deformer.hpp"
 #include "core/edit/edit_script.hpp"
+#include "core/generate/generate_cage.hpp"
 #include "core/mesh/cage_checks.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/mesh/mesh_topology.hpp"
@@ -222,4 +224,30 @@ TEST(EditScript, OpsFileErrorsNameThePosition) {
   says("[{\"op\": \"delete_vertex\", \"vertex\": -3}]", "does not exist");
   says("{\"op\": \"move\"}", "JSON array");
   says("[{", "not JSON");
+}
+
+// A topology edit of a posed cage keeps the pose (issue 24, 3): the rest and posed cages both get
+// the new vertex through the map, the model is bound to the new rest cage, and the deformed
+// model does not move (the posed surface and its linear interpolant are unchanged), with mean
+// value and with Green coordinates.
+TEST(PosedEdit, SplittingAnEdgeOfAPosedCageKeepsTheDeformedModel) {
+  const Mesh model = load_mesh(test::cgal_model("cow.off"));
+  const Mesh rest = generate_cage(model, GenerateOptions{}).cage;
+  // A pose: the vertices on the +x side turned 20 degrees about z and lifted.
+  Points posed = rest.V;
+  const Mat3 turn = test::rotation(0, 0, 0.35);
+  for (Eigen::Index v = 0; v < posed.rows(); ++v)
+    if (posed(v, 0) > 0.0) posed.row(v) = (turn * rest.V.row(v).transpose() + Vec3(0, 0.05, 0)).transpose();
+  const double diag = bounding_diagonal(model.V);
+  for (const Coordinates kind : {Coordinates::MeanValue, Coordinates::Green}) {
+    BindOptions o;
+    o.coordinates = kind;
+    const Points before = CageDeformer(rest, model.V, o).deform(posed);
+    for (int f : {0, 17, 101}) {  // edges in the moved part, the still part, and between
+      const EditResult split = split_edge(rest, rest.F(f, 0), rest.F(f, 1));
+      const Points posed_after = apply_vertex_map(posed, split.map);
+      const Points after = CageDeformer(split.cage, model.V, o).deform(posed_after);
+      EXPECT_LT((after - before).rowwise().norm().maxCoeff(), 1e-6 * diag) << coordinates_name(kind) << " face " << f;
+    }
+  }
 }
