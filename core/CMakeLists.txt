@@ -33,6 +33,7 @@ add_library(core STATIC
   edit/cage_edit.cpp
   edit/mirror_pairs.cpp
   edit/edit_script.cpp         # the ops file of cagekit-cli edit
+  edit/cage_validity.cpp       # live checks of a cage being edited, faces named
   # evaluate/: E_c, its shape similarity, the JSON reports
   evaluate/shape_similarity.cpp
   evaluate/evaluate.cpp

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/deform/cage_deformer.hpp"
+#include "core/edit/cage_validity.hpp"
 #include "core/edit/edit_script.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/mesh/cage_checks.hpp"
@@ -250,4 +251,33 @@ TEST(PosedEdit, SplittingAnEdgeOfAPosedCageKeepsTheDeformedModel) {
       EXPECT_LT((after - before).rowwise().norm().maxCoeff(), 1e-6 * diag) << coordinates_name(kind) << " face " << f;
     }
   }
+}
+
+// The live checks agree with check_cage and name the faces: a vertex pushed into the ball makes
+// the faces around it meet the model (and leaves ball vertices outside); one pulled through the
+// opposite side turns faces over and makes the cage meet itself.
+TEST(CageValidity, AgreesWithTheChecksAndNamesTheFaces) {
+  const Mesh& c = cage();
+  const ModelClearance clearance(model());
+  const CageValidity ok = check_cage_validity(c, model(), clearance, &c.V);
+  EXPECT_TRUE(ok.valid()) << ok.summary();
+  EXPECT_EQ(ok.summary(), "valid");
+  std::vector<int> around;  // the faces of vertex 0
+  for (Eigen::Index f = 0; f < c.F.rows(); ++f)
+    if ((c.F.row(f).array() == 0).any()) around.push_back(int(f));
+  const Mesh in = move_vertex(c, 0, Vec3(0.1 * c.V.row(0).transpose())).cage;  // into the ball
+  const CageValidity bad = check_cage_validity(in, model(), clearance, &c.V);
+  const CageChecks truth = check_cage(in, model());
+  EXPECT_EQ(bad.checks.all_pass(), truth.all_pass());
+  EXPECT_EQ(bad.checks.surfaces_intersect, truth.surfaces_intersect);
+  EXPECT_EQ(bad.checks.vertices_outside, truth.vertices_outside);
+  EXPECT_GT(bad.checks.vertices_outside, 0);
+  EXPECT_EQ(bad.faces_meeting_model, around);
+  EXPECT_NE(bad.summary().find("faces meet the model"), std::string::npos) << bad.summary();
+  const Mesh through = move_vertex(c, 0, Vec3(-3.0 * c.V.row(0).transpose())).cage;  // out the other side
+  const CageValidity folded = check_cage_validity(through, model(), clearance, &c.V);
+  EXPECT_FALSE(folded.valid());
+  EXPECT_FALSE(folded.faces_turned.empty());
+  EXPECT_EQ(folded.checks.self_intersecting, check_cage(through, model()).self_intersecting);
+  for (int f : folded.faces_turned) EXPECT_TRUE(std::count(around.begin(), around.end(), f)) << f;
 }
