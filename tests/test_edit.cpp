@@ -170,6 +170,13 @@ TEST(CageEdit, VertexMapCarriesAnyPoseTheSameWay) {
   ASSERT_EQ(posed_after.rows(), c.V.rows() + 2);
   EXPECT_LT((posed_after - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_THROW(apply_vertex_map(posed, sub.map), Error);  // a pose of another cage
+  // Composed maps carry a pose as the steps do, also through a removal of a kept and of a new vertex.
+  const EditResult del = delete_vertex(sub.cage, 3);
+  const EditResult del_new = delete_vertex(del.cage, int(del.cage.V.rows()) - 2);  // the split's vertex
+  const VertexMap all = compose(compose(compose(split.map, sub.map), del.map), del_new.map);
+  const Points stepwise = apply_vertex_map(apply_vertex_map(posed_after, del.map), del_new.map);
+  EXPECT_TRUE(apply_vertex_map(posed, all) == stepwise);
+  EXPECT_EQ(all.new_count(), int(c.V.rows()));
 }
 
 TEST(EditScript, MirroredOpsEditThePartnerToo) {

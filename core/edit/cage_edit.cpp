@@ -123,6 +123,40 @@ Points apply_vertex_map(const Points& old_positions, const VertexMap& map) {
   return out;
 }
 
+VertexMap compose(const VertexMap& first, const VertexMap& second) {
+  if (int(second.new_of_old.size()) != first.new_count())
+    throw Error("vertex maps that do not follow each other cannot be composed");
+  VertexMap both;
+  both.new_of_old.resize(first.new_of_old.size());
+  for (size_t i = 0; i < both.new_of_old.size(); ++i) {
+    const int mid = first.new_of_old[i];
+    both.new_of_old[i] = mid < 0 ? -1 : second.new_of_old[size_t(mid)];
+  }
+  const int kept_first = first.new_count() - int(first.appended.size());
+  std::vector<int> old_of_mid(size_t(kept_first), -1);
+  for (size_t i = 0; i < first.new_of_old.size(); ++i)
+    if (first.new_of_old[i] >= 0) old_of_mid[size_t(first.new_of_old[i])] = int(i);
+  auto old_blend = [&](int mid) {  // vertex `mid` between the two, as a blend of old ones
+    if (mid >= kept_first) return first.appended[size_t(mid - kept_first)];
+    return VertexMap::Blend{{old_of_mid[size_t(mid)]}, {1.0}};
+  };
+  // First's new vertices that second keeps come first among the appended (second keeps order).
+  for (size_t k = 0; k < first.appended.size(); ++k)
+    if (second.new_of_old[size_t(kept_first) + k] >= 0) both.appended.push_back(first.appended[k]);
+  for (const VertexMap::Blend& blend : second.appended) {
+    VertexMap::Blend b;
+    for (size_t s = 0; s < blend.from.size(); ++s) {
+      const VertexMap::Blend inner = old_blend(blend.from[s]);
+      for (size_t t = 0; t < inner.from.size(); ++t) {
+        b.from.push_back(inner.from[t]);
+        b.weights.push_back(blend.weights[s] * inner.weights[t]);
+      }
+    }
+    both.appended.push_back(b);
+  }
+  return both;
+}
+
 std::pair<int, int> edge_faces(const Mesh& cage, int i, int j) {
   check_vertex(cage, i);
   check_vertex(cage, j);

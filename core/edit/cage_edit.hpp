@@ -39,6 +39,8 @@ struct VertexMap {
 
 // Positions of the old cage's vertices (#old x 3) -> the edited cage's (#new x 3).
 Points apply_vertex_map(const Points& old_positions, const VertexMap& map);
+// `first`, then `second` (a map of first's result): the map from first's old numbers to the end.
+VertexMap compose(const VertexMap& first, const VertexMap& second);
 
 struct EditResult {
   Mesh cage;

@@ -132,38 +132,8 @@ EditResult apply_edit_op(const Mesh& cage, const EditOp& op, const std::optional
                           e.what(),
                       false);
   }
-  // The two maps composed: old -> after the op -> after its image.
-  VertexMap both;
-  both.new_of_old.resize(first.map.new_of_old.size());
-  for (size_t i = 0; i < both.new_of_old.size(); ++i) {
-    const int mid = first.map.new_of_old[i];
-    both.new_of_old[i] = mid < 0 ? -1 : second.map.new_of_old[size_t(mid)];
-  }
-  // Vertices appended by the op and kept by its image, then the image's own, as blends of old ones.
-  const int kept_first = first.map.new_count() - int(first.map.appended.size());
-  auto old_blend = [&](int mid) {  // vertex `mid` of the cage after the op, as a blend of old ones
-    VertexMap::Blend b;
-    if (mid >= kept_first) return first.map.appended[size_t(mid - kept_first)];
-    const auto it = std::find(first.map.new_of_old.begin(), first.map.new_of_old.end(), mid);
-    b.from = {int(it - first.map.new_of_old.begin())};
-    b.weights = {1.0};
-    return b;
-  };
-  for (size_t k = 0; k < first.map.appended.size(); ++k)
-    if (second.map.new_of_old[size_t(kept_first) + k] >= 0) both.appended.push_back(first.map.appended[k]);
-  for (const VertexMap::Blend& blend : second.map.appended) {
-    VertexMap::Blend b;
-    for (size_t s = 0; s < blend.from.size(); ++s) {
-      const VertexMap::Blend inner = old_blend(blend.from[s]);
-      for (size_t t = 0; t < inner.from.size(); ++t) {
-        b.from.push_back(inner.from[t]);
-        b.weights.push_back(blend.weights[s] * inner.weights[t]);
-      }
-    }
-    both.appended.push_back(b);
-  }
   if (mirrored) *mirrored = true;
-  return {std::move(second.cage), std::move(both)};
+  return {std::move(second.cage), compose(first.map, second.map)};
 }
 
 }  // namespace cagekit
