@@ -12,6 +12,7 @@ if(CAGEKIT_BUILD_EDITOR)
     editor_main.cpp
     editor_actions.cpp
     editor_deform.cpp
+    editor_edit.cpp
     editor_animation.cpp
     editor_files.cpp
     editor_panels.cpp
@@ -39,6 +40,12 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
               $<TARGET_FILE:cagekit> $<TARGET_FILE:cagekit-cli> ${CAGEKIT_DATA_DIR}/cow.off
               ${CMAKE_BINARY_DIR}/editor-test)
     set_tests_properties(editor_xdotool PROPERTIES LABELS editor TIMEOUT 120 RESOURCE_LOCK x_display)
+    # Edit mode (issue 24): live checks, a split, a mirrored move, leaving binds, export, evaluate.
+    add_test(NAME editor_edit
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/edit_test.sh
+              $<TARGET_FILE:cagekit> $<TARGET_FILE:cagekit-cli> ${CAGEKIT_DATA_DIR}/cow.off
+              ${CMAKE_BINARY_DIR}/editor-edit-test)
+    set_tests_properties(editor_edit PROPERTIES LABELS editor TIMEOUT 150 RESOURCE_LOCK x_display)
   endif()
   find_program(CAGEKIT_PYTHON3 python3)
   if(CAGEKIT_XVFB AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND CAGEKIT_PYTHON3 AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)

@@ -1,4 +1,5 @@
 #include "app/editor_actions.hpp"
+#include "core/mesh/cage_checks.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -202,18 +203,35 @@ void collect_jobs(EditorState& s) {
   }
 }
 
+Mesh cage_to_export(const EditorState& s) {
+  const DeformState& d = s.deform;
+  if (deform_bound(s) && d.mode == CageMode::Edit) return Mesh{d.cage, d.edit.faces};
+  if (deform_bound(s)) return *d.rest;
+  if (s.result) return s.result->cage;
+  return Mesh();
+}
+
 std::string export_cage(EditorState& s, const std::string& path) {
-  if (!s.result || s.result->cage.F.rows() == 0) {
+  const Mesh cage = cage_to_export(s);
+  if (cage.F.rows() == 0) {
     s.error = "no cage to export yet";
     return s.error;
   }
   try {
-    save_mesh(s.result->cage, path);
+    save_mesh(cage, path);
   } catch (const std::exception& e) {
     s.error = e.what();
     return s.error;
   }
   return "";
+}
+
+std::string export_verdict(const EditorState& s) {
+  if (!s.model) return "";
+  const Mesh cage = cage_to_export(s);
+  if (cage.F.rows() == 0) return "";
+  const CageChecks c = check_cage(cage, *s.model);
+  return c.all_pass() ? ": every check passes" : ": CHECK FAILED: " + c.failures();
 }
 
 std::string apply_layer_list(LayerToggles& l, const std::string& list) {

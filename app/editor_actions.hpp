@@ -26,8 +26,14 @@ void collect_jobs(EditorState& s);
 // True while the cage shown is not the one for the current model and parameters.
 bool generation_pending(const EditorState& s);
 
-// Writes the final cage; returns "" or the error message (also stored in state.error).
+// The cage that Export cage writes: in Edit mode the cage as edited, with a bound cage the bound
+// rest cage (the user's rest edits in it), else the generated one.
+Mesh cage_to_export(const EditorState& s);
+// Writes cage_to_export; returns "" or the error message (also stored in state.error).
 std::string export_cage(EditorState& s, const std::string& path);
+// What the exported cage's checks say, for the notice: ": every check passes" or
+// ": CHECK FAILED: ..." (an invalid cage is exported, never silently called verified).
+std::string export_verdict(const EditorState& s);
 
 // "voxels,groups,obbs,cage" -> layer toggles (those named on, every other layer off).
 // Names: model wireframe voxels surface inner outer groups broad narrow obbs initial cage

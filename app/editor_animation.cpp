@@ -16,7 +16,7 @@ namespace {
 // The cage at the current time, when there are keys.
 void pose_cage(EditorState& s) {
   const CageAnimation& a = s.anim.animation;
-  if (a.empty() || !deform_bound(s) || a.cage_vertices() != s.deform.cage.rows()) return;
+  if (a.empty() || !deform_bound(s) || s.deform.mode == CageMode::Edit || a.cage_vertices() != s.deform.cage.rows()) return;
   const Points pose = a.pose_at(s.anim.time);
   if (pose != s.deform.cage) set_cage_positions(s, pose, true);
 }
@@ -97,7 +97,7 @@ void toggle_playback(EditorState& s) {
 
 void update_animation(EditorState& s) {
   AnimationState& a = s.anim;
-  if (!deform_bound(s)) {
+  if (!deform_bound(s) || s.deform.mode == CageMode::Edit) {  // Edit mode: the cage at rest, keys untouched
     a.playing = false;
     return;
   }

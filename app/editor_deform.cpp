@@ -10,7 +10,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/editor_animation.hpp"
+#include "app/editor_edit.hpp"
 #include "app/editor_files.hpp"
+#include "core/edit/mirror_pairs.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "render/layer_data.hpp"
 
@@ -183,15 +185,54 @@ ToolMotion tool_motion(const EditorState& s, glm::vec2 pos) {
   return tm;
 }
 
-// Cage positions for the tool at mouse `pos`, from d.start.
-Points tool_positions(const EditorState& s, glm::vec2 pos) {
+// Cage positions for the motion `tm` about the selection's centroid, from d.start: the selected
+// vertices all the way; with proportional editing the others within the radius of the nearest
+// selected one by the falloff; with mirroring each moved vertex's partner by the mirror image of
+// its motion (unless the motion moves the partner itself).
+Points moved_positions(const EditorState& s, const ToolMotion& tm) {
   const DeformState& d = s.deform;
-  const ToolMotion tm = tool_motion(s, pos);
   const Vec3 c = selection_centroid(d, d.start);
   Points p = d.start;
+  std::vector<double> weight(size_t(p.rows()), 0.0);
   for (int i = 0; i < p.rows(); ++i)
-    if (d.selected[size_t(i)]) p.row(i) = (c + tm.m * (d.start.row(i).transpose() - c) + tm.t).transpose();
+    if (d.selected[size_t(i)]) weight[size_t(i)] = 1.0;
+  if (d.proportional && d.radius > 0.0)
+    for (int i = 0; i < p.rows(); ++i) {
+      if (d.selected[size_t(i)]) continue;
+      double nearest = INFINITY;
+      for (int j = 0; j < p.rows(); ++j)
+        if (d.selected[size_t(j)]) nearest = std::min(nearest, (d.start.row(i) - d.start.row(j)).norm());
+      weight[size_t(i)] = proportional_falloff(d.falloff, nearest / d.radius);
+    }
+  for (int i = 0; i < p.rows(); ++i)
+    if (weight[size_t(i)] > 0.0) {
+      const Vec3 x = d.start.row(i).transpose();
+      p.row(i) = (x + weight[size_t(i)] * (c + tm.m * (x - c) + tm.t - x)).transpose();
+    }
+  if (d.mirror && d.partners.size() == size_t(p.rows())) {
+    const MirrorPlane plane = editor_mirror_plane(s);
+    for (int i = 0; i < p.rows(); ++i) {
+      const int q = d.partners[size_t(i)];
+      if (weight[size_t(i)] > 0.0 && q >= 0 && q != i && weight[size_t(q)] == 0.0) {
+        // The mirror image of the motion: a pair only nearly symmetric keeps its difference.
+        const Vec3 motion = (p.row(i) - d.start.row(i)).transpose();
+        p.row(q) = d.start.row(q) + (motion - 2.0 * motion.dot(plane.normal) * plane.normal).transpose();
+      }
+    }
+  }
   return p;
+}
+
+// Cage positions for the tool at mouse `pos`, from d.start.
+Points tool_positions(const EditorState& s, glm::vec2 pos) { return moved_positions(s, tool_motion(s, pos)); }
+
+// A tool or drag begins at the cage as it is: its starting positions and mirror partners.
+void begin_motion(EditorState& s) {
+  DeformState& d = s.deform;
+  d.start = d.cage;
+  d.partners = d.mirror ? mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent)
+                        : std::vector<int>();
+  if (d.proportional && !(d.radius > 0.0)) d.radius = 0.2 * s.model_extent;
 }
 
 void end_tool(EditorState& s, bool confirm) {
@@ -256,7 +297,7 @@ int pick_cage_vertex(const EditorState& s, glm::vec2 pos, float radius_px) {
   return best;
 }
 
-int well_separated_cage_vertex(const EditorState& s, glm::vec2* where) {
+int well_separated_cage_vertex(const EditorState& s, glm::vec2* where, const std::function<bool(int)>& among) {
   const DeformState& d = s.deform;
   const ViewportInfo& v = d.viewport;
   const int n = int(d.cage.rows());
@@ -264,6 +305,7 @@ int well_separated_cage_vertex(const EditorState& s, glm::vec2* where) {
   std::vector<char> ok(static_cast<size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
     if (!project_to_window(v, d.cage.row(i).transpose(), q[size_t(i)])) continue;
+    if (among && !among(i)) continue;
     const glm::vec2 p = q[size_t(i)];
     const float m = 80.0f;  // room to drag
     ok[size_t(i)] = p.x > v.x0 + m && p.x < v.x0 + v.w - m && p.y > v.y0 + m && p.y < v.y0 + v.h - m;
@@ -302,6 +344,10 @@ void clear_deform(EditorState& s) {
   d.gesture = CageGesture::None;
   d.pending_discard = nullptr;
   d.ask_discard = false;
+  d.binding_pose.resize(0, 3);
+  d.partners.clear();
+  if (d.mode == CageMode::Edit) d.mode = CageMode::Deform;
+  d.edit = RestEditing{};  // its clearance is of the old model
   d.stats = DeformStats{};
   d.model_dirty = d.colors_dirty = true;
   s.cage_dirty = true;
@@ -331,6 +377,38 @@ void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::s
   });
 }
 
+void rebind_with_pose(EditorState& s, std::shared_ptr<const Mesh> rest, const Points& pose,
+                      const CageAnimation& animation) {
+  DeformState& d = s.deform;
+  const std::string source = d.source;
+  request_bind(s, std::move(rest), source);
+  d.binding_keeps_edits = true;
+  d.binding_pose = pose;
+  d.binding_animation = animation;
+}
+
+bool rebinding_with_pose(const EditorState& s) {
+  const DeformState& d = s.deform;
+  return d.binding && d.binding_keeps_edits && d.binding_pose.rows() > 0 && d.deformer;
+}
+
+MirrorPlane editor_mirror_plane(const EditorState& s) {
+  MirrorPlane p;
+  p.normal = Vec3::Unit(s.deform.mirror_axis);
+  if (s.model && s.model->V.rows() > 0) p = axis_mirror_plane(s.model->V, s.deform.mirror_axis);
+  return p;
+}
+
+double proportional_falloff(int falloff, double r) {
+  if (!(r < 1.0)) return 0.0;
+  const double x = std::max(0.0, 1.0 - r);  // 1 at the selection, 0 at the radius
+  switch (falloff) {
+    case 1: return x;                        // linear
+    case 2: return x * x;                    // sharp
+    default: return x * x * (3.0 - 2.0 * x); // smooth (smoothstep)
+  }
+}
+
 void rebind_coordinates(EditorState& s) {
   DeformState& d = s.deform;
   if (!deform_bound(s) || d.deformer->coordinates() == d.coordinates) return;
@@ -347,7 +425,15 @@ void collect_bind(EditorState& s) {
   if (!o) return;
   if (d.bind_job.busy()) return;  // a newer binding is on its way
   if (o->value && d.binding) {
-    const bool keep = d.binding_keeps_edits && d.binding == d.rest;  // the same cage, other coordinates
+    // The same cage in the other coordinates, or an edited rest cage with its pose and keys.
+    const bool keep = d.binding_keeps_edits && (d.binding == d.rest || d.binding_pose.rows() > 0);
+    if (keep && d.binding_pose.rows() > 0) {
+      d.cage = d.binding_pose;
+      s.anim.animation = d.binding_animation;
+      d.selected.resize(size_t(d.cage.rows()), 0);
+      d.binding_pose.resize(0, 3);
+    }
+    if (!keep && d.mode == CageMode::Edit) d.mode = CageMode::Deform;  // another cage: its edits were given up
     d.deformer = *o->value;
     d.rest = d.binding;
     d.source = d.binding_source;
@@ -364,6 +450,7 @@ void collect_bind(EditorState& s) {
     d.applied = d.cage.cast<float>();
     d.model.resize(d.deformer->model_points(), 3);
     d.deformer->deform_into(d.applied, d.model);
+    d.folds = find_cage_folds(*d.rest, d.cage);
     d.stats.bind_ms = o->run_ms;
     d.stats.bind_points = d.deformer->model_points();
     d.stats.bind_cage_vertices = d.deformer->cage_vertices();
@@ -385,6 +472,7 @@ void collect_bind(EditorState& s) {
     }
     d.binding.reset();  // the previous binding, if any, is back
     d.binding_keeps_edits = false;
+    d.binding_pose.resize(0, 3);
     if (d.deformer) d.coordinates = d.deformer->coordinates();  // the panel shows the kind bound
     if (o->cancelled)
       s.notice = deform_bound(s) ? "binding cancelled: the model stays bound to the cage before"
@@ -400,6 +488,8 @@ bool deform_edited(const EditorState& s) {
   const DeformState& d = s.deform;
   // Undone or reset to rest: nothing to lose. Also while the bound cage is bound again in the
   // other coordinates (its edits come back then).
+  if (d.mode == CageMode::Edit) return !d.undo.empty() || d.edit.pose != d.rest->V;  // leaving binds the edits
+  if (rebinding_with_pose(s)) return true;
   return (deform_bound(s) || (d.binding_keeps_edits && d.binding)) && d.rest && d.cage != d.rest->V;
 }
 
@@ -429,6 +519,12 @@ void request_quit(EditorState& s) {
 void set_cage_positions(EditorState& s, const Points& cage, bool full) {
   DeformState& d = s.deform;
   if (!deform_bound(s) || cage.rows() != d.cage.rows()) return;
+  if (d.mode == CageMode::Edit) {  // the rest cage as edited: the model stays at rest
+    d.cage = cage;
+    d.edit.validity_stale = true;
+    s.cage_dirty = true;
+    return;
+  }
   const auto t0 = Clock::now();
   d.cage = cage;
   std::vector<int> moved;
@@ -456,18 +552,44 @@ void push_undo(EditorState& s, const Points& before) {
   DeformState& d = s.deform;
   s.notice.clear();  // an export, load or cancellation notice (or an error) is about the cage before this edit
   s.error.clear();
-  d.undo.push_back(CageEdit{before, s.anim.animation, s.anim.time});  // the key is updated after the edit
+  CageEdit e = current_edit_step(s);  // the key is updated after the edit
+  e.cage = before;
+  d.undo.push_back(std::move(e));
   if (d.undo.size() > kUndoLimit) d.undo.erase(d.undo.begin());
   d.redo.clear();
 }
 
+CageEdit current_edit_step(const EditorState& s) {
+  const DeformState& d = s.deform;
+  CageEdit e{d.cage, s.anim.animation, s.anim.time, {}, {}, {}};
+  if (d.mode == CageMode::Edit) e.faces = d.edit.faces, e.map = d.edit.map;
+  else e.rest = d.rest;
+  return e;
+}
+
 namespace {
 
-// The cage, the animation and its time of an undo step.
+// The cage, the animation and its time of an undo step; another rest cage is bound again, the
+// step's pose and animation kept.
 void restore_edit(EditorState& s, const CageEdit& e) {
+  DeformState& d = s.deform;
+  s.anim.playing = false;
+  if (d.mode == CageMode::Edit) {
+    d.edit.faces = e.faces;
+    d.edit.map = e.map;
+    if (e.cage.rows() != d.cage.rows()) d.selected.assign(size_t(e.cage.rows()), 0);  // other vertices
+    d.cage = e.cage;
+    d.folds = CageFolds{};  // of the faces before; the check names the step's own
+    set_cage_positions(s, e.cage, true);
+    return;
+  }
+  if (e.rest && e.rest != d.rest) {
+    rebind_with_pose(s, e.rest, e.cage, e.animation);
+    s.anim.time = e.time;
+    return;
+  }
   s.anim.animation = e.animation;
   s.anim.time = e.time;
-  s.anim.playing = false;
   set_cage_positions(s, e.cage, true);
 }
 
@@ -481,9 +603,10 @@ void undo_edit(EditorState& s) {
   }
   if (d.undo.empty()) return;
   s.notice.clear();  // about the cage before
-  d.redo.push_back(CageEdit{d.cage, s.anim.animation, s.anim.time});
-  restore_edit(s, d.undo.back());
+  d.redo.push_back(current_edit_step(s));
+  const CageEdit e = std::move(d.undo.back());
   d.undo.pop_back();
+  restore_edit(s, e);
 }
 
 void redo_edit(EditorState& s) {
@@ -494,15 +617,16 @@ void redo_edit(EditorState& s) {
   }
   if (d.redo.empty()) return;
   s.notice.clear();  // about the cage before
-  d.undo.push_back(CageEdit{d.cage, s.anim.animation, s.anim.time});
-  restore_edit(s, d.redo.back());
+  d.undo.push_back(current_edit_step(s));
+  const CageEdit e = std::move(d.redo.back());
   d.redo.pop_back();
+  restore_edit(s, e);
 }
 
 void reset_to_rest(EditorState& s) {
   DeformState& d = s.deform;
   end_tool(s, false);
-  if (!deform_bound(s) || d.cage == d.rest->V) return;
+  if (!deform_bound(s) || d.mode == CageMode::Edit || d.cage == d.rest->V) return;
   push_undo(s, d.cage);
   set_cage_positions(s, d.rest->V, true);
 }
@@ -587,7 +711,7 @@ std::string export_deformed_cage(EditorState& s, const std::string& path) {
   if (!deform_bound(s)) return s.error = "no deformed cage: the model is not bound to a cage yet";
   Mesh m;
   m.V = s.deform.cage;
-  m.F = s.deform.rest->F;
+  m.F = shown_cage_faces(s);
   try {
     save_mesh(m, path);
   } catch (const std::exception& e) {
@@ -602,7 +726,7 @@ bool deform_key(EditorState& s, int key, int mods) {
   if (!deform_bound(s) || (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT))) return false;
   auto start_tool = [&](CageTool t) {
     if (d.gesture != CageGesture::None || !has_selection(d)) return;
-    if (d.tool == CageTool::None) d.start = d.cage, d.mouse_start = d.mouse;
+    if (d.tool == CageTool::None) begin_motion(s), d.mouse_start = d.mouse;
     else set_cage_positions(s, d.start);  // switching tools starts over
     d.tool = t;
     d.axis = -1;
@@ -734,7 +858,7 @@ void deform_mouse_move(EditorState& s, glm::vec2 pos) {
         d.selected[size_t(d.press_vertex)] = 1;
         d.colors_dirty = true;
       }
-      d.start = d.cage;
+      begin_motion(s);
       d.gesture = CageGesture::Dragging;
     } else {
       d.gesture = CageGesture::BoxSelect;
@@ -743,11 +867,9 @@ void deform_mouse_move(EditorState& s, glm::vec2 pos) {
   if (d.gesture == CageGesture::Dragging && moved) {
     // The grabbed vertex stays under the cursor: translate in the view plane through it.
     const glm::vec3 anchor = g3(d.start.row(d.press_vertex).transpose());
-    const Vec3 t = v3(on_view_plane(d.viewport, pos, anchor) - on_view_plane(d.viewport, d.press, anchor));
-    Points p = d.start;
-    for (int i = 0; i < p.rows(); ++i)
-      if (d.selected[size_t(i)]) p.row(i) += t.transpose();
-    set_cage_positions(s, p);
+    ToolMotion tm;
+    tm.t = v3(on_view_plane(d.viewport, pos, anchor) - on_view_plane(d.viewport, d.press, anchor));
+    set_cage_positions(s, moved_positions(s, tm));
   }
 }
 
@@ -799,12 +921,28 @@ void deform_overlay(const EditorState& s) {
       dl->PopClipRect();
     }
   } else if (!s.layers.cage) {
-    std::snprintf(hint, sizeof hint, "Deform mode (Tab): the cage is hidden; show it (Alt+C) to pick its vertices");
+    std::snprintf(hint, sizeof hint, "%s: the cage is hidden; show it (Alt+C) to pick its vertices",
+                  d.mode == CageMode::Edit ? "Edit mode (E)" : "Deform mode (Tab)");
+  } else if (d.mode == CageMode::Edit) {
+    std::snprintf(hint, sizeof hint,
+                  "Edit mode (E), the cage at rest: %d of %d vertices selected   G/R/S, W split, M collapse, "
+                  "X delete, T flip%s%s",
+                  selected_count(s), int(d.cage.rows()), d.mirror ? ", mirror on" : "",
+                  d.proportional ? ", proportional on" : "");
   } else {
-    std::snprintf(hint, sizeof hint, "Deform mode (Tab): %d of %d cage vertices selected   G/R/S transform, A all",
-                  selected_count(s), int(d.cage.rows()));
+    std::snprintf(hint, sizeof hint, "Deform mode (Tab): %d of %d cage vertices selected   G/R/S transform, A all%s%s",
+                  selected_count(s), int(d.cage.rows()), d.mirror ? ", mirror on" : "",
+                  d.proportional ? ", proportional on" : "");
   }
   dl->AddText(corner, IM_COL32(255, 230, 150, 255), hint);
+  if (d.mode == CageMode::Edit) {  // the live check, where the eye is
+    const CageValidity& v = d.edit.validity;
+    const std::string verdict = v.valid() ? "every check passes"
+                                          : "FAILS: " + v.summary() + " (" +
+                                                std::to_string(v.offending_faces().size()) + " faces in orange)";
+    dl->AddText(ImVec2(corner.x, corner.y + 18), v.valid() ? IM_COL32(140, 230, 140, 255) : IM_COL32(255, 140, 60, 255),
+                verdict.c_str());
+  }
   if (d.influence) {  // the weights view's colour scale, bottom left of the viewport
     const float x0 = v.x0 + 10, y0 = v.y0 + v.h - 30, w = 160, h = 10;
     for (int i = 0; i < 32; ++i) {
@@ -829,6 +967,14 @@ void record_drag_frame(EditorState& s, double frame_ms, double upload_ms) {
   st.upload_max = std::max(st.upload_max, upload_ms);
   st.frame_update_ms = 0;
   ++st.drag_frames;
+}
+
+bool proportional_wheel(EditorState& s, float wheel) {
+  DeformState& d = s.deform;
+  if (!d.proportional || d.tool == CageTool::None) return false;
+  d.radius *= std::pow(1.15, double(wheel));
+  set_cage_positions(s, tool_positions(s, d.mouse));
+  return true;
 }
 
 bool deform_dragging(const EditorState& s) {

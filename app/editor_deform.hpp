@@ -3,10 +3,12 @@
 // of a deformation (deformed model and cage out, deformed cage in). Functions over EditorState;
 // the numbers come from core's CageDeformer, the drawing from the scene.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "app/editor_state.hpp"
+#include "core/edit/mirror_pairs.hpp"
 
 namespace cagekit::editor {
 
@@ -17,6 +19,12 @@ void request_bind(EditorState& s, std::shared_ptr<const Mesh> cage, const std::s
 // Binds the bound cage again with s.deform.coordinates (the Deform panel's choice), keeping the
 // edits, the undo history and the selection: the model then follows the same cage positions.
 void rebind_coordinates(EditorState& s);
+// Binds `rest` (an edited rest cage) in the background; once bound the cage takes `pose` and the
+// animation `animation` (both of `rest`'s vertices), and the undo history and selection stay.
+// Until then the model stays as it is shown. A failed bind keeps the cage bound before.
+void rebind_with_pose(EditorState& s, std::shared_ptr<const Mesh> rest, const Points& pose,
+                      const CageAnimation& animation);
+bool rebinding_with_pose(const EditorState& s);  // such a bind is under way
 void cancel_bind(EditorState& s);
 // UI thread, every frame: swaps in a finished binding.
 void collect_bind(EditorState& s);
@@ -40,6 +48,9 @@ void request_quit(EditorState& s);
 void set_cage_positions(EditorState& s, const Points& cage, bool full = false);
 // Records `before` as an undoable edit (clears redo).
 void push_undo(EditorState& s, const Points& before);
+// The undo step of the state as it is now (positions, animation, time; the rest cage or the
+// edited faces and map).
+CageEdit current_edit_step(const EditorState& s);
 void undo_edit(EditorState& s);
 void redo_edit(EditorState& s);
 void reset_to_rest(EditorState& s);  // undoable
@@ -63,7 +74,9 @@ void deform_mouse_move(EditorState& s, glm::vec2 pos);
 bool project_to_window(const ViewportInfo& v, const Vec3& p, glm::vec2& out, float* depth = nullptr);
 int pick_cage_vertex(const EditorState& s, glm::vec2 pos, float radius_px = 12.0f);
 // A cage vertex well apart from the others on screen (for the test hook), -1 if none.
-int well_separated_cage_vertex(const EditorState& s, glm::vec2* where = nullptr);
+// `among`, if given, says which vertices may be chosen.
+int well_separated_cage_vertex(const EditorState& s, glm::vec2* where = nullptr,
+                               const std::function<bool(int)>& among = {});
 
 // Draws the box-selection rectangle, the axis of a locked transform and the tool's hint over the
 // viewport (ImGui foreground list; call between NewFrame and Render).
@@ -72,6 +85,17 @@ void deform_overlay(const EditorState& s);
 // Statistics of a drag frame (ms); called by the main loop while a drag or transform runs.
 void record_drag_frame(EditorState& s, double frame_ms, double upload_ms);
 bool deform_dragging(const EditorState& s);
+// The wheel during G/R/S with proportional editing on grows or shrinks its radius (Blender's);
+// returns whether it took the wheel.
+bool proportional_wheel(EditorState& s, float wheel);
+
+// Mirrored edits: the plane (editor_state's mirror_axis through the model box's centre) and the
+// tolerance of the pairing, in model sizes.
+constexpr double kMirrorTolerance = 0.02;
+MirrorPlane editor_mirror_plane(const EditorState& s);
+// Proportional editing's weight at distance r (in radii) from the selection: 1 at 0, 0 from 1 on;
+// falloff 0 smooth, 1 linear, 2 sharp.
+double proportional_falloff(int falloff, double r);
 
 // The step Ctrl snaps a grab to: a power of ten, about a tenth of the model's size.
 double grab_grid_step(const EditorState& s);

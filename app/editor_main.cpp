@@ -22,6 +22,7 @@
 
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
+#include "app/editor_edit.hpp"
 #include "app/editor_files.hpp"
 #include "app/editor_animation.hpp"
 #include "app/editor_panels.hpp"
@@ -263,7 +264,8 @@ void navigate(EditorState& s, bool deforming, float viewport_h) {
   if (pan) s.camera.pan(d.x, d.y, viewport_h);
   else if (orbit) s.camera.orbit(d.x, d.y);
   else if (zoom && d.y != 0.0f) s.camera.zoom(-d.y / 20.0f);
-  if (io.MouseWheel != 0.0f && !io.WantCaptureMouse) s.camera.zoom(io.MouseWheel);
+  if (io.MouseWheel != 0.0f && !io.WantCaptureMouse && !proportional_wheel(s, io.MouseWheel))
+    s.camera.zoom(io.MouseWheel);
 }
 
 // Keys and mouse for the viewport; only when ImGui does not want them.
@@ -271,7 +273,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
   ImGuiIO& io = ImGui::GetIO();
   // G, R and S start from where the mouse is now (a key right after a move came with the
   // previous frame's position, and the selection jumped by the move).
-  if (s.deform.mode && deform_bound(s) && !deform_dragging(s)) s.deform.mouse = glm::vec2(io.MousePos.x, io.MousePos.y);
+  if (s.deform.mode != CageMode::View && deform_bound(s) && !deform_dragging(s)) s.deform.mouse = glm::vec2(io.MousePos.x, io.MousePos.y);
   // Application shortcuts work even when a text field has focus.
   for (const KeyPress& k : g_key_presses) {
     const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
@@ -305,12 +307,21 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     // on, which would take the arrow keys); the dialogs handle Esc themselves.
     if (open_popup && k.key == GLFW_KEY_ESCAPE && ui.dialog.empty()) ImGui::ClosePopupToLevel(0, true);
     if (io.WantCaptureKeyboard || ctrl || popup) continue;
-    if (k.key == GLFW_KEY_TAB) {
+    if (k.key == GLFW_KEY_TAB) {  // Deform mode on and off; in Edit mode, back to Deform mode
       cancel_cage_transform(s);
-      s.deform.mode = !s.deform.mode;
+      if (s.deform.mode == CageMode::Edit) leave_edit_mode(s);
+      else s.deform.mode = s.deform.mode == CageMode::View ? CageMode::Deform : CageMode::View;
       continue;
     }
-    if (s.deform.mode && (deform_key(s, k.key, k.mods) || animation_key(s, k.key, k.mods))) continue;
+    if (k.key == GLFW_KEY_E && !alt && !shift) {  // Edit mode on and off
+      toggle_edit_mode(s);
+      continue;
+    }
+    const CageMode mode = s.deform.mode;
+    if (mode != CageMode::View &&
+        (edit_key(s, k.key, k.mods) || deform_key(s, k.key, k.mods) ||
+         (mode == CageMode::Deform && animation_key(s, k.key, k.mods))))
+      continue;
     LayerToggles& l = s.layers;
     // One meaning per key in both modes: the letters deform mode uses (G, R, S, A, X, ...) are
     // never layer keys; layers are Alt+letter, the side panel N (as Blender's sidebar).
@@ -358,7 +369,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
   }
   g_key_presses.clear();
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
-  const bool deforming = s.deform.mode && deform_bound(s);
+  const bool deforming = s.deform.mode != CageMode::View && deform_bound(s);
   if (deforming) {
     // Deform mode: the left button edits the cage (Alt+left is the camera's). Releases always
     // reach the cage (a drag may end over a panel), presses only in the viewport.
@@ -412,7 +423,7 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
           s.stats.generations, s.stats.previews);
   const DeformState& d = s.deform;
   appendf(out, "bind %s\ndeform_mode %d\nselected %d\nundo %d\nredo %d\ntext_input %d\n", bind_word(s),
-          d.mode ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
+          d.mode == CageMode::Deform ? 1 : 0, selected_count(s), int(d.undo.size()), int(d.redo.size()),
           ImGui::GetIO().WantTextInput ? 1 : 0);
   const glm::vec3 eye_dir = glm::normalize(s.camera.eye() - s.camera.target);
   appendf(out, "up %s\neye_dir %.3f %.3f %.3f\n", s.camera.z_up ? "z" : "y", eye_dir.x, eye_dir.y, eye_dir.z);
@@ -433,6 +444,14 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "anim_unsaved %d\ncage_edited %d\n", animation_unsaved(s) ? 1 : 0, deform_edited(s) ? 1 : 0);
   appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
           s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());
+  appendf(out, "mode %s\nmirror %d\nproportional %d\n",
+          d.mode == CageMode::Edit ? "edit" : d.mode == CageMode::Deform ? "deform" : "view", d.mirror ? 1 : 0,
+          d.proportional ? 1 : 0);
+  if (d.mode == CageMode::Edit)
+    appendf(out, "validity %s\noffending_faces %d\nvalidity_stale %d\n", one_line(d.edit.validity.summary()).c_str(),
+            int(d.edit.validity.offending_faces().size()), d.edit.validity_stale ? 1 : 0);
+  appendf(out, "cage_vertices %d\nedit_status %s\nnotice %s\n", int(d.cage.rows()), one_line(d.edit.status).c_str(),
+          one_line(s.notice).c_str());
   if (deform_bound(s)) {
     appendf(out, "coordinates %s\n", coordinates_name(s.deform.deformer->coordinates()));
     // Whether the cage on screen (and the "generated cage" export) is the one the model is bound to.
@@ -445,8 +464,32 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
     if (v >= 0)
       appendf(out, "target_vertex %d %d %d %.9g %.9g %.9g\n", v, int(std::lround(at.x)), int(std::lround(at.y)),
               d.cage(v, 0), d.cage(v, 1), d.cage(v, 2));
-    if (const int f = first_selected(s); f >= 0)
-      appendf(out, "selected_position %.9g %.9g %.9g\n", d.cage(f, 0), d.cage(f, 1), d.cage(f, 2));
+    if (const int f = first_selected(s); f >= 0) {
+      appendf(out, "selected_vertex %d\nselected_position %.9g %.9g %.9g\n", f, d.cage(f, 0), d.cage(f, 1), d.cage(f, 2));
+      // One selected vertex: a neighbour of it the test can shift+click (an edge to split).
+      const Triangles& faces = shown_cage_faces(s);
+      std::vector<char> adjacent(size_t(d.cage.rows()), 0);
+      for (Eigen::Index t = 0; t < faces.rows(); ++t)
+        if ((faces.row(t).array() == f).any())
+          for (int k = 0; k < 3; ++k) adjacent[size_t(faces(t, k))] = faces(t, k) != f;
+      glm::vec2 nat;
+      if (selected_count(s) == 1)
+        if (const int n = well_separated_cage_vertex(s, &nat, [&](int i) { return adjacent[size_t(i)] != 0; }); n >= 0)
+          appendf(out, "selected_neighbour %d %d %d\n", n, int(std::lround(nat.x)), int(std::lround(nat.y)));
+      if (d.mirror) {
+        const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
+        if (const int q = p[size_t(f)]; q >= 0 && q != f)
+          appendf(out, "partner_position %d %.9g %.9g %.9g\n", q, d.cage(q, 0), d.cage(q, 1), d.cage(q, 2));
+      }
+    }
+    if (d.mirror) {  // a vertex with a mirror partner other than itself, to click
+      const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
+      glm::vec2 mat;
+      if (const int m = well_separated_cage_vertex(s, &mat, [&](int i) { return p[size_t(i)] >= 0 && p[size_t(i)] != i; });
+          m >= 0)
+        appendf(out, "mirrored_vertex %d %d %d\n", m, int(std::lround(mat.x)), int(std::lround(mat.y)));
+    }
+    appendf(out, "model_center %.9g %.9g %.9g\n", s.model_box.center.x(), s.model_box.center.y(), s.model_box.center.z());
     appendf(out, "grid_step %.9g\n", grab_grid_step(s));
     appendf(out, "tool %s\n",
             d.tool == CageTool::Grab     ? "grab"
@@ -628,7 +671,8 @@ int main(int argc, char** argv) {
       }
       handle_input(s, ui, float(vh) / sy);
       update_animation(s);
-      if (s.deform.mode) deform_overlay(s);
+      update_edit_validity(s);
+      if (s.deform.mode != CageMode::View) deform_overlay(s);
       const bool dragging = deform_dragging(s);
       if (dragging && !was_dragging) s.deform.stats.begin_drag();
       if (!dragging && was_dragging && opt.verbose) {

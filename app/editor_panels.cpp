@@ -11,6 +11,7 @@
 
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
+#include "app/editor_edit.hpp"
 #include "app/editor_files.hpp"
 #include "app/editor_animation.hpp"
 #include "app/editor_scene.hpp"
@@ -212,7 +213,17 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
   hook_item(ui, "edit_menu");
   if (edit_open) {
     const DeformState& d = s.deform;
-    if (ImGui::MenuItem("Deform mode", "Tab", d.mode)) cancel_cage_transform(s), s.deform.mode = !s.deform.mode;
+    if (ImGui::MenuItem("Deform mode", "Tab", d.mode == CageMode::Deform)) {
+      cancel_cage_transform(s);
+      if (s.deform.mode == CageMode::Edit) leave_edit_mode(s);
+      else s.deform.mode = d.mode == CageMode::Deform ? CageMode::View : CageMode::Deform;
+    }
+    if (ImGui::MenuItem("Edit cage at rest", "E", d.mode == CageMode::Edit, deform_bound(s))) toggle_edit_mode(s);
+    if (ImGui::MenuItem("Mirror edits", "Shift+M", d.mirror)) s.deform.mirror = !d.mirror;
+    if (ImGui::MenuItem("Proportional editing", "O", d.proportional)) {
+      s.deform.proportional = !d.proportional;
+      if (!(s.deform.radius > 0.0)) s.deform.radius = 0.2 * s.model_extent;
+    }
     if (ImGui::MenuItem("Undo cage edit", "Ctrl+Z", false, !d.undo.empty())) undo_edit(s);
     if (ImGui::MenuItem("Redo cage edit", "Ctrl+Shift+Z", false, !d.redo.empty())) redo_edit(s);
     if (ImGui::MenuItem("Reset to rest cage", "Ctrl+R", false, deform_bound(s))) reset_to_rest(s);
@@ -660,7 +671,7 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     }
     ImGui::TextWrapped("bind: %d model vertices, %.0f ms, %.1f MiB of weights", d.stats.bind_points, d.stats.bind_ms,
                        double(d.deformer->weight_bytes()) / 1048576.0);
-    if (const int folded = d.folds.folded_faces(); folded > 0) {
+    if (const int folded = d.folds.folded_faces(); folded > 0 && d.mode != CageMode::Edit) {  // Edit: its own check
       ImGui::PushTextWrapPos(0.0f);
       ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.2f, 1), "the cage folds: %d faces (%d meet other faces, %d turned over)",
                          folded, int(d.folds.intersecting_faces.size()), int(d.folds.inverted_faces.size()));
@@ -706,8 +717,22 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     rebind_coordinates(s);
     return;  // bound again in a moment
   }
-  if (ImGui::Checkbox("Deform mode (Tab)", &d.mode)) cancel_cage_transform(s);
+  int mode = int(d.mode);
+  bool mode_changed = ImGui::RadioButton("view", &mode, int(CageMode::View));
   ImGui::SameLine();
+  mode_changed |= ImGui::RadioButton("deform (Tab)", &mode, int(CageMode::Deform));
+  ImGui::SameLine();
+  mode_changed |= ImGui::RadioButton("edit at rest (E)", &mode, int(CageMode::Edit));
+  hook_item(ui, "edit_radio");
+  wrapped_tooltip("Edit the cage at rest as a mesh: move, split, collapse, delete and flip; the model stays at rest "
+                  "and the cage is checked live. Leaving binds the edited cage; the pose and the animation keys "
+                  "carry over.");
+  if (mode_changed && mode != int(d.mode)) {
+    cancel_cage_transform(s);
+    if (d.mode == CageMode::Edit) leave_edit_mode(s);
+    if (mode == int(CageMode::Edit)) enter_edit_mode(s);
+    else d.mode = CageMode(mode);
+  }
   if (ImGui::Checkbox("ghost (H)", &d.ghost)) {}
   ImGui::SameLine();
   if (ImGui::Checkbox("weights (I)", &d.influence)) d.colors_dirty = true;
@@ -763,7 +788,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Redo")) redo_edit(s);
   ImGui::EndDisabled();
   ImGui::SameLine();
+  ImGui::BeginDisabled(d.mode == CageMode::Edit);
   if (ImGui::Button("Reset to rest")) reset_to_rest(s);
+  ImGui::EndDisabled();
   ImGui::SameLine();
   // Undo steps (a reset to rest is one too, and can be undone); "at rest" when nothing is moved.
   ImGui::TextDisabled("%d undo%s%s", int(d.undo.size()), d.undo.size() == 1 ? "" : "s", deform_edited(s) ? "" : ", at rest");
@@ -774,6 +801,60 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   if (d.stats.drag_frames > 0) {
     ImGui::Text("last drag: frame %.1f ms (max %.1f)", d.stats.drag_frame_avg, d.stats.drag_frame_max);
     ImGui::Text("  update %.2f ms + upload %.2f ms", d.stats.update_avg, d.stats.upload_avg);
+  }
+}
+
+// Edit mode's checks, the topology edits and the tools' options (both cage modes).
+void edit_section(EditorState& s, PanelsUi& ui) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s) || d.mode == CageMode::View) return;
+  RestEditing& e = d.edit;
+  if (d.mode == CageMode::Edit) {
+    ImGui::PushTextWrapPos(0.0f);
+    if (e.validity.valid())
+      ImGui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1), "cage at rest: %d vertices, every check passes", int(d.cage.rows()));
+    else
+      ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.2f, 1), "cage at rest FAILS: %s (%d faces shown)",
+                         e.validity.summary().c_str(), int(e.validity.offending_faces().size()));
+    ImGui::PopTextWrapPos();
+    hook_item(ui, "validity_text");
+  }
+  if (ImGui::Button("Split / subdivide (W)")) topology_edit(s, EditOp::Kind::SplitEdge);
+  wrapped_tooltip("Two selected vertices of an edge: a new vertex at its midpoint. Three of a face: one at its centroid.");
+  ImGui::SameLine();
+  if (ImGui::Button("Collapse (M)")) topology_edit(s, EditOp::Kind::CollapseEdge);
+  wrapped_tooltip("Two selected vertices of an edge: the higher-numbered one merges into the other.");
+  if (ImGui::Button("Delete (X)")) topology_edit(s, EditOp::Kind::DeleteVertex);
+  wrapped_tooltip("The selected vertices go; each hole is filled from a neighbour.");
+  ImGui::SameLine();
+  if (ImGui::Button("Flip edge (T)")) topology_edit(s, EditOp::Kind::FlipEdge);
+  ImGui::Checkbox("mirror (Shift+M)", &d.mirror);
+  ImGui::SameLine();
+  ImGui::RadioButton("X##mirror", &d.mirror_axis, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Y##mirror", &d.mirror_axis, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("Z##mirror", &d.mirror_axis, 2);
+  if (d.mirror) {
+    const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
+    const int unmatched = int(std::count(p.begin(), p.end(), -1));
+    ImGui::TextDisabled("%d of %d vertices without a mirror partner", unmatched, int(p.size()));
+  }
+  if (ImGui::Checkbox("proportional (O)", &d.proportional) && d.proportional && !(d.radius > 0.0))
+    d.radius = 0.2 * s.model_extent;
+  if (d.proportional) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(90);
+    ImGui::Combo("##falloff", &d.falloff, "smooth\0linear\0sharp\0");
+    float r = float(d.radius);
+    ImGui::SetNextItemWidth(160);
+    if (ImGui::DragFloat("radius (wheel in G/R/S)", &r, float(0.005 * s.model_extent), 0.0f, float(10 * s.model_extent), "%.4g"))
+      d.radius = std::max(0.0, double(r));
+  }
+  if (!e.status.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("%s", e.status.c_str());
+    ImGui::PopTextWrapPos();
   }
 }
 
@@ -903,9 +984,15 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     ImGui::TextWrapped("%s", s.notice.c_str());
   }
   ImGui::EndChild();
+  // Edit mode's section first (its checks and edits are what the user is at), else after Deform.
+  const bool editing = deform_bound(s) && s.deform.mode == CageMode::Edit;
+  if (editing && ImGui::CollapsingHeader("Edit cage", ImGuiTreeNodeFlags_DefaultOpen)) edit_section(s, ui);
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s);
   if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
   if (ImGui::CollapsingHeader("Deform", ImGuiTreeNodeFlags_DefaultOpen)) deform_section(s, ui);
+  if (!editing && deform_bound(s) && s.deform.mode == CageMode::Deform &&
+      ImGui::CollapsingHeader("Edit cage", ImGuiTreeNodeFlags_DefaultOpen))
+    edit_section(s, ui);
   if (deform_bound(s) && ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animation_section(s, ui);
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) stats_section(s);
   ImGui::PopAllowKeyboardFocus();
@@ -1109,7 +1196,7 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     const std::string error = run();
     if (error.empty()) {
       s.error.clear();  // about earlier work
-      s.notice = std::string("exported ") + ui.export_path;
+      s.notice = std::string("exported ") + ui.export_path + (ui.export_target == 0 ? export_verdict(s) : "");
       ui.export_dir = parent_dir(ui.export_path);
       ImGui::CloseCurrentPopup();
     } else {

@@ -1,6 +1,7 @@
 #include "app/editor_scene.hpp"
 
 #include "app/editor_deform.hpp"
+#include "app/editor_edit.hpp"
 #include "render/layer_data.hpp"
 
 namespace cagekit::editor {
@@ -52,6 +53,7 @@ std::vector<glm::vec4> EditorScene::model_colors(const EditorState& s) const {
 
 void EditorScene::upload_deformed(EditorState& s) {
   DeformState& d = s.deform;
+  if (rebinding_with_pose(s)) return;  // the model stays as shown until the edited cage is bound
   if (!deform_bound(s) || !s.model || d.model.rows() != s.model->V.rows()) {
     deformed_.clear();
     uploaded_deformer_ = nullptr;
@@ -144,7 +146,8 @@ void EditorScene::upload_cage(const EditorState& s) {
   // The cage shown: the bound one as edited, else the one being bound, else the generated one.
   const DeformState& d = s.deform;
   Mesh shown;
-  if (deform_bound(s)) shown.V = d.cage, shown.F = d.rest->F;
+  if (deform_bound(s)) shown.V = d.cage, shown.F = shown_cage_faces(s);
+  else if (rebinding_with_pose(s)) shown.V = d.binding_pose, shown.F = d.binding->F;  // edited, posed
   else if (d.binding) shown = *d.binding;
   else if (s.result) shown = s.result->cage;
   if (shown.F.rows() > 0) {
@@ -163,7 +166,10 @@ void EditorScene::upload_cage(const EditorState& s) {
     Mesh faces;
     faces.V = shown.V;
     faces.F.resize(Eigen::Index(folded.size()), 3);
-    for (size_t i = 0; i < folded.size(); ++i) faces.F.row(Eigen::Index(i)) = shown.F.row(folded[i]);
+    Eigen::Index n = 0;
+    for (int f : folded)
+      if (f < shown.F.rows()) faces.F.row(n++) = shown.F.row(f);  // indices of the faces shown
+    faces.F.conservativeResize(n, 3);
     fold_faces_.upload_flat(faces, legend::kCageFold);
   }
   initial_edges_.upload(initial.points, initial.colors);
@@ -185,7 +191,9 @@ void EditorScene::draw(const EditorState& s, float aspect) {
     slice.hi = s.slice.hi;
   }
   // Opaque first.
-  const bool deformed = deform_bound(s) && !deformed_.empty();
+  // Edit mode edits the cage at rest: the model is shown at rest.
+  const bool deformed =
+      (deform_bound(s) || rebinding_with_pose(s)) && !deformed_.empty() && s.deform.mode != CageMode::Edit;
   if (l.model || l.narrow_parts) {  // narrow parts are the model coloured by part: shown with it
     const render::TriangleBatch& m = deformed ? deformed_ : model_;
     renderer_.draw_shaded(m);
@@ -202,7 +210,7 @@ void EditorScene::draw(const EditorState& s, float aspect) {
   if (l.initial_cage) renderer_.draw_lines(initial_edges_, 1.0f, 0.0005f);
   if (l.cage) {
     if (l.cage_edges) renderer_.draw_lines(cage_edges_, 1.5f, 0.0008f);
-    if (l.cage_vertices) renderer_.draw_points(cage_vertices_, s.deform.mode ? 9.0f : 6.0f);
+    if (l.cage_vertices) renderer_.draw_points(cage_vertices_, s.deform.mode != CageMode::View ? 9.0f : 6.0f);
   }
   // Translucent last.
   if (l.voxels && l.voxels_outer) renderer_.draw_voxels(voxels_outer_, frame_, slice, s.voxel_shrink, 0.25f);

@@ -12,6 +12,8 @@
 #include "core/animate/cage_animation.hpp"
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/cage_folds.hpp"
+#include "core/edit/cage_edit.hpp"
+#include "core/edit/cage_validity.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "render/orbit_camera.hpp"
 
@@ -101,18 +103,42 @@ struct DeformStats {
   }
 };
 
-// Live deformation: the bound cage, its current positions, the deformed model, the selection,
-// undo/redo and the transform in progress. UI thread only; the bind runs in bind_job.
+// What the cage interaction is doing (issue 24): View, the cage is shown; Deform (Tab), the
+// model follows the cage as it is edited; Edit (E), the cage at rest is edited as a mesh (moves,
+// topology edits) while the model stays at rest, checked live; leaving Edit binds the edited
+// cage in the background with the pose and animation keys carried over. The same tools
+// (select, drag, G/R/S, proportional, mirrored) work in Deform and Edit.
+enum class CageMode { View, Deform, Edit };
+
 // One step of the cage's undo history: the cage, and the animation and its time as they were
-// (an edit at a key's time goes into the key; undoing it puts the key back too).
+// (an edit at a key's time goes into the key; undoing it puts the key back too). In Deform mode
+// `rest` is the bound rest cage then (undoing a topology edit or a rest edit binds it again);
+// in Edit mode `cage` is the edited rest positions, `faces` and `map` the edited faces and the
+// vertex map from the bound rest cage.
 struct CageEdit {
   Points cage;
   CageAnimation animation;
   double time = 0.0;
+  std::shared_ptr<const Mesh> rest;  // Deform mode
+  Triangles faces;                   // Edit mode
+  VertexMap map;                     // Edit mode
+};
+
+// Edit mode's working state: the bound rest cage as edited (positions in DeformState::cage).
+struct RestEditing {
+  Triangles faces;               // the edited cage's faces
+  VertexMap map;                 // bound rest cage -> edited cage (composed over the edits)
+  Points pose;                   // the posed cage at entry (leaving carries it through `map`)
+  std::vector<CageEdit> deform_undo, deform_redo;  // Deform mode's history, back on leaving
+  CageValidity validity;         // of the edited cage, kept current (validity_stale)
+  bool validity_stale = true;
+  Clock::time_point checked;     // the last check (during a drag, at most every 100 ms)
+  std::shared_ptr<const ModelClearance> clearance;  // of s.model, built on the first entry
+  std::string status;            // the last edit's outcome or refusal
 };
 
 struct DeformState {
-  bool mode = false;                             // deform mode (Tab)
+  CageMode mode = CageMode::View;                // Tab: Deform, E: Edit
   std::shared_ptr<const Mesh> rest;              // the bound cage at rest (faces, rest positions)
   std::string source;                            // "generated" or the loaded cage file
   std::shared_ptr<const CageDeformer> deformer;  // null until bound
@@ -120,7 +146,10 @@ struct DeformState {
   std::shared_ptr<const Mesh> binding;           // the cage being bound
   std::string binding_source;
   Coordinates coordinates = Coordinates::MeanValue;  // the kind the next binding uses (Deform panel)
-  bool binding_keeps_edits = false;              // the binding under way rebinds `rest` in the other kind
+  bool binding_keeps_edits = false;              // the binding under way keeps the edits: `rest` in the other
+                                                 // kind, or (binding_pose given) an edited rest cage
+  Points binding_pose;                           // with binding_keeps_edits: the pose once bound, or empty
+  CageAnimation binding_animation;               //   and the animation for the new cage
   bool bind_failed = false;
   std::string warning;                           // the cage does not enclose the model, ...
 
@@ -146,6 +175,15 @@ struct DeformState {
   bool press_shift = false;
   float type_in[3] = {0, 0, 0};        // the typed-in position field
   Points type_in_before;               // cage when the field was activated
+
+  // Tools' options (both modes): mirrored edits and proportional (soft) editing
+  bool mirror = false;                 // repeat edits on the mirror partners
+  int mirror_axis = 0;                 // 0..2: the plane normal to world X, Y or Z through the model box's centre
+  std::vector<int> partners;           // per cage vertex, when a tool or drag began (mirror_partners), or -1
+  bool proportional = false;           // O: unselected vertices near the selection follow, by falloff
+  int falloff = 0;                     // 0 smooth, 1 linear, 2 sharp
+  double radius = 0.0;                 // model units; 0: a fifth of the model's size on first use
+  RestEditing edit;                    // Edit mode
 
   // View
   bool ghost = false;       // the rest model, translucent

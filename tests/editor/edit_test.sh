@@ -1,0 +1,164 @@
+#!/usr/bin/env bash
+# Edit mode (issue 24), driven by real X input under Xvfb: E enters edit mode at rest; a cage
+# vertex moved into the model (typed grabs to the model's centre) makes the live check fail with
+# a count, undo makes it pass again; a shift+clicked edge is split (W); with mirroring on
+# (Shift+M) a move of a vertex moves its mirror partner to the mirror image; E leaves edit mode
+# and binds the edited cage (one vertex more); a drag in deform mode moves the model; Ctrl+E
+# exports the edited cage, which `cagekit-cli evaluate` passes.
+# usage: edit_test.sh EDITOR CLI MODEL [WORKDIR]
+# CAGEKIT_TEST_SNAPSHOTS=1 saves the screen after each step into WORKDIR.
+set -euo pipefail
+
+EDITOR=$1 CLI=$2 MODEL=$3
+WORK=${4:-$(mktemp -d /tmp/cagekit-edit-test.XXXXXX)}
+
+if [[ -z "${CAGEKIT_IN_XVFB:-}" ]]; then
+  export CAGEKIT_IN_XVFB=1 LIBGL_ALWAYS_SOFTWARE=1
+  mkdir -p "$WORK"
+  exec timeout 150 "$(dirname "$0")/with_xvfb.sh" 1280x1000 "$WORK/xvfb.log" "$0" "$EDITOR" "$CLI" "$MODEL" "$WORK"
+fi
+
+mkdir -p "$WORK"
+export XDG_CONFIG_HOME="$WORK/config"
+rm -f "$XDG_CONFIG_HOME/cagekit/preferences.txt"
+STATE="$WORK/ui-state.txt" LOG="$WORK/editor.log" CAGE="$WORK/edited-cage.obj"
+rm -f "$STATE" "$CAGE" "$WORK"/step-*.png
+MODEL=$(realpath "$MODEL")
+PID=
+
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+
+# A typed grab: G, the axis, the signed value $2 typed key by key, Enter.
+typed_grab() {
+  press g
+  wait_state tool grab 10
+  press "$1"
+  local v=$2 i c
+  for (( i = 0; i < ${#v}; ++i )); do
+    c=${v:i:1}
+    case "$c" in
+      -) press minus ;;
+      .) press period ;;
+      *) press "$c" ;;
+    esac
+  done
+  press Return
+  wait_state tool none 10
+}
+# Waits until the live check has run on the latest edit.
+checked() { sleep 0.2; wait_state validity_stale 0 10; }
+
+"$EDITOR" "$MODEL" --ui-state "$STATE" --size 1280x1000 >"$LOG" 2>&1 &
+PID=$!
+WIN=$(timeout 20 xdotool search --sync --name '^cagekit' | head -1) || fail "no editor window"
+xdotool mousemove --window "$WIN" 820 120
+wait_state status ready 40
+wait_state bind ready 30
+
+echo "E: edit mode at rest; the generated cage passes the live check"
+press e
+wait_state mode edit 10
+checked
+[[ "$(state validity)" == valid ]] || fail "the generated cage fails the live check: $(state validity)"
+N=$(state cage_vertices)
+
+echo "select a vertex and move it to the model's centre (typed grabs): the check fails, with a count"
+read -r V X Y _ <<< "$(state target_vertex)"
+click_at "$X" "$Y"
+wait_state selected 1 10
+read -r PX PY PZ <<< "$(state selected_position)"
+read -r CX CY CZ <<< "$(state model_center)"
+xdotool mousemove --window "$WIN" 820 120
+for axis in x y z; do
+  D=$(python3 -c "import sys; p = dict(x=($PX, $CX), y=($PY, $CY), z=($PZ, $CZ))[sys.argv[1]]; print('%.4f' % (p[1] - p[0]))" "$axis")
+  typed_grab "$axis" "$D"
+done
+wait_state undo 3 10
+checked
+VAL=$(state validity)
+[[ "$VAL" == *"model vert"*"outside"* ]] || fail "a cage vertex at the model's centre: the check says '$VAL'"
+(( $(state offending_faces) > 0 )) || fail "no offending face shown for a vertex inside the model"
+[[ "$(state mode)" == edit && "$(state bind)" == ready ]] || fail "the edit left edit mode"
+snap 1-vertex-inside
+
+echo "undo the three moves: the check passes again"
+for _ in 1 2 3; do press ctrl+z; done
+wait_state undo 0 10
+checked
+[[ "$(state validity)" == valid ]] || fail "after undo the check says '$(state validity)'"
+[[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "undo did not put the vertex back"
+
+echo "shift+click a neighbour, W: the edge is split, the cage still passes"
+read -r NB NX NY <<< "$(state selected_neighbour)"
+[[ -n "${NY:-}" ]] || fail "no neighbour of the selected vertex on screen"
+xdotool mousemove --window "$WIN" "$NX" "$NY"; sleep 0.15
+xdotool keydown shift; sleep 0.05
+xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.1
+xdotool keyup shift
+wait_state selected 2 10
+xdotool mousemove --window "$WIN" 820 120
+press w
+wait_state cage_vertices $(( N + 1 )) 10
+checked
+[[ "$(state validity)" == valid ]] || fail "the split cage fails: $(state validity)"
+snap 2-split
+
+echo "Shift+M mirror on; a vertex with a partner moved: the partner moves to its mirror image"
+press shift+m
+wait_state mirror 1 10
+read -r M MX MY <<< "$(state mirrored_vertex)"
+[[ -n "${MY:-}" ]] || fail "no cage vertex with a mirror partner on screen"
+click_at "$MX" "$MY"
+wait_state selected 1 10
+wait_state selected_vertex "$M" 10
+read -r AX AY AZ <<< "$(state selected_position)"
+read -r Q BX BY BZ <<< "$(state partner_position)"
+# Outward along Y (away from the model's centre), 2% of the model's size.
+DY=$(python3 -c "print('%.4f' % (0.02 if $AY > $CY else -0.02))")
+xdotool mousemove --window "$WIN" 820 120
+typed_grab y "$DY"
+checked
+read -r AX2 AY2 AZ2 <<< "$(state selected_position)"
+P2=$(awk -v q="$Q" '$1 == "partner_position" && $2 == q { print $3, $4, $5 }' "$STATE")
+[[ -n "$P2" ]] || fail "the moved vertex lost its mirror partner $Q"
+python3 - "$AY" "$AY2" "$BX" "$BY" "$BZ" $P2 <<'PY' || fail "the partner did not follow the mirrored move"
+import sys
+ay, ay2, bx, by, bz, bx2, by2, bz2 = map(float, sys.argv[1:])
+print(f"moved {ay2 - ay:+.4f} along y; partner {by2 - by:+.4f} along y, {bx2 - bx:+.1e} x, {bz2 - bz:+.1e} z")
+sys.exit(0 if abs((by2 - by) - (ay2 - ay)) < 1e-6 and abs(ay2 - ay) > 1e-3 and abs(bx2 - bx) < 1e-6 and abs(bz2 - bz) < 1e-6 else 1)
+PY
+[[ "$(state validity)" == valid ]] || fail "the mirrored move broke the cage: $(state validity)"
+snap 3-mirrored
+
+echo "E: leave edit mode; the edited cage is bound (one vertex more)"
+press e
+wait_state mode deform 10
+wait_state bind ready 30
+[[ "$(state bound_vertices)" == $(( N + 1 )) ]] || fail "bound $(state bound_vertices) vertices, not $(( N + 1 ))"
+
+echo "drag a cage vertex in deform mode"
+U=$(state undo)
+read -r V X Y _ <<< "$(state target_vertex)"
+drag_vertex "$X" "$Y" 40 -25
+wait_state undo $(( U + 1 )) 10
+snap 4-deformed
+
+echo "Ctrl+E exports the edited cage; the notice says every check passes"
+press ctrl+e
+wait_state dialog export 10
+press ctrl+a
+xdotool type --delay 8 "$CAGE"
+press Return
+wait_file "$CAGE" 10
+wait_state dialog none 10
+[[ "$(state notice)" == *"every check passes"* ]] || fail "the export notice: $(state notice)"
+press ctrl+q
+wait_state dialog discard 10
+press Return
+wait_quit
+PID=
+
+"$CLI" evaluate "$MODEL" "$CAGE" || fail "cagekit-cli evaluate refuses the exported cage"
+V=$(grep -c '^v ' "$CAGE")
+(( V == N + 1 )) || fail "the exported cage has $V vertices, not $(( N + 1 ))"
+echo "PASS"
