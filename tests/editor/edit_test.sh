@@ -3,8 +3,10 @@
 # vertex moved into the model (typed grabs to the model's centre) makes the live check fail with
 # a count, undo makes it pass again; a shift+clicked edge is split (W); with mirroring on
 # (Shift+M) a move of a vertex moves its mirror partner to the mirror image; E leaves edit mode
-# and binds the edited cage (one vertex more); a drag in deform mode moves the model; Ctrl+E
-# exports the edited cage, which `cagekit-cli evaluate` passes.
+# and binds the edited cage (one vertex more); a drag in deform mode poses it; an edge of the
+# posed cage split (W) leaves the deformed model where it was, and equals `cagekit-cli deform`
+# with the editor's rest and posed cages; Ctrl+E exports the edited cage, which `cagekit-cli
+# evaluate` passes.
 # usage: edit_test.sh EDITOR CLI MODEL [WORKDIR]
 # CAGEKIT_TEST_SNAPSHOTS=1 saves the screen after each step into WORKDIR.
 set -euo pipefail
@@ -143,15 +145,41 @@ drag_vertex "$X" "$Y" 40 -25
 wait_state undo $(( U + 1 )) 10
 snap 4-deformed
 
-echo "Ctrl+E exports the edited cage; the notice says every check passes"
-press ctrl+e
-wait_state dialog export 10
-press ctrl+a
-xdotool type --delay 8 "$CAGE"
-press Return
-wait_file "$CAGE" 10
-wait_state dialog none 10
+echo "a topology edit of the posed cage: split an edge in deform mode; the deformed model does not move"
+export_file() {  # $1: the export's keys, $2: the path
+  press "$1"
+  wait_state dialog export 10
+  press ctrl+a
+  xdotool type --delay 8 "$2"
+  sleep 0.1
+  press Return
+  wait_file "$2" 10
+  wait_state dialog none 10
+}
+BEFORE="$WORK/posed-before.obj" AFTER="$WORK/posed-after.obj" POSED="$WORK/posed-cage.obj" CLIOUT="$WORK/cli-deformed.obj"
+rm -f "$BEFORE" "$AFTER" "$POSED" "$CLIOUT"
+export_file ctrl+shift+e "$BEFORE"
+read -r V X Y _ <<< "$(state target_vertex)"
+click_at "$X" "$Y"
+wait_state selected 1 10
+read -r NB NX NY <<< "$(state selected_neighbour)"
+[[ -n "${NY:-}" ]] || fail "no neighbour of the selected vertex on screen (deform mode)"
+xdotool mousemove --window "$WIN" "$NX" "$NY"; sleep 0.15
+xdotool keydown shift; sleep 0.05
+xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.1
+xdotool keyup shift
+wait_state selected 2 10
+xdotool mousemove --window "$WIN" 820 120
+press w
+wait_state bind ready 30
+wait_state bound_vertices $(( N + 2 )) 10
+export_file ctrl+shift+e "$AFTER"
+export_file ctrl+alt+e "$POSED"
+
+echo "Ctrl+E exports the edited rest cage; the notice says every check passes"
+export_file ctrl+e "$CAGE"
 [[ "$(state notice)" == *"every check passes"* ]] || fail "the export notice: $(state notice)"
+snap 5-split-posed
 press ctrl+q
 wait_state dialog discard 10
 press Return
@@ -160,5 +188,20 @@ PID=
 
 "$CLI" evaluate "$MODEL" "$CAGE" || fail "cagekit-cli evaluate refuses the exported cage"
 V=$(grep -c '^v ' "$CAGE")
-(( V == N + 1 )) || fail "the exported cage has $V vertices, not $(( N + 1 ))"
+(( V == N + 2 )) || fail "the exported cage has $V vertices, not $(( N + 2 ))"
+"$CLI" deform "$MODEL" "$CAGE" "$POSED" -o "$CLIOUT" || fail "cagekit-cli deform refuses the editor's rest and posed cages"
+python3 - "$MODEL" "$BEFORE" "$AFTER" "$CLIOUT" <<'PY' || fail "the split moved the deformed model, or the CLI disagrees"
+import sys
+def obj(path): return [tuple(map(float, l.split()[1:4])) for l in open(path) if l.startswith("v ")]
+def off(path):
+    words = [w for l in open(path) for w in l.split("#")[0].split()]
+    n = int(words[1]); return [tuple(map(float, words[4 + 3 * i: 7 + 3 * i])) for i in range(n)]
+model, before, after, cli = off(sys.argv[1]), obj(sys.argv[2]), obj(sys.argv[3]), obj(sys.argv[4])
+lo = [min(p[k] for p in model) for k in range(3)]; hi = [max(p[k] for p in model) for k in range(3)]
+diag = sum((h - l) ** 2 for h, l in zip(hi, lo)) ** 0.5
+far = lambda a, b: max(sum((x - y) ** 2 for x, y in zip(p, q)) ** 0.5 for p, q in zip(a, b)) / diag
+moved = far(model, before)
+print(f"posed model vs rest {moved:.2e} diag; after the split vs before {far(before, after):.2e}; editor vs CLI {far(after, cli):.2e}")
+sys.exit(0 if moved > 1e-3 and far(before, after) < 1e-6 and far(after, cli) < 1e-6 else 1)
+PY
 echo "PASS"
