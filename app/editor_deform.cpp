@@ -13,6 +13,7 @@
 #include "app/editor_edit.hpp"
 #include "app/editor_files.hpp"
 #include "core/edit/mirror_pairs.hpp"
+#include "core/edit/soft_selection.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "render/layer_data.hpp"
 
@@ -193,17 +194,8 @@ Points moved_positions(const EditorState& s, const ToolMotion& tm) {
   const DeformState& d = s.deform;
   const Vec3 c = selection_centroid(d, d.start);
   Points p = d.start;
-  std::vector<double> weight(size_t(p.rows()), 0.0);
-  for (int i = 0; i < p.rows(); ++i)
-    if (d.selected[size_t(i)]) weight[size_t(i)] = 1.0;
-  if (d.proportional && d.radius > 0.0)
-    for (int i = 0; i < p.rows(); ++i) {
-      if (d.selected[size_t(i)]) continue;
-      double nearest = INFINITY;
-      for (int j = 0; j < p.rows(); ++j)
-        if (d.selected[size_t(j)]) nearest = std::min(nearest, (d.start.row(i) - d.start.row(j)).norm());
-      weight[size_t(i)] = proportional_falloff(d.falloff, nearest / d.radius);
-    }
+  const std::vector<double> weight =
+      soft_selection_weights(d.start, d.selected, d.proportional ? d.radius : 0.0, Falloff(d.falloff));
   for (int i = 0; i < p.rows(); ++i)
     if (weight[size_t(i)] > 0.0) {
       const Vec3 x = d.start.row(i).transpose();
@@ -215,8 +207,7 @@ Points moved_positions(const EditorState& s, const ToolMotion& tm) {
       const int q = d.partners[size_t(i)];
       if (weight[size_t(i)] > 0.0 && q >= 0 && q != i && weight[size_t(q)] == 0.0) {
         // The mirror image of the motion: a pair only nearly symmetric keeps its difference.
-        const Vec3 motion = (p.row(i) - d.start.row(i)).transpose();
-        p.row(q) = d.start.row(q) + (motion - 2.0 * motion.dot(plane.normal) * plane.normal).transpose();
+        p.row(q) = d.start.row(q) + plane.reflect_direction((p.row(i) - d.start.row(i)).transpose()).transpose();
       }
     }
   }
@@ -397,16 +388,6 @@ MirrorPlane editor_mirror_plane(const EditorState& s) {
   p.normal = Vec3::Unit(s.deform.mirror_axis);
   if (s.model && s.model->V.rows() > 0) p = axis_mirror_plane(s.model->V, s.deform.mirror_axis);
   return p;
-}
-
-double proportional_falloff(int falloff, double r) {
-  if (!(r < 1.0)) return 0.0;
-  const double x = std::max(0.0, 1.0 - r);  // 1 at the selection, 0 at the radius
-  switch (falloff) {
-    case 1: return x;                        // linear
-    case 2: return x * x;                    // sharp
-    default: return x * x * (3.0 - 2.0 * x); // smooth (smoothstep)
-  }
 }
 
 void rebind_coordinates(EditorState& s) {

@@ -93,9 +93,6 @@ bool proportional_wheel(EditorState& s, float wheel);
 // tolerance of the pairing, in model sizes.
 constexpr double kMirrorTolerance = 0.02;
 MirrorPlane editor_mirror_plane(const EditorState& s);
-// Proportional editing's weight at distance r (in radii) from the selection: 1 at 0, 0 from 1 on;
-// falloff 0 smooth, 1 linear, 2 sharp.
-double proportional_falloff(int falloff, double r);
 
 // The step Ctrl snaps a grab to: a power of ten, about a tenth of the model's size.
 double grab_grid_step(const EditorState& s);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "app/editor_deform.hpp"
+#include "core/edit/snap_to_model.hpp"
 
 namespace cagekit::editor {
 namespace {
@@ -230,6 +231,64 @@ void update_edit_validity(EditorState& s) {
   s.cage_dirty = true;
 }
 
+void snap_selection(EditorState& s) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s) || d.mode == CageMode::View || !s.model) return;
+  const std::vector<int> sel = selection(d);
+  if (sel.empty()) {
+    d.edit.status = "select the vertices to snap to the model";
+    return;
+  }
+  if (!(d.snap_clearance > 0.0)) d.snap_clearance = 0.01 * s.model_extent;
+  // In Edit mode the model at rest; in Deform mode the model as deformed.
+  const Mesh surface = d.mode == CageMode::Edit ? *s.model : Mesh{d.model.cast<double>(), s.model->F};
+  Points picked(Eigen::Index(sel.size()), 3);
+  for (size_t k = 0; k < sel.size(); ++k) picked.row(Eigen::Index(k)) = d.cage.row(sel[k]);
+  Points snapped;
+  try {
+    snapped = snap_to_model(surface, picked, d.snap_clearance);
+  } catch (const std::exception& e) {
+    d.edit.status = std::string("snap refused: ") + e.what();
+    return;
+  }
+  cancel_cage_transform(s);
+  push_undo(s, d.cage);
+  Points p = d.cage;
+  for (size_t k = 0; k < sel.size(); ++k) p.row(sel[k]) = snapped.row(Eigen::Index(k));
+  set_cage_positions(s, p, true);
+  d.edit.status = "snapped " + std::to_string(sel.size()) + " vertices to the model";
+}
+
+void change_selection(EditorState& s, SelectionChange how) {
+  DeformState& d = s.deform;
+  if (!deform_bound(s) || d.mode == CageMode::View) return;
+  const Triangles& faces = shown_cage_faces(s);
+  const size_t n = size_t(d.cage.rows());
+  if (d.selected.size() != n) return;
+  std::vector<char> next = d.selected;
+  auto grow_once = [&](const std::vector<char>& from) {  // every vertex sharing a face with one in `from`
+    std::vector<char> to = from;
+    for (Eigen::Index f = 0; f < faces.rows(); ++f)
+      if (from[size_t(faces(f, 0))] || from[size_t(faces(f, 1))] || from[size_t(faces(f, 2))])
+        for (int k = 0; k < 3; ++k) to[size_t(faces(f, k))] = 1;
+    return to;
+  };
+  if (how == SelectionChange::Grow) {
+    next = grow_once(d.selected);
+  } else if (how == SelectionChange::Linked) {
+    for (std::vector<char> more = grow_once(next); more != next; more = grow_once(next)) next = more;
+  } else {  // shrink: only the vertices whose every neighbour is selected stay
+    for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+      const bool whole = d.selected[size_t(faces(f, 0))] && d.selected[size_t(faces(f, 1))] && d.selected[size_t(faces(f, 2))];
+      if (!whole)
+        for (int k = 0; k < 3; ++k) next[size_t(faces(f, k))] = 0;
+    }
+  }
+  d.selected = std::move(next);
+  d.colors_dirty = true;
+  s.cage_dirty = true;
+}
+
 bool edit_key(EditorState& s, int key, int mods) {
   DeformState& d = s.deform;
   if (d.mode == CageMode::View || d.tool != CageTool::None || d.gesture != CageGesture::None) return false;
@@ -240,6 +299,7 @@ bool edit_key(EditorState& s, int key, int mods) {
     case GLFW_KEY_M:
       if (shift) {
         d.mirror = !d.mirror;
+        s.cage_dirty = true;  // vertices without a partner are drawn apart
         d.edit.status = d.mirror ? std::string("mirror on (") + "XYZ"[d.mirror_axis] + ")" : "mirror off";
       } else {
         topology_edit(s, EditOp::Kind::CollapseEdge);
@@ -248,6 +308,15 @@ bool edit_key(EditorState& s, int key, int mods) {
     case GLFW_KEY_X:
     case GLFW_KEY_DELETE: topology_edit(s, EditOp::Kind::DeleteVertex); return true;
     case GLFW_KEY_T: topology_edit(s, EditOp::Kind::FlipEdge); return true;
+    case GLFW_KEY_S:
+      if (!shift) return false;  // S alone scales
+      snap_selection(s);
+      return true;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD: change_selection(s, SelectionChange::Grow); return true;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: change_selection(s, SelectionChange::Shrink); return true;
+    case GLFW_KEY_L: change_selection(s, SelectionChange::Linked); return true;
     case GLFW_KEY_O:
       d.proportional = !d.proportional;
       if (d.proportional && !(d.radius > 0.0)) d.radius = 0.2 * s.model_extent;

@@ -24,12 +24,21 @@ void toggle_edit_mode(EditorState& s);
 // s.deform.edit.status; a refusal changes nothing.
 void topology_edit(EditorState& s, EditOp::Kind kind);
 
+// The selected vertices onto the model's surface at s.deform.snap_clearance (Shift+S): in Edit
+// mode the model at rest, in Deform mode the deformed model. Undoable.
+void snap_selection(EditorState& s);
+
+// Grow (=): add every vertex sharing a face with a selected one; Shrink (-): keep only those
+// all of whose neighbours are selected; Linked (L): the selected vertices' whole pieces.
+enum class SelectionChange { Grow, Shrink, Linked };
+void change_selection(EditorState& s, SelectionChange how);
+
 // Every frame: the live checks of the cage in Edit mode, when stale (during a drag at most
 // every 100 ms).
 void update_edit_validity(EditorState& s);
 
-// Keys of Edit and Deform mode's topology edits and options (W, M, X, Delete, T; O proportional,
-// Shift+M mirror). Returns whether it took the key.
+// Keys of Edit and Deform mode's topology edits and options (W, M, X, Delete, T; Shift+S snap;
+// =, -, L selection; O proportional, Shift+M mirror). Returns whether it took the key.
 bool edit_key(EditorState& s, int key, int mods);
 
 // The faces of the cage as shown: the edited faces in Edit mode, else the bound rest cage's.

@@ -52,6 +52,11 @@ const char* kShortcutsText =
     "  Hold Ctrl to snap (grid step, 5 degrees, 0.1 scale), Shift for a tenth of the motion\n"
     "  Enter or left click: confirm    Esc or right click: cancel\n"
     "  H: rest model ghost    I: colour the model by the selected vertex's influence\n"
+    "E: Edit mode, the cage at rest as a mesh (the model stays at rest; leaving binds the edited cage)\n"
+    "In Edit and deform mode:\n"
+    "  W: split the selected edge (2 vertices) or subdivide the face (3)    M: collapse the edge\n"
+    "  X or Delete: delete the selected vertices    T: flip the edge    Shift+S: snap to the model\n"
+    "  Shift+M: mirror edits    O: proportional editing (wheel in G/R/S: radius)    = / - / L: grow / shrink / linked\n"
     "Animation (deform mode; the Animation panel):\n"
     "  K: insert a key of the cage at the time (Blender's I is the weights view here)    Shift+K: delete it\n"
     "  Space: play / pause    Left / Right: one frame    Up / Down: next / previous key\n"
@@ -828,18 +833,34 @@ void edit_section(EditorState& s, PanelsUi& ui) {
   wrapped_tooltip("The selected vertices go; each hole is filled from a neighbour.");
   ImGui::SameLine();
   if (ImGui::Button("Flip edge (T)")) topology_edit(s, EditOp::Kind::FlipEdge);
-  ImGui::Checkbox("mirror (Shift+M)", &d.mirror);
-  ImGui::SameLine();
-  ImGui::RadioButton("X##mirror", &d.mirror_axis, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("Y##mirror", &d.mirror_axis, 1);
-  ImGui::SameLine();
-  ImGui::RadioButton("Z##mirror", &d.mirror_axis, 2);
+  bool mirror_changed = ImGui::Checkbox("mirror (Shift+M)", &d.mirror);
+  wrapped_tooltip("Edits are repeated on the mirror partners across the plane normal to the axis through the model "
+                  "box's centre: the vertex nearest each one's mirror image, within 2% of the model's size (purple: "
+                  "no partner).");
+  for (int axis = 0; axis < 3; ++axis) {
+    ImGui::SameLine();
+    const char* names[] = {"X##mirror", "Y##mirror", "Z##mirror"};
+    mirror_changed |= ImGui::RadioButton(names[axis], &d.mirror_axis, axis);
+  }
+  if (mirror_changed) s.cage_dirty = true;
   if (d.mirror) {
     const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
     const int unmatched = int(std::count(p.begin(), p.end(), -1));
     ImGui::TextDisabled("%d of %d vertices without a mirror partner", unmatched, int(p.size()));
   }
+  if (ImGui::Button("Snap to model (Shift+S)")) snap_selection(s);
+  wrapped_tooltip("The selected vertices onto the model's surface, at the clearance along its normal.");
+  ImGui::SameLine();
+  if (!(d.snap_clearance > 0.0)) d.snap_clearance = 0.01 * s.model_extent;
+  float clearance = float(d.snap_clearance);
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::DragFloat("clearance", &clearance, float(0.001 * s.model_extent), 0.0f, float(s.model_extent), "%.4g"))
+    d.snap_clearance = std::max(0.0, double(clearance));
+  if (ImGui::SmallButton("grow (=)")) change_selection(s, SelectionChange::Grow);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("shrink (-)")) change_selection(s, SelectionChange::Shrink);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("linked (L)")) change_selection(s, SelectionChange::Linked);
   if (ImGui::Checkbox("proportional (O)", &d.proportional) && d.proportional && !(d.radius > 0.0))
     d.radius = 0.2 * s.model_extent;
   if (d.proportional) {

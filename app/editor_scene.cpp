@@ -153,6 +153,11 @@ void EditorScene::upload_cage(const EditorState& s) {
   if (shown.F.rows() > 0) {
     render::add_mesh_edges(shown, legend::kCageEdge, edges);
     render::add_mesh_points(shown, legend::kCageVertex, verts);
+    if (deform_bound(s) && d.mirror && d.mode != CageMode::View) {  // vertices without a mirror partner
+      const std::vector<int> p = mirror_partners(shown.V, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
+      for (size_t i = 0; i < p.size() && i < verts.colors.size(); ++i)
+        if (p[i] < 0) verts.colors[i] = legend::kCageUnmatched;
+    }
     if (deform_bound(s) && d.selected.size() == verts.colors.size())
       for (size_t i = 0; i < d.selected.size(); ++i)
         if (d.selected[i]) verts.colors[i] = legend::kCageSelected;

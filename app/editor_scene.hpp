@@ -23,6 +23,7 @@ inline const glm::vec4 kCageFold{1.00f, 0.45f, 0.10f, 1.0f};  // faces of an edi
 inline const glm::vec4 kCageEdge{0.05f, 0.35f, 0.15f, 1.0f};
 inline const glm::vec4 kCageVertex{0.85f, 0.10f, 0.10f, 1.0f};
 inline const glm::vec4 kCageSelected{1.00f, 0.85f, 0.15f, 1.0f};
+inline const glm::vec4 kCageUnmatched{0.80f, 0.30f, 0.95f, 1.0f};  // mirroring on: a vertex without a partner
 inline const glm::vec4 kGhost{0.55f, 0.65f, 0.85f, 0.25f};  // the rest model behind the deformed one
 inline const glm::vec4 kBackground{0.17f, 0.18f, 0.21f, 1.0f};
 }  // namespace legend

@@ -181,8 +181,9 @@ struct DeformState {
   int mirror_axis = 0;                 // 0..2: the plane normal to world X, Y or Z through the model box's centre
   std::vector<int> partners;           // per cage vertex, when a tool or drag began (mirror_partners), or -1
   bool proportional = false;           // O: unselected vertices near the selection follow, by falloff
-  int falloff = 0;                     // 0 smooth, 1 linear, 2 sharp
+  int falloff = 0;                     // Falloff (soft_selection.hpp): 0 smooth, 1 linear, 2 sharp
   double radius = 0.0;                 // model units; 0: a fifth of the model's size on first use
+  double snap_clearance = 0.0;         // Shift+S: model units; 0: a hundredth of the model's size on first use
   RestEditing edit;                    // Edit mode
 
   // View

@@ -189,6 +189,23 @@ std::vector<Case> corpus() {
                  pc.V = test::sphere({0, 0, 0}, 1.0, 4).V;
                  return off_text(pc);
                }(), Expect::Cage});
+  // Issue 29: an OBJ cut short was caged: cut before its faces as a point cloud, cut inside a
+  // face line as a partial mesh.
+  {
+    std::ostringstream obj;
+    obj.precision(17);
+    for (Eigen::Index i = 0; i < ball.V.rows(); ++i) obj << "v " << ball.V(i, 0) << " " << ball.V(i, 1) << " " << ball.V(i, 2) << "\n";
+    const std::string vertices = obj.str();
+    for (Eigen::Index f = 0; f < ball.F.rows(); ++f) obj << "f " << ball.F(f, 0) + 1 << "//1 " << ball.F(f, 1) + 1 << "//1 " << ball.F(f, 2) + 1 << "//1\n";
+    const std::string whole = obj.str();
+    c.push_back({"whole_with_normals.obj", whole, Expect::Cage});
+    c.push_back({"truncated_before_faces.obj", vertices.substr(0, vertices.size() - 7), Expect::Error});
+    const size_t cut = whole.find("//", whole.size() / 2);
+    c.push_back({"truncated_in_face.obj", whole.substr(0, cut + 2), Expect::Error});
+    c.push_back({"truncated_face_two_corners.obj", whole.substr(0, whole.find('\n', whole.size() / 2) + 1) + "f 1//1 2//1",
+                 Expect::Error});
+    c.push_back({"corrupt_corner.obj", vertices + "f 1 2 3/4/5/6\n", Expect::Error});
+  }
   // Issue 29: extreme magnitudes of a real model (crashes and a hang before), and a binary STL
   // with coordinates up to 2e38 (valid floats: a crash inside the wrap).
   {

@@ -6,6 +6,8 @@
 #include "core/deform/cage_deformer.hpp"
 #include "core/edit/cage_validity.hpp"
 #include "core/edit/edit_script.hpp"
+#include "core/edit/snap_to_model.hpp"
+#include "core/edit/soft_selection.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/mesh/cage_checks.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -287,4 +289,39 @@ TEST(CageValidity, AgreesWithTheChecksAndNamesTheFaces) {
   EXPECT_FALSE(folded.faces_turned.empty());
   EXPECT_EQ(folded.checks.self_intersecting, check_cage(through, model()).self_intersecting);
   for (int f : folded.faces_turned) EXPECT_TRUE(std::count(around.begin(), around.end(), f)) << f;
+}
+
+// Snapping puts each point at the clearance outside the model's surface, nearest where it was:
+// on a ball, radially, at radius + clearance (up to the polygon's flatness), whichever side it
+// came from.
+TEST(SnapToModel, PointsLandAtTheClearanceOutsideTheSurface) {
+  const Mesh ball = test::sphere({1, 2, 3}, 1.0, 4);
+  Points p(3, 3);
+  p << 4, 2, 3, 1, 2.2, 3, 1, 2, 0.5;  // outside, inside, outside
+  const Points snapped = snap_to_model(ball, p, 0.05);
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    const Vec3 c(1, 2, 3), from = p.row(i).transpose() - c, to = snapped.row(i).transpose() - c;
+    EXPECT_NEAR(to.norm(), 1.05, 2e-3) << i;
+    EXPECT_GT(from.normalized().dot(to.normalized()), 0.999) << i;
+  }
+  EXPECT_THROW(snap_to_model(Mesh{ball.V, {}}, p, 0.05), Error);
+  EXPECT_THROW(snap_to_model(ball, p, -1.0), Error);
+}
+
+TEST(SoftSelection, WeightsFallFromTheSelectionToZeroAtTheRadius) {
+  Points p(6, 3);
+  p << 0, 0, 0, 0.25, 0, 0, 0.5, 0, 0, 0.75, 0, 0, 1.0, 0, 0, 3.0, 0, 0;
+  const std::vector<char> sel{1, 0, 0, 0, 0, 0};
+  for (const Falloff f : {Falloff::Smooth, Falloff::Linear, Falloff::Sharp}) {
+    const std::vector<double> w = soft_selection_weights(p, sel, 1.0, f);
+    EXPECT_EQ(w[0], 1.0);
+    for (int i = 1; i < 4; ++i) EXPECT_LT(w[size_t(i + 1)], w[size_t(i)]) << int(f);  // falls with distance
+    EXPECT_EQ(w[4], 0.0);  // at the radius
+    EXPECT_EQ(w[5], 0.0);  // beyond
+  }
+  EXPECT_DOUBLE_EQ(falloff_weight(Falloff::Linear, 0.25), 0.75);
+  EXPECT_DOUBLE_EQ(falloff_weight(Falloff::Sharp, 0.5), 0.25);
+  EXPECT_DOUBLE_EQ(falloff_weight(Falloff::Smooth, 0.5), 0.5);  // symmetric about the middle
+  EXPECT_NEAR(falloff_weight(Falloff::Smooth, 1e-4), 1.0, 1e-7);  // flat at the selection
+  EXPECT_EQ(soft_selection_weights(p, sel, 0.0, Falloff::Smooth)[1], 0.0);  // no radius: the selection alone
 }

@@ -317,6 +317,39 @@ TEST(MeshIo, BinaryPlyInBothByteOrders) {
   EXPECT_NE(error_of(write_text("bad_index.ply", bad)).find("not an index below"), std::string::npos);
 }
 
+// Issue 29: PLY triangle strips ("tristrips", as igea.ply stores its faces) were skipped and the
+// model caged as a point cloud. A ball as strips of pairs of its triangles, -1 between strips:
+// the same closed, consistently oriented ball.
+TEST(MeshIo, PlyTriangleStripsAreRead) {
+  const Mesh m = sphere({0, 0, 0}, 1.0, 2);
+  std::ostringstream t;
+  t << "ply\nformat ascii 1.0\nelement vertex " << m.V.rows()
+    << "\nproperty double x\nproperty double y\nproperty double z\nelement tristrips 1\n"
+       "property list int int vertex_indices\nend_header\n";
+  t.precision(17);
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) t << m.V(i, 0) << " " << m.V(i, 1) << " " << m.V(i, 2) << "\n";
+  std::vector<int> strip;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    if (!strip.empty()) strip.push_back(-1);
+    strip.insert(strip.end(), {m.F(f, 0), m.F(f, 1), m.F(f, 2)});
+  }
+  t << strip.size();
+  for (int i : strip) t << " " << i;
+  t << "\n";
+  const Mesh back = load_mesh(write_text("strips.ply", t.str()));
+  EXPECT_EQ(back.F.rows(), m.F.rows());
+  EXPECT_TRUE(check_topology(back).closed && check_topology(back).oriented);
+  EXPECT_NEAR(signed_volume(back), signed_volume(m), 1e-12);
+  // One strip over a quad: (0 1 2) and (2 1 3), both facing +z.
+  const std::string quad = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                           "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n1 1 0\n4 0 1 2 3\n";
+  const Mesh q = load_mesh(write_text("quad.ply", quad));
+  ASSERT_EQ(q.F.rows(), 2);
+  EXPECT_EQ(q.F.row(0), Eigen::RowVector3i(0, 1, 2));
+  EXPECT_EQ(q.F.row(1), Eigen::RowVector3i(2, 1, 3));
+}
+
 // STL gives each triangle its corners by position: ASCII and binary STL of one mesh read as the
 // same mesh, corners at one position one vertex (first appearance order), faces as written.
 TEST(MeshIo, StlCornersBecomeSharedVertices) {

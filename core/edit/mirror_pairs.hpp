@@ -11,6 +11,7 @@ struct MirrorPlane {
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::UnitX();  // unit length
   Vec3 reflect(const Vec3& p) const { return p - 2.0 * (p - point).dot(normal) * normal; }
+  Vec3 reflect_direction(const Vec3& v) const { return v - 2.0 * v.dot(normal) * normal; }  // a motion's image
 };
 
 // The plane normal to world axis `axis` (0, 1, 2: x, y, z) through the centre of the model's

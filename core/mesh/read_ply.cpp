@@ -2,7 +2,8 @@
 // line, then comment, obj_info, element (name, count) and property (type and name, or list, two
 // types and name) lines with known types, and end_header. The positions are the x, y and z
 // properties of the "vertex" element; the polygons the "vertex_indices" (or "vertex_index")
-// list of the "face" element; other elements and properties are skipped. ASCII PLY holds one
+// list of the "face" element, or of a "tristrips" element (triangle strips, -1 restarting one);
+// other elements and properties are skipped. ASCII PLY holds one
 // element per line: a file with fewer lines than its header declares elements is truncated; data
 // after them is ignored with a warning.
 #include <array>
@@ -49,6 +50,7 @@ struct Element {
   // What the mesh takes from it: the property numbers of x, y, z, or of the corner list.
   std::array<int, 3> xyz{-1, -1, -1};
   int corners = -1;
+  bool strips = false;  // "tristrips": each list is a triangle strip, -1 restarting it
 };
 
 struct Header {
@@ -112,7 +114,9 @@ Header read_header(std::string_view bytes, const std::string& path) {
       const int n = int(e.properties.size());
       if (e.name == "vertex" && !p.list && p.name.size() == 1 && p.name[0] >= 'x' && p.name[0] <= 'z')
         e.xyz[size_t(p.name[0] - 'x')] = n;
-      if (e.name == "face" && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) e.corners = n;
+      if ((e.name == "face" || e.name == "tristrips") && p.list &&
+          (p.name == "vertex_indices" || p.name == "vertex_index"))
+        e.corners = n, e.strips = e.name == "tristrips";
       if (p.list && p.count_type >= Type::Float32) throw corrupt(line);  // a list's length is a whole number
       e.properties.push_back(p);
     } else {
@@ -203,16 +207,37 @@ class PlyReader {
                   std::to_string(int64_t(least)) + " bytes, its data holds " +
                   std::to_string(bytes_.size() - header_.data_offset) + ")");
     int64_t faces = 0;
-    for (const Element& e : header_.elements) faces += e.name == "face" ? e.count : 0;
+    for (const Element& e : header_.elements) faces += e.corners >= 0 && !e.strips ? e.count : 0;
     builder_.reserve(size_t(vertices_), size_t(faces));
   }
 
-  void add_corners(int64_t element, const std::vector<int64_t>& ids) {
+  void add_corners(const Element& e, int64_t element, const std::vector<int64_t>& ids) {
+    if (e.strips) return add_strip(element, ids);
     for (int64_t i : ids)
       if (i < 0 || i >= vertices_)
         throw Error("cannot read '" + path_ + "': face " + std::to_string(element) + " refers to vertex " +
                     std::to_string(i) + ", which is not an index below " + std::to_string(vertices_) + " (the file is corrupt)");
     builder_.add_polygon(ids.data(), ids.size());
+  }
+
+  // A triangle strip (igea.ply stores its faces so): every three consecutive indices a triangle,
+  // every other one turned to keep the orientation; -1 starts a new strip.
+  void add_strip(int64_t element, const std::vector<int64_t>& ids) {
+    size_t start = 0;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (ids[i] == -1) {
+        start = i + 1;
+        continue;
+      }
+      if (ids[i] < 0 || ids[i] >= vertices_)
+        throw Error("cannot read '" + path_ + "': triangle strip " + std::to_string(element) + " refers to vertex " +
+                    std::to_string(ids[i]) + ", which is not an index below " + std::to_string(vertices_) +
+                    " (the file is corrupt)");
+      if (i < start + 2) continue;
+      const bool odd = (i - start) % 2 == 1;
+      const int64_t t[3] = {ids[odd ? i - 1 : i - 2], ids[odd ? i - 2 : i - 1], ids[i]};
+      builder_.add_polygon(t, 3);
+    }
   }
 
   void read_ascii() {
@@ -255,7 +280,7 @@ class PlyReader {
               if (!parse_integer(t[at + 1 + size_t(i)], ids[size_t(i)]))
                 throw Error("cannot read '" + path_ + "': data line " + std::to_string(lines.line()) + " has '" +
                             shown(t[at + 1 + size_t(i)]) + "' for a vertex index (the file is corrupt)");
-            add_corners(n, ids);
+            add_corners(e, n, ids);
           }
           at += 1 + size_t(count);
         }
@@ -311,7 +336,7 @@ class PlyReader {
               throw Error("cannot read '" + path_ + "': face " + std::to_string(n) + " has a vertex index that is not a whole number (the file is corrupt)");
             i = int64_t(v);
           }
-          add_corners(n, ids);
+          add_corners(e, n, ids);
         }
         if (e.name == "vertex") builder_.add_vertex(xyz[0], xyz[1], xyz[2]);
       }
