@@ -1,4 +1,5 @@
 // cagekit-cli: cage generation and evaluation without a window. Usage: see usage() below.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,8 @@
 #include <fstream>
 #include <optional>
 #include <iostream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -42,6 +45,42 @@ const char* kUsage =
     "exit status: 0 cage written and all checks pass; 3 cage written but a check failed;\n"
     "             1 bad input or failure (message on stderr); 2 bad command line (any bad option value)\n";
 
+// --help: every option's meaning and default (docs/cli.md has the whole story).
+const char* kHelp =
+    "\ncommands:\n"
+    "  generate MESH -o CAGE     build a cage that strictly encloses MESH and check it\n"
+    "    --voxel-size S          voxel edge in model units (default: automatic, Algorithm 1)\n"
+    "    --resolution N          N voxels along the model box's longest edge instead\n"
+    "    --auto                  automatic voxel size (the default)\n"
+    "    --mu0 A --mu1 B         Algorithm 1's range for f (default 0.8 and 1.2)\n"
+    "    --delta D               refinement's merge distance (default: the voxel size; negative: no merges)\n"
+    "    --max-vertices N        the tightest verified cage with at most N vertices (default: no budget)\n"
+    "    --union corefine|nef    CGAL's union (default corefine, Nef as its fallback)\n"
+    "    --no-refine             keep the union as it is (no merges, no tightening)\n"
+    "    --no-tighten            keep the method's own cage (no tightened wrap)\n"
+    "    --report R.json         write the stages, timings, E_c and checks as JSON\n"
+    "  evaluate MESH CAGE        E_c, volume ratio and the checks of any closed cage\n"
+    "    --report R.json         write them as JSON\n"
+    "  deform MESH CAGE DEFORMED_CAGE -o OUT   MESH moved by the moved cage\n"
+    "    --coordinates mvc|green mean value (default; affine, defined outside) or Green coordinates\n"
+    "    --report R.json         counts, enclosure, folds of the deformed cage, timings\n"
+    "  animate MESH CAGE --key T POSE ... -o OUT.glb | -o FOLDER/   play the cage through poses\n"
+    "    --key T POSE            the cage is POSE at T seconds (times increase; repeat for each key)\n"
+    "    --animation A.json      the keys of an editor animation file instead\n"
+    "    --fps N                 frames per second of baked playback and OBJ frames (default 24)\n"
+    "    --interpolation linear|smooth   between keys (default linear)\n"
+    "    --coordinates mvc|green (default mvc); --cage-frames also writes the cage per frame\n"
+    "    --report R.json         counts, frames, sizes, timings\n"
+    "  edit MESH CAGE -o OUT --ops OPS.json   apply cage edits; write OUT only when every check passes\n"
+    "    --ops OPS.json          a list of move, split_edge, subdivide_face, collapse_edge, delete_vertex,\n"
+    "                            flip_edge ops by vertex numbers of the cage at that step\n"
+    "    --mirror auto|x|y|z|off repeat each op on the mirror partners (default off)\n"
+    "    --mirror-tolerance F    partners within F of the model's diagonal (default 0.02)\n"
+    "    --report R.json         the ops, the result's counts and checks, the op that broke one\n"
+    "  -o and --output are the same option; each option is given once (but --key).\n"
+    "  Files: .obj, .off, .ply or .stl; every output is written whole or not at all.\n"
+    "  More: docs/cli.md\n";
+
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -57,11 +96,31 @@ double now_ms() {
   return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
 }
 
+// A decimal number (digits, an optional point and exponent): strtod alone also took "0x10" as 16
+// and "inf" or "nan" as numbers.
 double parse_number(const std::string& flag, const char* text) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') throw UsageError(flag + " needs a number, got '" + text + "'");
+  static const std::regex decimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+  if (!std::regex_match(text, decimal)) throw UsageError(flag + " needs a decimal number, got '" + text + "'");
+  const double v = std::strtod(text, nullptr);
+  if (!std::isfinite(v)) throw UsageError(flag + " needs a finite number, got '" + text + "'");
   return v;
+}
+
+// Each option once: a repeated -o silently took the last. `repeatable` options (animate's --key)
+// may come again.
+void check_once(std::set<std::string>& seen, const std::string& option, const char* repeatable = nullptr) {
+  if (option.size() < 2 || option[0] != '-' || (repeatable && option == repeatable)) return;
+  const std::string name = option == "--output" ? "-o" : option;
+  if (!seen.insert(name).second) throw UsageError(option + " is given twice: give each option once");
+}
+
+// An output mesh path: a folder, then an unsupported extension, are refused before any work.
+void check_mesh_output(const std::string& path) {
+  std::error_code ec;
+  if (!path.empty() && (path.back() == '/' || std::filesystem::is_directory(path, ec)))
+    throw Error("cannot write '" + path + "': it is a folder; give a file name");
+  if (!is_supported_mesh_extension(path))
+    throw Error("cannot write '" + path + "': unsupported format (use .obj, .off, .ply or .stl)");
 }
 
 // Error unless `moved` is `cage` with its vertices moved (the same vertex count and faces).
@@ -72,9 +131,19 @@ void check_moves_cage(const Mesh& moved, const std::string& what, const Mesh& ca
     throw Error(what + " does not match the cage '" + cage_path + "': it has " + std::to_string(moved.V.rows()) +
                 " vertices and " + std::to_string(moved.F.rows()) + " faces (cage: " + std::to_string(cage.V.rows()) +
                 " and " + std::to_string(cage.F.rows()) + "); " + rule);
-  if (moved.F != cage.F)
+  if (moved.F != cage.F) {
+    Eigen::Index f = 0;
+    while (moved.F.row(f) == cage.F.row(f)) ++f;
+    Eigen::RowVector3i a = moved.F.row(f), b = cage.F.row(f);
+    std::sort(a.data(), a.data() + 3);
+    std::sort(b.data(), b.data() + 3);
+    if (a == b)  // the same corners in another order: one face turned, not another numbering
+      throw Error(what + " does not match the cage '" + cage_path + "': its face " + std::to_string(f) +
+                  " has the cage's corners in another order (turned over); " + rule + ", its faces as they are");
     throw Error(what + " does not match the cage '" + cage_path + "': the same counts, but its faces use other vertex " +
-                "numbers (STL keeps no vertex order: save both as OBJ, OFF or PLY); " + rule);
+                "numbers (from face " + std::to_string(f) + " on; STL keeps no vertex order: save both as OBJ, OFF or " +
+                "PLY); " + rule);
+  }
 }
 
 Coordinates parse_coordinates(const std::string& c) {
@@ -105,8 +174,10 @@ int run_generate(int argc, char** argv) {
   std::string mesh_path, out_path, report_path;
   GenerateOptions opt;
   int size_options = 0;
+  std::set<std::string> seen;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
+    check_once(seen, a);
     auto value = [&]() -> const char* {
       if (i + 1 >= argc) throw UsageError(a + " needs a value");
       return argv[++i];
@@ -156,8 +227,7 @@ int run_generate(int argc, char** argv) {
     throw UsageError((std::ostringstream() << "--mu0 and --mu1 must satisfy 0 < mu0 <= mu1 (got mu0 "
                                            << opt.auto_size.mu0 << ", mu1 " << opt.auto_size.mu1 << ")")
                          .str());
-  if (!is_supported_mesh_extension(out_path))
-    throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  check_mesh_output(out_path);
   // Refused before the work, so that a bad report path leaves no cage behind either; so is a
   // cage that would replace the model, or a report that would replace the cage.
   if (same_file(out_path, mesh_path)) throw Error("cannot write '" + out_path + "': it is the input mesh; give the cage another name");
@@ -204,8 +274,10 @@ int run_generate(int argc, char** argv) {
 
 int run_evaluate(int argc, char** argv) {
   std::string mesh_path, cage_path, report_path;
+  std::set<std::string> seen;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
+    check_once(seen, a);
     if (a == "--report") {
       if (i + 1 >= argc) throw UsageError("--report needs a value");
       report_path = argv[++i];
@@ -239,8 +311,10 @@ int run_deform(int argc, char** argv) {
   std::string paths[3], out_path, report_path;
   BindOptions bind;
   int n = 0;
+  std::set<std::string> seen;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
+    check_once(seen, a);
     auto value = [&]() -> const char* {
       if (i + 1 >= argc) throw UsageError(a + " needs a value");
       return argv[++i];
@@ -254,8 +328,7 @@ int run_deform(int argc, char** argv) {
   }
   if (n < 3) throw UsageError("deform needs MESH, CAGE and DEFORMED_CAGE");
   if (out_path.empty()) throw UsageError("deform needs -o OUT");
-  if (!is_supported_mesh_extension(out_path))
-    throw Error("cannot write '" + out_path + "': unsupported format (use .obj, .off, .ply or .stl)");
+  check_mesh_output(out_path);
   for (const std::string& input : paths)
     if (same_file(out_path, input) || (!report_path.empty() && same_file(report_path, input)))
       throw Error("cannot write over the input '" + input + "': give the output another name");
@@ -321,8 +394,10 @@ int run_animate(int argc, char** argv) {
   Interpolation interpolation = Interpolation::Linear;
   bool interpolation_given = false, cage_frames = false;
   double fps = 24.0;
+  std::set<std::string> seen;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
+    check_once(seen, a, "--key");
     auto value = [&]() -> const char* {
       if (i + 1 >= argc) throw UsageError(a + " needs a value");
       return argv[++i];
@@ -438,8 +513,10 @@ int run_animate(int argc, char** argv) {
 int run_edit(int argc, char** argv) {
   std::string mesh_path, cage_path, out_path, report_path, ops_path, mirror = "off";
   double tolerance = 0.02;  // of the model's bounding-box diagonal
+  std::set<std::string> seen;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
+    check_once(seen, a);
     auto value = [&]() -> const char* {
       if (i + 1 >= argc) throw UsageError(a + " needs a value");
       return argv[++i];
@@ -462,6 +539,7 @@ int run_edit(int argc, char** argv) {
   if (cage_path.empty()) throw UsageError("edit needs MESH and CAGE");
   if (out_path.empty()) throw UsageError("edit needs -o OUT");
   if (ops_path.empty()) throw UsageError("edit needs --ops OPS.json");
+  check_mesh_output(out_path);
   check_writable(out_path);
   if (!report_path.empty()) check_writable(report_path);
   for (const std::string& input : {mesh_path, cage_path, ops_path})
@@ -542,13 +620,11 @@ int run_edit(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
-      std::fputs(kUsage, argc < 2 ? stderr : stdout);
-      return argc < 2 ? 2 : 0;
-    }
+    if (argc < 2) return std::fputs(kUsage, stderr), 2;
+    for (int i = 1; i < argc; ++i)
+      if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help"))
+        return std::fputs(kUsage, stdout), std::fputs(kHelp, stdout), 0;
     const std::string cmd = argv[1];
-    for (int i = 2; i < argc; ++i)
-      if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) return std::fputs(kUsage, stdout), 0;
     if (cmd == "generate") return run_generate(argc - 2, argv + 2);
     if (cmd == "evaluate") return run_evaluate(argc - 2, argv + 2);
     if (cmd == "deform") return run_deform(argc - 2, argv + 2);

@@ -308,6 +308,40 @@ TEST(Cli, EditAppliesEachOpAndRefusesWhatBreaksAGuarantee) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Issue 29's command-line findings: each refused with a clear message, nothing written.
+TEST(Cli, OptionValuesAndOutputsThatWereMisread) {
+  const fs::path out = scratch() / "misread.obj", folder = scratch() / "a-folder";
+  fs::remove(out);
+  fs::create_directories(folder);
+  std::string err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " -o " + (scratch() / "b.obj").string(), &err), 2);
+  EXPECT_NE(err.find("-o is given twice"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --mu1 inf", &err), 2);
+  EXPECT_NE(err.find("--mu1 needs a decimal number, got 'inf'"), std::string::npos) << err;
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 0x10", &err), 2);  // was 16
+  EXPECT_EQ(run("generate " + cow + " -o " + folder.string(), &err), 1);
+  EXPECT_NE(err.find("it is a folder"), std::string::npos) << err;  // was "unsupported format"
+  // A voxel larger than the model made a cage near 1e300 that evaluate could not read back.
+  EXPECT_EQ(run("generate " + cow + " -o " + out.string() + " --voxel-size 1e300", &err), 1);
+  EXPECT_NE(err.find("larger than the model"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  // One face turned over in a pose: said so (it was "its faces use other vertex numbers").
+  const fs::path cage = scratch() / "misread-cage.off", turned = scratch() / "misread-turned.off";
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
+  cagekit::Mesh c = cagekit::load_mesh(cage.string());
+  std::swap(c.F(5, 1), c.F(5, 2));
+  cagekit::save_mesh(c, turned.string());
+  EXPECT_EQ(run("deform " + cow + " " + cage.string() + " " + turned.string() + " -o " + out.string(), &err), 1);
+  EXPECT_NE(err.find("face 5 has the cage's corners in another order"), std::string::npos) << err;
+  // --help gives each option's meaning and default.
+  const fs::path help = scratch() / "help.txt";
+  ASSERT_EQ(std::system((std::string(CAGEKIT_CLI) + " --help > " + help.string()).c_str()), 0);
+  const std::string text = slurp(help);
+  for (const char* option : {"--voxel-size S", "default 0.8 and 1.2", "--max-vertices N", "--coordinates mvc|green",
+                             "--fps N", "default 24", "--mirror-tolerance F", "--ops OPS.json"})
+    EXPECT_NE(text.find(option), std::string::npos) << option;
+}
+
 TEST(Cli, DeformRefusesACageWithOtherVerticesOrFaces) {
   const fs::path cage = scratch() / "cow-cage2.off", other = scratch() / "other.off", out = scratch() / "never2.off";
   ASSERT_EQ(run("generate " + cow + " -o " + cage.string()), 0);
