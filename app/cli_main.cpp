@@ -33,7 +33,7 @@ const char* kUsage =
     "usage:\n"
     "  cagekit-cli generate MESH -o CAGE.(obj|off|ply|stl) [--voxel-size S | --resolution N | --auto]\n"
     "                       [--mu0 A --mu1 B] [--delta D] [--max-vertices N] [--union corefine|nef] [--no-refine]\n"
-    "                       [--no-tighten] [--report R.json]\n"
+    "                       [--no-tighten] [--drop-far-pieces] [--report R.json]\n"
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
     "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--coordinates mvc|green]\n"
     "                       [--report R.json]\n"
@@ -58,6 +58,8 @@ const char* kHelp =
     "    --union corefine|nef    CGAL's union (default corefine, Nef as its fallback)\n"
     "    --no-refine             keep the union as it is (no merges, no tightening)\n"
     "    --no-tighten            keep the method's own cage (no tightened wrap)\n"
+    "    --drop-far-pieces       cage the model without pieces far from the rest (stray triangles,\n"
+    "                            outliers; they are always reported)\n"
     "    --report R.json         write the stages, timings, E_c and checks as JSON\n"
     "  evaluate MESH CAGE        E_c, volume ratio and the checks of any closed cage\n"
     "    --report R.json         write them as JSON\n"
@@ -210,6 +212,7 @@ int run_generate(int argc, char** argv) {
     }
     else if (a == "--no-refine") opt.refine = false;
     else if (a == "--no-tighten") opt.tighten = false;
+    else if (a == "--drop-far-pieces") opt.drop_far_pieces = true;
     else if (a == "--union") {
       const std::string m = value();
       if (m == "corefine") opt.union_method = UnionMethod::Corefine;
@@ -261,7 +264,19 @@ int run_generate(int argc, char** argv) {
               result.parts.narrow_parts, result.union_path.c_str(),
               result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(),
               measure_text("E_c", e.quality).c_str(), total,
-              e.checks.all_pass() ? "all checks pass" : ("CHECK FAILED: " + e.checks.failures()).c_str());
+              (std::string(e.checks.all_pass() ? "all checks pass" : "CHECK FAILED: " + e.checks.failures()) +
+               (result.far_pieces.empty() ? ""
+                : "; " + far_pieces_text(result.far_pieces) + (result.far_pieces_dropped ? ", dropped" : ", enclosed")))
+                  .c_str());
+  if (!result.far_pieces.empty()) {
+    const std::string pieces = far_pieces_text(result.far_pieces);
+    if (result.far_pieces_dropped)
+      std::fprintf(stderr, "cagekit-cli: note: %s dropped: the cage encloses the rest and is checked against it "
+                   "(the report lists what was dropped)\n", pieces.c_str());
+    else
+      std::fprintf(stderr, "cagekit-cli: warning: %s: the cage encloses it too, over the whole span; "
+                   "--drop-far-pieces cages the rest\n", pieces.c_str());
+  }
   if (!result.vertex_budget_met && (!opt.refine || opt.delta < 0.0))
     std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: refinement is off "
                  "(--no-refine or a negative --delta), so the budget does not apply\n", e.cage_vertices, opt.max_cage_vertices);

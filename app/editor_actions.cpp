@@ -102,6 +102,7 @@ void request_generation(EditorState& s) {
   opt.delta = s.params.delta_is_voxel ? 0.0 : (s.params.delta == 0.0f ? -1.0 : double(s.params.delta));
   opt.union_method = s.params.union_method == 1 ? UnionMethod::Nef : UnionMethod::Corefine;
   opt.max_cage_vertices = s.params.max_vertices;
+  opt.drop_far_pieces = s.params.drop_far_pieces;
   std::shared_ptr<const Mesh> model = s.model;
   s.generation.request([model, opt](const LatestJob<std::shared_ptr<const CageResult>>::Progress& p) {
     return std::shared_ptr<const CageResult>(

@@ -436,6 +436,17 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   const char* methods[] = {"corefine (fast)", "Nef (robust, slow)"};
   ImGui::SetNextItemWidth(180);
   if (ImGui::Combo("union", &p.union_method, methods, 2)) request_generation(s);
+  // Pieces far from the rest (a stray triangle, a scan's outlier) stretch the cage over the span.
+  if (s.result && !s.result->far_pieces.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s: %s", far_pieces_text(s.result->far_pieces).c_str(),
+                       s.result->far_pieces_dropped ? "not caged" : "the cage spans it too");
+    ImGui::PopTextWrapPos();
+  }
+  if ((s.result && !s.result->far_pieces.empty()) || p.drop_far_pieces) {
+    if (ImGui::Checkbox("cage without the far pieces", &p.drop_far_pieces)) request_generation(s);
+    hook_item(ui, "drop_far_pieces");
+  }
   ImGui::SetNextItemWidth(100);
   const bool budget_changed = ImGui::InputInt("max vertices", &p.max_vertices, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue);
   wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies, +/- step by 1, by 10 with Ctrl): the tightest verified cage with at most "
@@ -989,6 +1000,9 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     else  // no faces (a point cloud, drawn as its points): no volume to compare
       ImGui::TextColored(colour, "%s: %d vertices around the model's points (the model has no faces: no volume "
                          "ratio or E_c)", what, int(s.result->cage.V.rows()));
+    if (!s.result->far_pieces.empty())  // where it is seen; the Cage section offers to drop them
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s (%s; see Cage)", far_pieces_text(s.result->far_pieces).c_str(),
+                         s.result->far_pieces_dropped ? "not caged" : "caged too");
     ImGui::PopTextWrapPos();
   }
   if (deform_bound(s) && s.deform.source != "generated")

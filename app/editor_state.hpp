@@ -50,6 +50,7 @@ struct CageParams {
   float delta = 0.0f;          // used when !delta_is_voxel (< 0: no close-vertex merge)
   int union_method = 0;        // 0 corefine, 1 nef
   int max_vertices = 0;        // the cage's vertex budget, 0: none (GenerateOptions::max_cage_vertices)
+  bool drop_far_pieces = false;  // GenerateOptions::drop_far_pieces
 };
 
 // The voxel/group/OBB layers of a live preview (slider being dragged).

@@ -1,8 +1,11 @@
 // Real models of libcgal-demo: every cage must pass every check.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "core/generate/convex_hull_cage.hpp"
 #include "core/generate/generate_cage.hpp"
+#include "core/mesh/far_pieces.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/mesh/mesh_topology.hpp"
 #include "core/generate/partial_cages.hpp"
@@ -210,4 +213,48 @@ TEST(Refinement, DeltaFarBeyondTheModelStillCollapses) {
   const CageResult far = generate_cage(model, opt);
   EXPECT_LT(far.cage.V.rows(), far.initial_cage.V.rows() / 4);
   EXPECT_TRUE(far.evaluation.checks.all_pass()) << far.evaluation.checks.failures();
+}
+
+// Issue 29: pieces far from the rest. A stray triangle 1e8 away from the cow is one (it made an
+// 8-vertex box of the whole span); dropped, the cow gets its own cage, checked against the cow.
+// Two balls side by side are one body; no closed model of the CGAL data has a far piece.
+TEST(FarPieces, AStrayTriangleIsFoundAndCanBeDropped) {
+  const Mesh cow = load_mesh(cgal_model("cow.off"));
+  Mesh stray = cow;
+  const Eigen::Index n = cow.V.rows();
+  stray.V.conservativeResize(n + 3, 3);
+  stray.V.bottomRows(3) << 1e8, 0, 0, 1e8, 0.01, 0, 1e8, 0, 0.01;
+  stray.F.conservativeResize(cow.F.rows() + 1, 3);
+  stray.F.bottomRows(1) << int(n), int(n) + 1, int(n) + 2;
+  const PieceSplit split = find_far_pieces(stray);
+  ASSERT_EQ(split.far.size(), 1u);
+  EXPECT_EQ(split.far[0].vertices, 3);
+  EXPECT_NEAR(split.far[0].distance, 1e8, 1.0);
+  EXPECT_EQ(std::count(split.vertex_is_far.begin(), split.vertex_is_far.end(), char(1)), 3);
+  EXPECT_EQ(without_far_pieces(stray, split).V, cow.V);
+  GenerateOptions opt;
+  opt.drop_far_pieces = true;
+  const CageResult dropped = generate_cage(stray, opt), own = generate_cage(cow, GenerateOptions{});
+  EXPECT_TRUE(dropped.far_pieces_dropped);
+  EXPECT_TRUE(dropped.cage.V == own.cage.V) << "the cow without the stray triangle gets the cow's cage";
+  EXPECT_TRUE(dropped.evaluation.checks.all_pass());
+  const Mesh ball = test::sphere({0, 0, 0}, 1.0, 2);
+  EXPECT_TRUE(find_far_pieces(test::concatenate(ball, test::transformed(ball, Mat3::Identity(), {3.5, 0, 0}))).far.empty());
+}
+
+TEST(FarPieces, NoClosedModelOfTheCgalDataHasOne) {
+  int models = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(CAGEKIT_DATA_DIR)) {
+    if (entry.path().extension() != ".off") continue;
+    Mesh m;
+    try {
+      m = load_mesh(entry.path().string());
+    } catch (const Error&) {
+      continue;  // the data holds a few files our readers refuse on purpose
+    }
+    const PieceSplit split = find_far_pieces(m);
+    EXPECT_TRUE(split.far.empty()) << entry.path().filename() << ": " << far_pieces_text(split.far);
+    ++models;
+  }
+  EXPECT_GT(models, 50);
 }

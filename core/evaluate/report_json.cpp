@@ -115,6 +115,10 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
   j.integer("voxels_added_for_manifold", r.partial.voxels_added_for_manifold);
   j.str("union_path", r.union_path);
   j.str("cage_source", r.cage_source);
+  j.open("far_pieces", '[');
+  for (const FarPiece& p : r.far_pieces)
+    j.open().integer("vertices", p.vertices).num("size", p.size).num("distance", p.distance).close();
+  j.close(']').boolean("far_pieces_dropped", r.far_pieces_dropped);
   if (r.max_cage_vertices > 0)
     j.open("vertex_budget").integer("max", r.max_cage_vertices).boolean("met", r.vertex_budget_met).close();
   if (!r.union_fallback_reason.empty()) j.str("union_fallback_reason", r.union_fallback_reason);

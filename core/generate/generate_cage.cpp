@@ -522,8 +522,17 @@ void scale_result(CageResult& r, double unit) {
 
 CageResult generate_cage(const Mesh& model, const GenerateOptions& options, const ProgressCallback& progress) {
   // Options in model units go to the unit scale with the model; the fractions of its size stay.
-  const double unit = unit_scale(model.V);
-  const Mesh scaled = scaled_down(model, unit);
+  // Far pieces found at the model's unit scale; dropped, the rest gets a unit scale of its own.
+  const double model_unit = unit_scale(model.V);
+  Mesh scaled = scaled_down(model, model_unit);
+  const PieceSplit split = find_far_pieces(scaled);
+  const bool drop = options.drop_far_pieces && !split.far.empty();
+  double unit = model_unit;
+  if (drop) {
+    const Mesh rest = without_far_pieces(model, split);
+    unit = unit_scale(rest.V);
+    scaled = scaled_down(rest, unit);
+  }
   if (options.voxel_size != 0.0) {  // its errors in the model's units
     OrientedBox box = validated_model_box(scaled);
     box.center *= unit;
@@ -542,6 +551,9 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& options, cons
   if (opt.delta > 0.0) opt.delta /= unit;
   CageResult r = generate_at_unit_scale(scaled, opt, progress);
   scale_result(r, unit);
+  r.far_pieces = split.far;
+  for (FarPiece& p : r.far_pieces) p.size *= model_unit, p.distance *= model_unit;
+  r.far_pieces_dropped = drop;
   return r;
 }
 

@@ -12,6 +12,7 @@
 #include "core/generate/refine.hpp"
 #include "core/generate/tighten_cage.hpp"
 #include "core/generate/voxel_grid.hpp"
+#include "core/mesh/far_pieces.hpp"
 
 namespace cagekit {
 
@@ -47,6 +48,9 @@ struct GenerateOptions {
   double wrap_alpha = 0.05;   // the wrap's alpha, as a fraction of the model box's diagonal
   double wrap_offset = 0.01;  // the wrap's distance from the model, the same way
   int tighten_sweeps = 3;     // rounds of vertex moves and flips at the end
+  // Pieces of the model far from the rest (far_pieces.hpp) are always reported; true: the cage
+  // encloses the rest only (and is checked against it).
+  bool drop_far_pieces = false;
 };
 
 struct StageTimings {  // milliseconds; with two auto-size finalists, stages sum both runs
@@ -88,6 +92,8 @@ struct CageResult {
   bool vertex_budget_met = true;       // the cage has at most that many vertices
   RefineStats refine_stats;
   Evaluation evaluation;      // E_c and checks of `cage` (when options.evaluate)
+  std::vector<FarPiece> far_pieces;  // pieces of the model far from the rest (model units)
+  bool far_pieces_dropped = false;   // the cage encloses the model without them (drop_far_pieces)
   StageTimings ms;
 };
 

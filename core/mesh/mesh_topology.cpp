@@ -146,6 +146,8 @@ MeshPieces vertex_pieces(const Mesh& mesh) {
     }
     ++p.size[size_t(piece_of[size_t(root)])];
   }
+  p.piece_of_vertex.resize(parent.size());
+  for (size_t v = 0; v < parent.size(); ++v) p.piece_of_vertex[v] = piece_of[size_t(find(int(v)))];
   return p;
 }
 

@@ -26,6 +26,7 @@ bool consistently_oriented(const Mesh& mesh);
 struct MeshPieces {
   std::vector<int> representative;
   std::vector<int64_t> size;
+  std::vector<int> piece_of_vertex;  // per vertex, its piece's index
 };
 MeshPieces vertex_pieces(const Mesh& mesh);
 
