@@ -246,7 +246,10 @@ std::string save_png(const std::string& path, int x, int y, int w, int h) {
 // button), unless a cage gesture holds the left button.
 void navigate(EditorState& s, bool deforming, float viewport_h) {
   const ImGuiIO& io = ImGui::GetIO();
-  const ImVec2 d = io.MouseDelta;
+  // Motion that came in the frame a button went down happened before the press: no drag yet (a
+  // middle click right after a 200 px move turned the view 90 degrees).
+  const bool pressed_now = ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  const ImVec2 d = pressed_now ? ImVec2(0.0f, 0.0f) : io.MouseDelta;
   const bool middle = ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f);
   const bool left = ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) &&
                     !(deforming && (s.deform.gesture != CageGesture::None || s.deform.tool != CageTool::None));

@@ -82,6 +82,18 @@ moved target "$TARGET" || fail "Shift+middle drag did not pan"
 moved eye_dir "$EYE" && fail "Shift+middle drag orbited"
 snap 1-blender
 
+# Bug 2 of issue 25: motion that came in the frame of a middle press counted as a drag (the eye
+# turned 90 degrees on a click right after the pointer moved 200 px).
+echo "a middle click right after a 200 px move does not turn the view"
+press 1
+EYE=$(state eye_dir)
+xdotool mousemove --window "$WIN" 600 300 mousemove --window "$WIN" 800 400 click 2
+f=$(state frame); sleep 0.05; wait_frames "$f" 3
+moved eye_dir "$EYE" && fail "a middle click after a move turned the view: $EYE -> $(state eye_dir)"
+xdotool mousemove --window "$WIN" 600 400 keydown alt mousedown 1 mouseup 1 keyup alt
+f=$(state frame); sleep 0.05; wait_frames "$f" 3
+moved eye_dir "$EYE" && fail "an Alt+left click after a move turned the view: $EYE -> $(state eye_dir)"
+
 echo "Blender scheme, deform mode: the same middle drag orbits; left drag selects (box), no orbit"
 press Tab
 wait_state deform_mode 1 10
