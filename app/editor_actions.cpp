@@ -81,9 +81,22 @@ void groups_layer_changed(EditorState& s) {
 
 void frame_model(EditorState& s) {
   if (!s.model) return;
-  const Vec3 c = s.model_box.center;
-  const float r = float(s.model_box.half_extents.norm());
-  s.camera.frame(glm::vec3(float(c.x()), float(c.y()), float(c.z())), r);
+  // What is shown: the model as deformed (at rest in Edit mode) and the cage around it; the rest
+  // model's box cut off a stretched cage and the model's tail.
+  const DeformState& d = s.deform;
+  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(INFINITY), hi = -lo;
+  auto add = [&](const auto& points) {
+    if (points.rows() == 0) return;
+    lo = lo.cwiseMin(points.colwise().minCoeff().template cast<double>());
+    hi = hi.cwiseMax(points.colwise().maxCoeff().template cast<double>());
+  };
+  const bool deformed = deform_bound(s) && d.mode != CageMode::Edit && d.model.rows() == s.model->V.rows();
+  if (deformed) add(d.model);
+  else add(s.model->V);
+  if (deform_bound(s)) add(d.cage);
+  else if (s.result) add(s.result->cage.V);
+  const Eigen::RowVector3d c = 0.5 * (lo + hi);
+  s.camera.frame(glm::vec3(float(c.x()), float(c.y()), float(c.z())), float(0.5 * (hi - lo).norm()));
 }
 
 void request_generation(EditorState& s) {

@@ -336,6 +336,7 @@ void clear_deform(EditorState& s) {
   d.pending_discard = nullptr;
   d.ask_discard = false;
   d.binding_pose.resize(0, 3);
+  d.rest_edited = false;
   d.partners.clear();
   if (d.mode == CageMode::Edit) d.mode = CageMode::Deform;
   d.edit = RestEditing{};  // its clearance is of the old model
@@ -394,8 +395,9 @@ void rebind_coordinates(EditorState& s) {
   DeformState& d = s.deform;
   if (!deform_bound(s) || d.deformer->coordinates() == d.coordinates) return;
   cancel_cage_transform(s);
-  request_bind(s, d.rest, d.source);
-  d.binding_keeps_edits = true;
+  // The posed cage and the model stay on screen while the other coordinates bind (the rest cage
+  // shown for a second made the edits look lost).
+  rebind_with_pose(s, d.rest, d.cage, s.anim.animation);
 }
 
 void cancel_bind(EditorState& s) { s.deform.bind_job.cancel(); }
@@ -408,6 +410,8 @@ void collect_bind(EditorState& s) {
   if (o->value && d.binding) {
     // The same cage in the other coordinates, or an edited rest cage with its pose and keys.
     const bool keep = d.binding_keeps_edits && (d.binding == d.rest || d.binding_pose.rows() > 0);
+    if (keep && d.binding != d.rest) d.rest_edited = true;  // an edited cage: regenerating would lose it
+    if (!keep) d.rest_edited = false;
     if (keep && d.binding_pose.rows() > 0) {
       d.cage = d.binding_pose;
       s.anim.animation = d.binding_animation;
@@ -470,7 +474,8 @@ bool deform_edited(const EditorState& s) {
   // Undone or reset to rest: nothing to lose. Also while the bound cage is bound again in the
   // other coordinates (its edits come back then).
   if (d.mode == CageMode::Edit) return !d.undo.empty() || d.edit.pose != d.rest->V;  // leaving binds the edits
-  if (rebinding_with_pose(s)) return true;
+  if (d.rest_edited || (d.binding && d.binding_keeps_edits && d.binding != d.rest)) return true;  // an edited cage
+  if (rebinding_with_pose(s)) return d.binding_pose.rows() != d.binding->V.rows() || d.binding_pose != d.binding->V;
   return (deform_bound(s) || (d.binding_keeps_edits && d.binding)) && d.rest && d.cage != d.rest->V;
 }
 

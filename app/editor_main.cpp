@@ -494,6 +494,15 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
     }
     appendf(out, "model_center %.9g %.9g %.9g\n", s.model_box.center.x(), s.model_box.center.y(), s.model_box.center.z());
     appendf(out, "grid_step %.9g\n", grab_grid_step(s));
+    int off_screen = 0;  // cage vertices outside the viewport (F frames them all)
+    for (Eigen::Index i = 0; i < d.cage.rows(); ++i) {
+      glm::vec2 q;
+      const ViewportInfo& v = d.viewport;
+      if (!project_to_window(v, d.cage.row(i).transpose(), q) || q.x < v.x0 || q.x > v.x0 + v.w || q.y < v.y0 ||
+          q.y > v.y0 + v.h)
+        ++off_screen;
+    }
+    appendf(out, "cage_off_screen %d\n", off_screen);
     appendf(out, "tool %s\n",
             d.tool == CageTool::Grab     ? "grab"
             : d.tool == CageTool::Rotate ? "rotate"

@@ -906,6 +906,9 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   const bool edited = deform_edited(s), unsaved_keys = animation_unsaved(s);
   const int edits = int(d.undo.size());  // as the Deform panel counts
   ImGui::TextUnformatted("Going on throws this away:");
+  if (edited && d.rest_edited)
+    ImGui::BulletText("the edited cage: %d vertices, edited at rest or in its topology (Export cage keeps it)",
+                      int(d.rest ? d.rest->V.rows() : 0));
   if (edited) {
     if (edits > 0) ImGui::BulletText("the cage's pose: %d edit%s", edits, edits == 1 ? "" : "s");
     else ImGui::BulletText("the cage's pose (loaded so)");

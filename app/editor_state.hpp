@@ -149,6 +149,7 @@ struct DeformState {
   Coordinates coordinates = Coordinates::MeanValue;  // the kind the next binding uses (Deform panel)
   bool binding_keeps_edits = false;              // the binding under way keeps the edits: `rest` in the other
                                                  // kind, or (binding_pose given) an edited rest cage
+  bool rest_edited = false;                      // the bound cage was edited (at rest or its topology)
   Points binding_pose;                           // with binding_keeps_edits: the pose once bound, or empty
   CageAnimation binding_animation;               //   and the animation for the new cage
   bool bind_failed = false;

@@ -145,6 +145,25 @@ drag_vertex "$X" "$Y" 40 -25
 wait_state undo $(( U + 1 )) 10
 snap 4-deformed
 
+# Bug 4 of issue 25: F framed the rest model, and a stretched cage ran off the screen.
+echo "the whole cage scaled 4x along X runs off the screen; F frames the deformed model and the cage"
+xdotool mousemove --window "$WIN" 820 120
+press a
+wait_state selected $(( N + 1 )) 10
+U=$(state undo)
+press s
+wait_state tool scale 10
+press x; press 4; press Return
+wait_state tool none 10
+wait_state undo $(( U + 1 )) 10
+(( $(state cage_off_screen) > 0 )) || fail "a cage scaled 4x along X still fits the view: the test shows nothing"
+press f
+sleep 0.3
+[[ "$(state cage_off_screen)" == 0 ]] || fail "after F, $(state cage_off_screen) cage vertices are off the screen"
+press ctrl+z
+wait_state undo "$U" 10
+press a
+
 echo "a topology edit of the posed cage: split an edge in deform mode; the deformed model does not move"
 export_file() {  # $1: the export's keys, $2: the path
   press "$1"
