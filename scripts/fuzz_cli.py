@@ -9,7 +9,8 @@ usage: fuzz_cli.py CLI MODEL SECONDS OUT_DIR   (scripts/fuzz_cli.sh wraps it)
 
 The mutator is our own (no dependency): bit flips, byte runs replaced, inserted, deleted or
 duplicated, the file cut short, and for text formats numbers replaced by extreme ones (2e38, 1e300,
--0, 1e-320, huge integers, nan, inf) or tokens swapped. Deterministic for a seed (--seed)."""
+-0, 1e-320, huge integers, nan, inf) or tokens swapped, for binary ones aligned floats and
+integers replaced by extreme ones. Deterministic for a seed (--seed)."""
 import argparse
 import os
 import random
@@ -61,7 +62,7 @@ def mutate(data, rng, text):
     for _ in range(rng.choice([1, 1, 2, 3, 5])):
         if not data:
             break
-        kind = rng.randrange(8 if text else 6)
+        kind = rng.randrange(8)
         at = rng.randrange(len(data))
         if kind == 0:  # bit flip
             data[at] ^= 1 << rng.randrange(8)
@@ -77,6 +78,12 @@ def mutate(data, rng, text):
             data[at:at] = data[at:at + n]
         elif kind == 5:  # cut short
             del data[at:]
+        elif not text:  # binary: a float or an int32 replaced by an extreme one
+            at -= at % 4
+            value = struct.pack("<f", rng.choice([2e38, -2e38, 3.4e38, 1e-38, 1e-45, 0.0, -0.0, float("nan"),
+                                                   float("inf"), 1e10])) if kind == 6 else \
+                struct.pack("<i", rng.choice([-1, 0, 2 ** 31 - 1, -2 ** 31, 65536, 3]))
+            data[at:at + 4] = value
         else:  # text: a number replaced by an extreme one, or two tokens swapped
             tokens = data.split(b" ")
             if len(tokens) > 2:
