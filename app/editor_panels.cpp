@@ -465,17 +465,28 @@ void cage_section(EditorState& s, PanelsUi& ui) {
 
   if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
     const auto& as = s.result->auto_size;
-    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d iterations, %s", int(as.iterations.size()),
-                                      as.converged ? "converged" : "f never in range");
-    wrapped_tooltip(mu_help);
+    // A step in range is refused when its partial cages hold over 10% more volume than the least
+    // seen up to it (AutoSizeOptions::volume_tolerance): the label said "never in range" then.
+    const int in_range = int(std::count_if(as.iterations.begin(), as.iterations.end(),
+                                           [](const AutoSizeIteration& it) { return it.refused_by_volume; }));
+    char state[96];
+    if (as.converged) std::snprintf(state, sizeof state, "converged");
+    else if (in_range > 0)
+      std::snprintf(state, sizeof state, "f in range at %d size%s, refused by volume (?)", in_range, in_range == 1 ? "" : "s");
+    else std::snprintf(state, sizeof state, "f never in range");
+    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d iterations, %s", int(as.iterations.size()), state);
+    wrapped_tooltip(mu_help + " A size whose f is in range is refused when its partial cages hold over 10% more "
+                    "volume than the least seen at the sizes before it (they would give a looser cage): marked "
+                    "'refused' in the table.");
     if (open) {
-      if (ImGui::BeginTable("iters", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+      if (ImGui::BeginTable("iters", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("s_v");
         ImGui::TableSetupColumn("f");
         ImGui::TableSetupColumn("narrow");
         ImGui::TableSetupColumn("inner");
+        ImGui::TableSetupColumn("");
         ImGui::TableHeadersRow();
-        for (const auto& it : as.iterations) {
+        for (const AutoSizeIteration& it : as.iterations) {
           ImGui::TableNextRow();
           const bool chosen = it.voxel_size == s.result->voxel_size;
           ImGui::TableNextColumn();
@@ -486,6 +497,8 @@ void cage_section(EditorState& s, PanelsUi& ui) {
           ImGui::Text("%d", it.narrow_parts);
           ImGui::TableNextColumn();
           ImGui::Text("%lld", static_cast<long long>(it.inner_voxels));
+          ImGui::TableNextColumn();
+          if (it.refused_by_volume) ImGui::TextDisabled("refused: volume");
         }
         ImGui::EndTable();
       }
@@ -501,10 +514,15 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     for (int kept = 1; kept >= 0; --kept)
       for (const SizeFinalist& f : s.result->auto_finalists)
         if ((f.voxel_size == s.result->voxel_size) == bool(kept)) finalists.push_back(&f);
+  // The finalists' figures are of the method's refined cage at each size, before tightening: when
+  // the tightened wrap won, the cage (and the status line's E_c) is another one, and they say so.
+  const bool wrap_won = s.result && s.result->cage_source != "voxels";
   for (size_t i = 0; i < 2; ++i) {
     if (i < finalists.size())
-      ImGui::TextDisabled("%s %.4g: %d vertices, %s", i == 0 ? "kept" : "tried", finalists[i]->voxel_size,
-                          finalists[i]->cage_vertices, measure_text("E_c", finalists[i]->quality).c_str());
+      ImGui::TextDisabled("%s %.4g: the method's cage there %d vertices, %s%s", i == 0 ? "size kept" : "tried",
+                          finalists[i]->voxel_size, finalists[i]->cage_vertices,
+                          measure_text("E_c", finalists[i]->quality).c_str(),
+                          i == 0 && wrap_won ? (" (the cage is from the " + s.result->cage_source + ")").c_str() : "");
     else
       ImGui::TextDisabled(i == 0 && s.result && s.result->auto_sized ? "one size carried through" : " ");
   }

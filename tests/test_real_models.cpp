@@ -258,3 +258,22 @@ TEST(FarPieces, NoClosedModelOfTheCgalDataHasOne) {
   }
   EXPECT_GT(models, 50);
 }
+
+// Bug 3 of issue 25: on creature (the default model) Algorithm 1 ended unconverged with a step
+// whose f was in [mu0, mu1] (the editor's label said "f never in range"). Such a step was refused
+// for its partial volume, and says so: in range, over 10% above the least volume before it.
+TEST(AutoSize, AStepInRangeButRefusedSaysWhy) {
+  const Mesh creature = load_mesh(CAGEKIT_SOURCE_DIR "/assets/creature.off");
+  const AutoSizeOptions opt;
+  const AutoSizeResult r = auto_voxel_size(creature, validated_model_box(creature), opt);
+  double least = INFINITY;
+  int refused = 0;
+  for (const AutoSizeIteration& it : r.iterations) {
+    least = std::min(least, it.partial_volume);
+    const bool in_range = it.f >= opt.mu0 && it.f <= opt.mu1;
+    EXPECT_EQ(it.refused_by_volume, in_range && it.partial_volume > (1.0 + opt.volume_tolerance) * least) << it.voxel_size;
+    refused += it.refused_by_volume;
+  }
+  EXPECT_FALSE(r.converged);
+  EXPECT_GE(refused, 1) << "creature had a step in range, refused by volume";
+}

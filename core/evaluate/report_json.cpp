@@ -127,7 +127,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
   for (const auto& it : r.auto_size.iterations)
     j.open().num("voxel_size", it.voxel_size).num("f", it.f).integer("narrow_parts", it.narrow_parts)
         .integer("inner_voxels", it.inner_voxels).num("broad_fraction", it.broad_fraction)
-        .num("partial_volume", it.partial_volume).num("largest_box_share", it.largest_box_share).close();
+        .num("partial_volume", it.partial_volume).num("largest_box_share", it.largest_box_share)
+        .boolean("refused_by_volume", it.refused_by_volume).close();
   j.close(']');
   j.open("finalists", '[');
   for (const auto& f : r.auto_finalists)

@@ -143,6 +143,8 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     ahead_size = guess;
     result.iterations.push_back(step);
     least_seen = std::min(least_seen, step.partial_volume);
+    result.iterations.back().refused_by_volume =
+        distance(step.f) == 0.0 && step.partial_volume > (1.0 + opt.volume_tolerance) * least_seen;
     if (distance(step.f) == 0.0 && step.partial_volume <= (1.0 + opt.volume_tolerance) * least_seen) {
       result.converged = true;
       result.voxel_size = s;

@@ -31,6 +31,9 @@ struct AutoSizeIteration {
   double broad_fraction = 0.0;  // share of the model's vertices in broad parts
   double partial_volume = 0.0;  // broad voxels plus narrow boxes (overlaps counted twice)
   double largest_box_share = 0.0;  // the largest narrow box's volume / the model box's
+  // f was in [mu0, mu1] but the step was refused: its partial cages held more than
+  // volume_tolerance over the least volume seen up to it (a looser cage to come).
+  bool refused_by_volume = false;
 };
 
 // A size's voxels and parts as a step computed them: the method's first two stages at that size
