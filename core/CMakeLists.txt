@@ -37,6 +37,8 @@ add_library(core STATIC
   edit/cage_validity.cpp       # live checks of a cage being edited, faces named
   edit/soft_selection.cpp      # proportional editing's weights
   edit/snap_to_model.cpp       # CGAL (AABB tree): vertices onto the model at a clearance
+  # project/: the editor's project file
+  project/project_file.cpp
   # evaluate/: E_c, its shape similarity, the JSON reports
   evaluate/shape_similarity.cpp
   evaluate/evaluate.cpp
