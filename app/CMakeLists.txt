@@ -13,6 +13,7 @@ if(CAGEKIT_BUILD_EDITOR)
     editor_actions.cpp
     editor_deform.cpp
     editor_edit.cpp
+    editor_project.cpp
     editor_animation.cpp
     editor_files.cpp
     editor_panels.cpp
@@ -53,7 +54,8 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
     foreach(name deform     # live deformation: bind, drag a cage vertex, export, undo
                  navigation # camera schemes, the Preferences dialog, the resizable side panel
                  green      # Green coordinates: switch, drag, switch back keeping the edit, undo
-                 animation) # keys, scrubbing, playback, the .glb and the frames
+                 animation  # keys, scrubbing, playback, the .glb and the frames
+                 project)   # save and open a project, a changed model, the autosave after a kill
       add_test(NAME editor_${name}
         COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/${name}_test.sh
                 $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-${name}-test)

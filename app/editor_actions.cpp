@@ -7,6 +7,7 @@
 
 #include "app/editor_deform.hpp"
 #include "app/editor_files.hpp"
+#include "app/editor_project.hpp"
 #include "core/mesh/mesh_io.hpp"
 
 namespace cagekit::editor {
@@ -28,16 +29,23 @@ void show_model(EditorState& s, const std::string& path, const std::shared_ptr<M
   s.notice.clear();
   s.generation_failed = false;
   s.slice = SliceControl{};
+  // A new model starts from the default settings (a budget set for another model gave armadillo
+  // a 12-vertex cage), or from its project's.
+  s.params = CageParams{};
   s.params.auto_size = !(s.open_voxel_size > 0.0);
   s.params.voxel_size = s.params.auto_size ? s.model_extent / 20.0 : s.open_voxel_size;
   s.open_voxel_size = 0.0;
+  s.project_path.clear();
+  s.saved_project.reset();
+  if (s.opening_project) apply_project_settings(s, *s.opening_project);
   s.model_dirty = s.voxels_dirty = s.cage_dirty = true;
   s.opened_at = Clock::now();
   s.awaiting_first_cage = true;
   s.stats = Stats{};
-  remember_recent(s.recent, path);
+  remember_recent(s.recent, s.opening_project ? s.opening_project_path : path);
   save_recent_files(s.recent);
   frame_model(s);
+  if (s.opening_project) apply_project_view(s, *s.opening_project);
   request_generation(s);
 }
 
@@ -61,7 +69,9 @@ bool open_model(EditorState& s, const std::string& path) {
     std::string warning;
     for (const std::string& w : warnings)  // shown under the file's name
       warning += (warning.empty() ? "" : "\n") + without_path(w, path, "the file");
-    return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box, warning});
+    int64_t bytes = 0;
+    const std::string hash = file_fingerprint(path, &bytes);
+    return std::make_shared<const EditorState::LoadedModel>(EditorState::LoadedModel{path, mesh, box, warning, bytes, hash});
   });
   return true;
 }
@@ -151,6 +161,8 @@ void collect_jobs(EditorState& s) {
       confirm_discard_edits(s, [&s, m]() {
         show_model(s, m->path, m->mesh, m->box);
         s.model_warning = m->warning;
+        s.model_bytes = m->bytes;
+        s.model_hash = m->hash;
       });
     } else if (!o->cancelled) {
       // The open model stays.
@@ -192,7 +204,9 @@ void collect_jobs(EditorState& s) {
         s.model_dirty = true;  // narrow-part colours
         if (!s.result->evaluation.checks.all_pass() && s.result->evaluation.cage_vertices > 0)
           s.error = "the cage fails a check: " + s.result->evaluation.checks.failures();
-        if (s.result->cage.F.rows() > 0) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
+        if (opening_project_model_shown(s) && s.opening_project->cage) bind_project_cage(s, *s.opening_project);
+        else if (s.result->cage.F.rows() > 0)
+          request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
       });
     } else if (!o->cancelled) {
       s.error = "generation failed: " + o->error;

@@ -11,6 +11,7 @@
 
 #include "app/editor_animation.hpp"
 #include "app/editor_edit.hpp"
+#include "app/editor_project.hpp"
 #include "app/editor_files.hpp"
 #include "core/edit/mirror_pairs.hpp"
 #include "core/edit/soft_selection.hpp"
@@ -490,7 +491,7 @@ int first_selected(const EditorState& s) {
 }
 
 void confirm_discard_edits(EditorState& s, std::function<void()> action) {
-  if (!deform_edited(s) && !animation_unsaved(s)) {
+  if (!project_dirty(s)) {
     action();
     return;
   }

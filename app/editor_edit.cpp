@@ -116,13 +116,26 @@ void enter_edit_mode(EditorState& s) {
   d.model_dirty = true;
 }
 
+void edited_cage_document(const EditorState& s, Mesh& cage, Points& pose, CageAnimation& keys) {
+  const DeformState& d = s.deform;
+  const RestEditing& e = d.edit;
+  cage = Mesh{d.cage, e.faces};
+  const Points offset = d.cage - apply_vertex_map(d.rest->V, e.map);  // rest moves, as offsets of every pose
+  pose = apply_vertex_map(e.pose, e.map) + offset;
+  keys = mapped_animation(s.anim.animation, e.map, cage, offset);
+}
+
 void leave_edit_mode(EditorState& s) {
   DeformState& d = s.deform;
   if (d.mode != CageMode::Edit) return;
   cancel_cage_transform(s);
   RestEditing& e = d.edit;
-  const Mesh edited{d.cage, e.faces};
-  const bool changed = !d.undo.empty() && !(edited.F == d.rest->F && edited.V == d.rest->V);
+  Mesh edited;
+  Points pose;
+  CageAnimation keys;
+  edited_cage_document(s, edited, pose, keys);
+  const bool changed = !d.undo.empty() && !(edited.F.rows() == d.rest->F.rows() && edited.F == d.rest->F &&
+                                            edited.V == d.rest->V);
   // The history before Edit mode comes back, with the whole visit as one step of it.
   const CageEdit before{e.pose, s.anim.animation, s.anim.time, d.rest, {}, {}};
   d.undo = std::move(e.deform_undo);
@@ -134,9 +147,6 @@ void leave_edit_mode(EditorState& s) {
     d.folds = find_cage_folds(*d.rest, d.cage);
     e.status = "left edit mode: no change";
   } else {
-    const Points offset = d.cage - apply_vertex_map(d.rest->V, e.map);  // rest moves, as offsets of every pose
-    const Points pose = apply_vertex_map(e.pose, e.map) + offset;
-    const CageAnimation keys = mapped_animation(s.anim.animation, e.map, edited, offset);
     d.undo.push_back(before);
     d.redo.clear();
     d.cage = e.pose;  // the posed cage as before, until the edited cage is bound

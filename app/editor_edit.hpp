@@ -13,6 +13,9 @@
 
 namespace cagekit::editor {
 
+// In Edit mode: the cage as edited, and the pose and keys carried to it (as leaving binds them).
+void edited_cage_document(const EditorState& s, Mesh& cage, Points& pose, CageAnimation& keys);
+
 // From Deform or View mode, with a bound cage; leaving goes to Deform mode.
 void enter_edit_mode(EditorState& s);
 void leave_edit_mode(EditorState& s);

@@ -22,13 +22,13 @@ std::string exe_dir() {
   return fs::path(buf).parent_path().string();
 }
 
+}  // namespace
+
 fs::path config_dir() {
   if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return fs::path(x) / "cagekit";
   if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".config" / "cagekit";
   return {};
 }
-
-}  // namespace
 
 std::string default_model_path() {
   std::vector<fs::path> candidates;
@@ -116,7 +116,7 @@ std::vector<DirEntry> list_mesh_dir(const std::string& dir) {
     if (name.empty() || name[0] == '.') continue;
     std::error_code ec2;
     if (it->is_directory(ec2)) out.push_back({name, true});
-    else if (is_supported_mesh_extension(name)) out.push_back({name, false});
+    else if (is_supported_mesh_extension(name) || fs::path(name).extension() == ".cagekit") out.push_back({name, false});
   }
   std::sort(out.begin(), out.end(), [](const DirEntry& a, const DirEntry& b) {
     if (a.is_dir != b.is_dir) return a.is_dir;

@@ -1,9 +1,13 @@
 // Files for the editor: the default model, recent files, directory listings for the browser.
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace cagekit::editor {
+
+// The editor's config folder: $XDG_CONFIG_HOME/cagekit, else ~/.config/cagekit ("" without either).
+std::filesystem::path config_dir();
 
 // The default model: <exe dir>/../../assets/creature.off, else the source tree's
 // assets/creature.off, else a model of the unpacked CGAL data in the build tree; "" if none exists.
@@ -31,7 +35,7 @@ struct DirEntry {
   std::string name;
   bool is_dir = false;
 };
-// Folders and OBJ/OFF/PLY/STL files of `dir`, folders first, sorted by name; empty on error.
+// Folders, OBJ/OFF/PLY/STL files and projects (.cagekit) of `dir`, folders first, sorted by name; empty on error.
 std::vector<DirEntry> list_mesh_dir(const std::string& dir);
 
 std::string absolute_path(const std::string& path);

@@ -23,6 +23,7 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_edit.hpp"
+#include "app/editor_project.hpp"
 #include "app/editor_files.hpp"
 #include "app/editor_animation.hpp"
 #include "app/editor_panels.hpp"
@@ -283,6 +284,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     if (ctrl && k.key == GLFW_KEY_O) ui.want_open = true;
     if (ctrl && k.key == GLFW_KEY_E) ui.want_export = true;
     if (ctrl && k.key == GLFW_KEY_Q) request_quit(s);
+    if (ctrl && k.key == GLFW_KEY_S) ((k.mods & GLFW_MOD_SHIFT) ? ui.want_save_project_as : ui.want_save_project) = true;
     if (ctrl && !io.WantCaptureKeyboard) {  // opposite views, as in Blender
       if (k.key == GLFW_KEY_1) s.camera.set_view(render::ViewPreset::Back);
       if (k.key == GLFW_KEY_3) s.camera.set_view(render::ViewPreset::OtherSide);
@@ -293,6 +295,7 @@ void handle_input(EditorState& s, PanelsUi& ui, float viewport_h) {
     // A dialog asked for by an earlier key of this batch opens next frame: the keys after it
     // (typed at once, for its path field) are not viewport keys.
     const bool dialog_asked = ui.want_open || ui.want_export || ui.want_export_deformed || ui.want_export_deformed_cage ||
+                              ui.want_save_project || ui.want_save_project_as ||
                               ui.want_load_cage || ui.want_load_deformed || ui.want_screenshot;
     const bool open_popup = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
     const bool popup = dialog_asked || open_popup;
@@ -445,6 +448,23 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "error %s\nmodel_warning %s\n", one_line(s.error).c_str(), one_line(s.model_warning).c_str());
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
   appendf(out, "anim_unsaved %d\ncage_edited %d\n", animation_unsaved(s) ? 1 : 0, deform_edited(s) ? 1 : 0);
+  {  // the project: its file, unsaved changes, and fingerprints of what it holds
+    const Project p = current_project(s);
+    auto fnv = [](const void* data, size_t n) {
+      uint64_t h = 1469598103934665603ull;
+      for (size_t i = 0; i < n; ++i) h = (h ^ static_cast<const uint8_t*>(data)[i]) * 1099511628211ull;
+      return static_cast<unsigned long long>(h);
+    };
+    appendf(out, "project %s\nproject_dirty %d\n", s.project_path.empty() ? "-" : file_name(s.project_path).c_str(),
+            s.model && project_dirty(s) ? 1 : 0);
+    appendf(out, "cage_hash %016llx\npose_hash %016llx\n",
+            p.cage ? fnv(p.cage->V.data(), size_t(p.cage->V.size()) * sizeof(double)) ^
+                         fnv(p.cage->F.data(), size_t(p.cage->F.size()) * sizeof(int))
+                   : 0ull,
+            fnv(p.pose.data(), size_t(p.pose.size()) * sizeof(double)));
+    appendf(out, "params %d %.6g %.3g %.3g %d %d\n", s.params.auto_size ? 1 : 0, s.params.voxel_size, s.params.mu0,
+            s.params.mu1, s.params.max_vertices, s.params.union_method);
+  }
   appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
           s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());
   appendf(out, "mode %s\nmirror %d\nproportional %d\n",
@@ -516,7 +536,10 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
 }
 
 std::string window_title(const EditorState& s) {
+  // "*" after the name: unsaved changes (against the project, else cage edits or unsaved keys).
   std::string t = "cagekit";
+  if (!s.project_path.empty()) t += " - " + file_name(s.project_path);
+  if (s.model && project_dirty(s)) t += "*";
   if (s.model) t += " - " + file_name(s.model_path);
   if (s.model) t += std::string(" - ") + status_word(s);
   return t;
@@ -588,9 +611,13 @@ int main(int argc, char** argv) {
       }
     }
     const bool hook = !opt.screenshot.empty() || !opt.export_cage.empty();
+    if (!hook) {  // the last session ended without quitting: offer its unsaved work
+      ui.restore_time = crashed_session_time();
+      ui.want_restore = !ui.restore_time.empty();
+    }
     const std::string first = opt.mesh.empty() ? default_model_path() : opt.mesh;
     if (first.empty()) s.error = "no default model found (assets/creature.off); use File > Open";
-    else if (s.open_voxel_size = opt.voxel_size; !open_model(s, first)) {
+    else if (s.open_voxel_size = opt.voxel_size; !open_path(s, first)) {
       std::fprintf(stderr, "cagekit: %s\n", s.error.c_str());
       if (hook) return 1;
     }
@@ -653,7 +680,7 @@ int main(int argc, char** argv) {
         st.frame_ms_busy_max = std::max(st.frame_ms_busy_max, frame_ms);
         ++st.frames_busy;
       }
-      for (const std::string& p : g_dropped) open_model(s, p);
+      for (const std::string& p : g_dropped) open_path(s, p);
       g_dropped.clear();
       collect_jobs(s);
 
@@ -684,6 +711,7 @@ int main(int argc, char** argv) {
       handle_input(s, ui, float(vh) / sy);
       update_animation(s);
       update_edit_validity(s);
+      update_project(s);
       if (s.deform.mode != CageMode::View) deform_overlay(s);
       const bool dragging = deform_dragging(s);
       if (dragging && !was_dragging) s.deform.stats.begin_drag();
@@ -790,6 +818,7 @@ int main(int argc, char** argv) {
         break;
       }
     }
+    if (!hook) autosave_at_quit(s);
     s.generation.cancel();
     s.preview_job.cancel();
     scene.reset();  // GL objects go before the context

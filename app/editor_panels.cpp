@@ -12,6 +12,7 @@
 #include "app/editor_actions.hpp"
 #include "app/editor_deform.hpp"
 #include "app/editor_edit.hpp"
+#include "app/editor_project.hpp"
 #include "app/editor_files.hpp"
 #include "app/editor_animation.hpp"
 #include "app/editor_scene.hpp"
@@ -182,13 +183,16 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
         if (ImGui::MenuItem(s.recent[i].c_str())) {
           const std::string p = s.recent[i];  // open_model reorders the list
           ImGui::PopID();
-          open_model(s, p);
+          open_path(s, p);
           break;
         }
         ImGui::PopID();
       }
       ImGui::EndMenu();
     }
+    if (ImGui::MenuItem("Save project", "Ctrl+S", false, s.model != nullptr)) ui.want_save_project = true;
+    if (ImGui::MenuItem("Save project as...", "Ctrl+Shift+S", false, s.model != nullptr)) ui.want_save_project_as = true;
+    ImGui::Separator();
     if (ImGui::MenuItem("Export cage...", "Ctrl+E", false, s.result != nullptr)) ui.want_export = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Load cage...", "Ctrl+L", false, s.model != nullptr)) ui.want_load_cage = true;
@@ -941,6 +945,7 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
                       file_name(s.anim.file).c_str());
   }
   ImGui::TextDisabled("(A new model or a new cage replaces the cage and its animation; quitting ends them.)");
+  if (s.project_path.empty()) ImGui::TextDisabled("File > Save project as (Ctrl+Shift+S) keeps all of it in one file.");
   auto go_on = [&]() {
     auto action = std::move(d.pending_discard);
     d.pending_discard = nullptr;
@@ -950,7 +955,14 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
     ImGui::CloseCurrentPopup();
     if (action) action();
   };
-  if (unsaved_keys) {
+  if (!s.project_path.empty()) {
+    if (ImGui::Button("Save project, then go on")) {
+      if (save_project_file(s, s.project_path).empty()) go_on();
+      else d.pending_discard = nullptr, ImGui::CloseCurrentPopup();  // the error says why; nothing lost
+    }
+    hook_item(ui, "discard_save_project");
+    ImGui::SameLine();
+  } else if (unsaved_keys) {
     if (ImGui::Button("Save animation, then go on")) {
       save_animation_file(s);
       if (animation_unsaved(s)) {  // the save failed (its error is in the Animation panel): stay
@@ -1142,7 +1154,7 @@ void open_dialog(EditorState& s, PanelsUi& ui) {
       else ui.dialog_error = "no folder '" + path + "'";
       std::snprintf(ui.open_path, sizeof ui.open_path, "%s", path.c_str());
       ui.refocus_path = true;
-    } else if (ui.browse_purpose == 0 ? open_model(s, path)
+    } else if (ui.browse_purpose == 0 ? open_path(s, path)
                : ui.browse_purpose == 1 ? load_cage_file(s, path).empty()
                                         : load_deformed_cage(s, path).empty()) {
       ui.browse_dir = parent_dir(path);
@@ -1262,6 +1274,84 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
     }
   }
   if (!ui.dialog_error.empty()) dialog_error(ui.dialog_error);
+  ImGui::EndPopup();
+}
+
+// File > Save project as (Ctrl+Shift+S; Ctrl+S without a project yet): a path, .cagekit.
+void project_dialog(EditorState& s, PanelsUi& ui) {
+  if (ui.want_save_project && !s.project_path.empty()) {  // Ctrl+S with a project: saved at once
+    ui.want_save_project = false;
+    save_project_file(s, s.project_path);
+  }
+  if (ui.want_save_project || ui.want_save_project_as) {
+    ui.want_save_project = ui.want_save_project_as = false;
+    if (s.model) {
+      // The project's path, else next to the last export or in the working folder, as exports.
+      std::string base = s.project_path;
+      if (base.empty()) {
+        std::error_code ec;
+        const std::string dir = !ui.export_dir.empty() ? ui.export_dir : std::filesystem::current_path(ec).string();
+        base = dir + "/" + std::filesystem::path(replace_extension(s.model_path, "")).filename().string() + ".cagekit";
+      }
+      std::snprintf(ui.project_path, sizeof ui.project_path, "%s", base.c_str());
+      ui.dialog_error.clear();
+      ui.overwrite_confirmed.clear();
+      ImGui::OpenPopup("Save project");
+    }
+  }
+  centre_next_dialog();
+  if (!ImGui::BeginPopupModal("Save project", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ui.dialog = "project";
+  bool go = false;
+  if (ImGui::IsWindowAppearing() || ui.refocus_path) focus_path_field(ui);
+  ImGui::SetNextItemWidth(480);
+  if (path_field("##project", ui.project_path, sizeof ui.project_path, ui)) go = true;
+  ImGui::TextDisabled("the model's path, the settings, the cage with its edits, the pose, the keys and the view");
+  if (ImGui::Button("Save")) go = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  if (go && refused_as_folder(ui.project_path, ui)) go = false;
+  if (go && std::filesystem::path(ui.project_path).extension() != ".cagekit") {
+    const std::string p = std::string(ui.project_path) + ".cagekit";
+    std::snprintf(ui.project_path, sizeof ui.project_path, "%s", p.c_str());
+  }
+  std::error_code ec;
+  if (go && std::filesystem::exists(ui.project_path, ec) && ui.overwrite_confirmed != ui.project_path &&
+      absolute_path(ui.project_path) != s.project_path) {
+    ui.overwrite_confirmed = ui.project_path;
+    ui.dialog_error = std::string("'") + ui.project_path + "' exists: Save again (Enter) to replace it";
+    ui.refocus_path = true;
+    go = false;
+  }
+  if (go) {
+    const std::string error = save_project_file(s, ui.project_path);
+    if (error.empty()) ImGui::CloseCurrentPopup();
+    else ui.dialog_error = error, ui.refocus_path = true;
+  }
+  if (!ui.dialog_error.empty()) dialog_error(ui.dialog_error);
+  ImGui::EndPopup();
+}
+
+// At start, after a session that ended without quitting: restore its unsaved work?
+void restore_dialog(EditorState& s, PanelsUi& ui) {
+  if (ui.want_restore) {
+    ui.want_restore = false;
+    ImGui::OpenPopup("Restore unsaved work?");
+  }
+  centre_next_dialog();
+  if (!ImGui::BeginPopupModal("Restore unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ui.dialog = "restore";
+  ImGui::Text("The last session ended without quitting; its unsaved work was saved at %s.", ui.restore_time.c_str());
+  ImGui::TextDisabled("Restore opens it (its model, cage, pose, keys and settings), unsaved.");
+  if (ImGui::Button("Restore (Enter)") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false)) {
+    ImGui::CloseCurrentPopup();
+    restore_autosave(s);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard it") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    ImGui::CloseCurrentPopup();
+    discard_autosave();
+  }
   ImGui::EndPopup();
 }
 
@@ -1404,6 +1494,8 @@ void draw_panels(EditorState& s, PanelsUi& ui) {
   open_dialog(s, ui);
   export_dialog(s, ui);
   screenshot_dialog(ui);
+  project_dialog(s, ui);
+  restore_dialog(s, ui);
   shortcuts_window(ui);
   preferences_window(s, ui);
   discard_dialog(s, ui);

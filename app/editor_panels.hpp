@@ -13,6 +13,10 @@ namespace cagekit::editor {
 struct PanelsUi {
   // Dialog requests (set by keys or menus, opened by draw_panels).
   bool want_open = false, want_export = false, want_screenshot = false, want_shortcuts = false;
+  bool want_save_project = false, want_save_project_as = false;  // Ctrl+S (as when there is none), Ctrl+Shift+S
+  bool want_restore = false;                                      // at start: offer the crash autosave
+  std::string restore_time;                                       // when it was written
+  char project_path[1024] = {0};                                  // the Save project as dialog's path
   bool want_export_deformed = false, want_export_deformed_cage = false;  // export dialog, other targets
   bool want_load_cage = false, want_load_deformed = false;               // file browser, other purposes
   bool want_preferences = false;

@@ -15,6 +15,7 @@
 #include "core/edit/cage_edit.hpp"
 #include "core/edit/cage_validity.hpp"
 #include "core/generate/generate_cage.hpp"
+#include "core/project/project_file.hpp"
 #include "render/orbit_camera.hpp"
 
 namespace cagekit::editor {
@@ -231,12 +232,24 @@ struct EditorState {
     std::shared_ptr<Mesh> mesh;
     OrientedBox box;
     std::string warning;  // what the reader found odd (data past the header's counts), or ""
+    int64_t bytes = 0;    // the file's size and fnv1a64 hash (a project notices a changed model)
+    std::string hash;
   };
   LatestJob<std::shared_ptr<const LoadedModel>> load_job;
   std::string loading_path;  // of the latest open request
   std::string model_warning;  // the reader's warning about the open model, shown under its name
   bool load_failed = false;  // the latest open ended in an error
   double open_voxel_size = 0.0;  // > 0: the next model opened generates at this size (--voxel-size)
+  int64_t model_bytes = 0;       // of the open model's file, and its hash (LoadedModel)
+  std::string model_hash;
+
+  // Project (editor_project.hpp)
+  std::string project_path;                         // the project saved or opened, "" none
+  std::shared_ptr<const Project> saved_project;     // as saved or opened: what "unsaved" compares
+  std::shared_ptr<const Project> opening_project;   // being opened: applied once its model and cage are in
+  std::string opening_project_path;
+  bool opening_restored = false;                    // the project opened is the crash autosave
+  Clock::time_point last_autosave = Clock::now();
 
   // Generation
   CageParams params;

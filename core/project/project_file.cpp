@@ -31,8 +31,6 @@ Points points_from(const json& a, const std::string& what, const std::function<E
   return p;
 }
 
-double mb(int64_t bytes) { return double(bytes) / 1e6; }
-
 }  // namespace
 
 bool ProjectSettings::operator==(const ProjectSettings& o) const {
@@ -181,10 +179,15 @@ std::string model_change(const Project& p) {
   }
   if (bytes == p.model_bytes && hash == p.model_hash) return "";
   char text[512];
-  std::snprintf(text, sizeof text,
-                "the model '%s' changed since the project was saved (%.3g MB, was %.3g MB%s): the cage was made "
-                "for the file as it was",
-                name.c_str(), mb(bytes), mb(p.model_bytes), bytes == p.model_bytes ? ", same size, other bytes" : "");
+  if (bytes == p.model_bytes)
+    std::snprintf(text, sizeof text,
+                  "the model '%s' changed since the project was saved (the same %lld bytes, other contents): the "
+                  "cage was made for the file as it was", name.c_str(), static_cast<long long>(bytes));
+  else
+    std::snprintf(text, sizeof text,
+                  "the model '%s' changed since the project was saved (%lld bytes, were %lld): the cage was made "
+                  "for the file as it was", name.c_str(), static_cast<long long>(bytes),
+                  static_cast<long long>(p.model_bytes));
   return text;
 }
 

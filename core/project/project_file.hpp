@@ -67,8 +67,8 @@ void save_project(const Project& p, const std::string& path);  // written atomic
 Project load_project(const std::string& path);
 
 // What the project's model file says now: "" when its size and hash are as saved, else what
-// changed ("the model 'cow.off' changed since the project was saved (2.1 MB, was 2.0 MB)", or
-// that it is missing).
+// changed ("the model 'cow.off' changed since the project was saved (183012 bytes, were
+// 182974): ...", or that it is missing).
 std::string model_change(const Project& p);
 
 // The same state, the view aside: what "unsaved changes" compares.
