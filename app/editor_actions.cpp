@@ -37,6 +37,8 @@ void show_model(EditorState& s, const std::string& path, const std::shared_ptr<M
   s.open_voxel_size = 0.0;
   s.project_path.clear();
   s.saved_project.reset();
+  // The up axis chosen for this model before, else the preference (a project brings its own).
+  s.camera.z_up = remembered_z_up(path).value_or(s.prefs.z_up);
   if (s.opening_project) apply_project_settings(s, *s.opening_project);
   s.model_dirty = s.voxels_dirty = s.cage_dirty = true;
   s.opened_at = Clock::now();

@@ -62,6 +62,8 @@ void set_animation_time(EditorState& s, double time) {
 void insert_key(EditorState& s) {
   if (!deform_bound(s)) return;
   match_cage(s);
+  // Frame steps add up rounding (24 steps of 1/24 s gave 0.9999999999999996): keys at whole ns.
+  s.anim.time = std::round(s.anim.time * 1e9) / 1e9;
   push_undo(s, s.deform.cage);  // keys are undone like cage edits
   s.anim.animation.set_key(s.anim.time, s.deform.cage);
   s.anim.status = "key at " + seconds(s.anim.time) + " (" + std::to_string(s.anim.animation.keys().size()) + " keys)";
@@ -133,8 +135,9 @@ bool animation_key(EditorState& s, int key, int mods) {
       else insert_key(s);
       return true;
     case GLFW_KEY_SPACE: toggle_playback(s); return true;
-    case GLFW_KEY_LEFT: set_animation_time(s, a.time - frame); return true;
-    case GLFW_KEY_RIGHT: set_animation_time(s, a.time + frame); return true;
+    // One frame, onto the frame grid (adding 1/fps 24 times gave 0.9999999999999996).
+    case GLFW_KEY_LEFT: set_animation_time(s, (std::round(a.time / frame) - 1.0) * frame); return true;
+    case GLFW_KEY_RIGHT: set_animation_time(s, (std::round(a.time / frame) + 1.0) * frame); return true;
     case GLFW_KEY_UP:
     case GLFW_KEY_DOWN: {  // the next / previous key's time
       const auto& keys = a.animation.keys();

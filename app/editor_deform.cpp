@@ -882,9 +882,11 @@ void deform_overlay(const EditorState& s) {
   char hint[256];
   if (d.tool != CageTool::None) {
     const char* axes[] = {" along X", " along Y", " along Z"};
+    const char* about[] = {" about X", " about Y", " about Z"};  // a rotation turns about an axis
     const ToolMotion tm = tool_motion(s, d.mouse);
     char amount[96];
-    if (d.tool == CageTool::Grab) std::snprintf(amount, sizeof amount, "by (%.4g, %.4g, %.4g)", tm.t.x(), tm.t.y(), tm.t.z());
+    if (d.tool == CageTool::Grab)  // + 0.0: no "-0"
+      std::snprintf(amount, sizeof amount, "by (%.4g, %.4g, %.4g)", tm.t.x() + 0.0, tm.t.y() + 0.0, tm.t.z() + 0.0);
     else if (d.tool == CageTool::Rotate) std::snprintf(amount, sizeof amount, "by %.1f degrees", tm.angle * 180.0 / M_PI);
     else std::snprintf(amount, sizeof amount, "by %.3f", tm.factor);
     if (!d.typed.empty()) {
@@ -895,7 +897,7 @@ void deform_overlay(const EditorState& s) {
       std::snprintf(amount, sizeof amount, "%s", a.c_str());
     }
     std::snprintf(hint, sizeof hint, "%s%s %s   X/Y/Z axis, type a value, Enter or click confirms, Esc or right click cancels",
-                  names[int(d.tool)], d.axis >= 0 ? axes[d.axis] : "", amount);
+                  names[int(d.tool)], d.axis >= 0 ? (d.tool == CageTool::Rotate ? about : axes)[d.axis] : "", amount);
     if (d.axis >= 0) {
       const Vec3 c = selection_centroid(d, d.start);
       const double r = 0.75 * s.model_extent;

@@ -72,6 +72,43 @@ void save_recent_files(const std::vector<std::string>& recent) {
   }
 }
 
+namespace {
+// up_axes.txt: "y PATH" or "z PATH" lines, one per model whose up axis was chosen.
+std::vector<std::pair<char, std::string>> load_up_axes() {
+  std::vector<std::pair<char, std::string>> out;
+  const fs::path dir = config_dir();
+  if (dir.empty()) return out;
+  std::ifstream in(dir / "up_axes.txt");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.size() > 2 && (line[0] == 'y' || line[0] == 'z') && line[1] == ' ') out.emplace_back(line[0], line.substr(2));
+  return out;
+}
+}  // namespace
+
+std::optional<bool> remembered_z_up(const std::string& model_path) {
+  const std::string path = absolute_path(model_path);
+  for (const auto& [axis, p] : load_up_axes())
+    if (p == path) return axis == 'z';
+  return std::nullopt;
+}
+
+void remember_z_up(const std::string& model_path, bool z_up) {
+  const fs::path dir = config_dir();
+  if (dir.empty() || model_path.empty()) return;
+  const std::string path = absolute_path(model_path);
+  std::string text = std::string(z_up ? "z " : "y ") + path + "\n";
+  int kept = 0;
+  for (const auto& [axis, p] : load_up_axes())
+    if (p != path && ++kept < 200) text += std::string(1, axis) + " " + p + "\n";  // the newest 200
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  try {
+    write_file_atomically((dir / "up_axes.txt").string(), text);
+  } catch (const std::exception&) {  // a convenience: a read-only home must not stop the editor
+  }
+}
+
 Preferences load_preferences() {
   Preferences p;
   const fs::path dir = config_dir();

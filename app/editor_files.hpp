@@ -1,6 +1,7 @@
 // Files for the editor: the default model, recent files, directory listings for the browser.
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ struct Preferences {
   float panel_width = 370.0f;       // the side panel, in window pixels
 };
 Preferences load_preferences();
+// The up axis chosen for a model (View > Z up, the Preferences), remembered per model in
+// ~/.config/cagekit/up_axes.txt: a horse opens lying on its side no more once set, and the next
+// Y-up model does not lie down for it. None: the model was never set (the preference applies).
+std::optional<bool> remembered_z_up(const std::string& model_path);
+void remember_z_up(const std::string& model_path, bool z_up);
 void save_preferences(const Preferences& p);  // silently kept in memory only on a read-only home
 
 struct DirEntry {

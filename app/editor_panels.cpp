@@ -22,7 +22,7 @@
 namespace cagekit::editor {
 
 const char* kShortcutsText =
-    "Ctrl+O: open a mesh (OBJ, OFF, PLY, STL)\n"
+    "Ctrl+O: open a mesh (OBJ, OFF, PLY, STL) or a project (.cagekit)    Ctrl+S / Ctrl+Shift+S: save the project / as\n"
     "Ctrl+E: export the cage\n"
     "F12: save a screenshot of the viewport\n"
     "Ctrl+Q: quit\n"
@@ -211,9 +211,10 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
     if (ImGui::MenuItem("Side", "3")) s.camera.set_view(render::ViewPreset::Side);
     if (ImGui::MenuItem("Top", "7")) s.camera.set_view(render::ViewPreset::Top);
     ImGui::Separator();
-    if (ImGui::MenuItem("Z up (remembered)", nullptr, s.camera.z_up)) {
-      s.camera.z_up = s.prefs.z_up = !s.camera.z_up;  // the view keeps its angles about the new up axis
-      save_preferences(s.prefs);
+    // This model's up axis, remembered for it (Edit > Preferences sets the default of the others).
+    if (ImGui::MenuItem("Z up (this model, remembered)", nullptr, s.camera.z_up)) {
+      s.camera.z_up = !s.camera.z_up;  // the view keeps its angles about the new up axis
+      remember_z_up(s.model_path, s.camera.z_up);
     }
     if (ImGui::MenuItem("Side panel", "N", !ui.panel_hidden)) ui.panel_hidden = !ui.panel_hidden;
     ImGui::EndMenu();
@@ -557,12 +558,21 @@ void stats_section(const EditorState& s) {
                        r->cage_source.c_str());
   ImGui::TextWrapped("union: %s", r->union_path.c_str());
   if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
-  ImGui::TextWrapped("refine: %d coplanar, %d close merges, %d refused", r->refine_stats.coplanar_merges,
-              r->refine_stats.close_merges, r->refine_stats.refused);
-  if (r->tighten_target > 0)
-    ImGui::TextWrapped("tighten to %d vertices: %d collapses, %d moves, %d flips; volume %.4g (method's cage %.4g)",
-                       r->tighten_target, r->tighten_stats.collapses, r->tighten_stats.moves, r->tighten_stats.flips,
-                       r->tightened_volume, r->method_volume);
+  // The method refines only when its cage is kept (with a budget the tightened wrap may win first).
+  const RefineStats& rs = r->refine_stats;
+  if (rs.coplanar_merges + rs.close_merges + rs.refused + rs.shrink_moves == 0 && r->method_volume == 0.0)
+    ImGui::TextWrapped("refine: not refined (the tightened wrap was kept first)");
+  else
+    ImGui::TextWrapped("refine: %d coplanar, %d close merges, %d refused", rs.coplanar_merges, rs.close_merges, rs.refused);
+  if (r->tighten_target > 0) {
+    ImGui::TextWrapped("tighten to %d vertices: %d collapses, %d moves, %d flips; volume %.4g%s", r->tighten_target,
+                       r->tighten_stats.collapses, r->tighten_stats.moves, r->tighten_stats.flips, r->tightened_volume,
+                       r->method_volume > 0.0 ? (" (method's cage " + std::to_string(r->method_volume) + ")").c_str()
+                                              : " (the method's cage was not refined)");
+    wrapped_tooltip("The tightened wrap: CGAL's alpha wrap of the model (a closed surface a little outside it), "
+                    "collapsed to the vertex count and moved inward as far as the exact checks allow. The smaller "
+                    "of it and the method's own cage is kept.");
+  }
   if (ImGui::BeginTable("ms", 2, ImGuiTableFlags_SizingFixedFit)) {
     auto row = [](const char* name, double ms) {
       ImGui::TableNextRow();
@@ -711,8 +721,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
                        double(d.deformer->weight_bytes()) / 1048576.0);
     if (const int folded = d.folds.folded_faces(); folded > 0 && d.mode != CageMode::Edit) {  // Edit: its own check
       ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.2f, 1), "the cage folds: %d faces (%d meet other faces, %d turned over)",
-                         folded, int(d.folds.intersecting_faces.size()), int(d.folds.inverted_faces.size()));
+      ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.2f, 1), "the cage folds: %d face%s (%d meet%s other faces, %d turned over)",
+                         folded, folded == 1 ? "" : "s", int(d.folds.intersecting_faces.size()),
+                         d.folds.intersecting_faces.size() == 1 ? "s" : "", int(d.folds.inverted_faces.size()));
       ImGui::PopTextWrapPos();
       wrapped_tooltip("The edited cage meets itself or has faces turned over: the model follows it less predictably "
                       "there. Undo, or move the vertices back out of the fold.");
@@ -827,7 +838,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(d.mode == CageMode::Edit);
+  ImGui::BeginDisabled(d.mode != CageMode::Edit && d.rest && d.cage == d.rest->V);  // at rest already
   if (ImGui::Button("Reset to rest")) reset_to_rest(s);
+  ImGui::EndDisabled();
   ImGui::EndDisabled();
   ImGui::SameLine();
   // Undo steps (a reset to rest is one too, and can be undone); "at rest" when nothing is moved.
@@ -1179,10 +1192,11 @@ void export_dialog(EditorState& s, PanelsUi& ui) {
       // The folder of the last export, else the model's when it is writable (a data folder may
       // not be), else the working folder; the model's name.
       std::string base = s.model_path.empty() ? std::string("cage") : replace_extension(s.model_path, "");
+      // The last export's folder, else the working folder (the model's may be a source tree or a
+      // read-only data folder).
       std::string dir = ui.export_dir;
       std::error_code ec;
-      if (dir.empty() && !s.model_path.empty() && access(parent_dir(s.model_path).c_str(), W_OK) != 0)
-        dir = std::filesystem::current_path(ec).string();
+      if (dir.empty()) dir = std::filesystem::current_path(ec).string();
       if (!dir.empty()) base = dir + "/" + std::filesystem::path(base).filename().string();
       std::snprintf(ui.export_path, sizeof ui.export_path, "%s%s%s", base.c_str(), kExportSuffix[target], kFormatExt[ui.export_format]);
       ImGui::OpenPopup("###Export cage");
@@ -1430,7 +1444,7 @@ void preferences_window(EditorState& s, PanelsUi& ui) {
   ui.hook_items["classic_radio"] = glm::vec2(ImGui::GetItemRectMin().x + 8.0f, centre_of_item().y);  // its circle
   ImGui::TextDisabled("In both: Alt+left drag orbits, Alt+Shift+left pans, the wheel zooms.");
   ImGui::Separator();
-  ImGui::TextUnformatted("Up axis of the models");
+  ImGui::TextUnformatted("Up axis of the models (View > Z up sets one model's)");
   int up = s.camera.z_up ? 1 : 0;
   bool up_changed = ImGui::RadioButton("Y up", &up, 0);
   ImGui::SameLine();
@@ -1443,6 +1457,7 @@ void preferences_window(EditorState& s, PanelsUi& ui) {
     p.classic_navigation = ui.navigation_choice == 1;
     p.z_up = s.camera.z_up;
     save_preferences(p);
+    if (up_changed) remember_z_up(s.model_path, s.camera.z_up);
   }
   if (ImGui::Button("Close") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();

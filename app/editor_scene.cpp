@@ -221,7 +221,8 @@ void EditorScene::draw(const EditorState& s, float aspect) {
   if (l.voxels && l.voxels_outer) renderer_.draw_voxels(voxels_outer_, frame_, slice, s.voxel_shrink, 0.25f);
   if (deformed && s.deform.ghost) renderer_.draw_ghost(model_, legend::kGhost);
   if (l.cage && l.cage_faces) renderer_.draw_shaded(cage_faces_, s.cage_alpha);
-  if (l.cage && !fold_faces_.empty()) renderer_.draw_shaded(fold_faces_, 0.8f);  // a warning: drawn even without faces
+  // A warning, drawn even without the cage's faces, translucent: 8 solid faces hid ogre's arm.
+  if (l.cage && !fold_faces_.empty()) renderer_.draw_shaded(fold_faces_, 0.45f);
 }
 
 }  // namespace cagekit::editor
