@@ -230,6 +230,14 @@ std::vector<Case> corpus() {
       put(uint16_t(0));
     }
     c.push_back({"cow_2e38.stl", stl, Expect::Cage});
+    // A stray triangle 1e8 away: caged with the cow (a box of the span, reported as a far piece).
+    Mesh stray = cow;
+    const Eigen::Index n = cow.V.rows();
+    stray.V.conservativeResize(n + 3, 3);
+    stray.V.bottomRows(3) << 1e8, 0, 0, 1e8, 0.01, 0, 1e8, 0, 0.01;
+    stray.F.conservativeResize(cow.F.rows() + 1, 3);
+    stray.F.bottomRows(1) << int(n), int(n) + 1, int(n) + 2;
+    c.push_back({"cow_stray_triangle.off", off_text(stray), Expect::Cage});
   }
   return c;
 }
@@ -267,6 +275,7 @@ TEST_P(BadInput, ClearErrorOrVerifiedCage) {
   } else {
     EXPECT_EQ(code, 0) << err;
     EXPECT_TRUE(fs::exists(out));
+    if (c.name == "cow_stray_triangle.off") EXPECT_NE(err.find("1 piece far from the rest"), std::string::npos) << err;
   }
 }
 
