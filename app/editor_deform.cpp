@@ -945,6 +945,17 @@ void deform_overlay(const EditorState& s) {
   }
 }
 
+void status_overlay(const EditorState& s) {
+  const std::string& text = !s.error.empty() ? s.error : s.notice;
+  if (text.empty()) return;
+  const ViewportInfo& v = s.deform.viewport;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const ImVec2 at(v.x0 + 10, v.y0 + v.h - 24);
+  const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+  dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2), IM_COL32(20, 22, 26, 200));
+  dl->AddText(at, !s.error.empty() ? IM_COL32(255, 120, 110, 255) : IM_COL32(225, 225, 225, 255), text.c_str());
+}
+
 void record_drag_frame(EditorState& s, double frame_ms, double upload_ms) {
   DeformStats& st = s.deform.stats;
   const double n = st.drag_frames;

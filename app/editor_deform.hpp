@@ -81,6 +81,9 @@ int well_separated_cage_vertex(const EditorState& s, glm::vec2* where = nullptr,
 // Draws the box-selection rectangle, the axis of a locked transform and the tool's hint over the
 // viewport (ImGui foreground list; call between NewFrame and Render).
 void deform_overlay(const EditorState& s);
+// The last action's notice or the error along the viewport's bottom edge, in every mode (in the
+// panel they scrolled out of view).
+void status_overlay(const EditorState& s);
 
 // Statistics of a drag frame (ms); called by the main loop while a drag or transform runs.
 void record_drag_frame(EditorState& s, double frame_ms, double upload_ms);

@@ -713,6 +713,7 @@ int main(int argc, char** argv) {
       update_edit_validity(s);
       update_project(s);
       if (s.deform.mode != CageMode::View) deform_overlay(s);
+      status_overlay(s);
       const bool dragging = deform_dragging(s);
       if (dragging && !was_dragging) s.deform.stats.begin_drag();
       if (!dragging && was_dragging && opt.verbose) {

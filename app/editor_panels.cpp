@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -91,6 +92,54 @@ glm::vec2 centre_of_item() {  // the last item's, in window coordinates (for the
 void hook_item(PanelsUi& ui, const char* name) { ui.hook_items[name] = centre_of_item(); }
 
 ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f : c.a); }
+
+// Text wrapped at spaces only, at the panel's width: ImGui's wrapping also breaks after a '.',
+// and "volume ratio 1.294" came out as "volume ratio 1." and "294".
+void text_at_spaces(const ImVec4* color, const char* text) {
+  const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x);
+  std::string line, word;
+  auto emit = [&](const std::string& l) {
+    if (color) ImGui::TextColored(*color, "%s", l.c_str());
+    else ImGui::TextUnformatted(l.c_str());
+  };
+  for (const char* c = text;; ++c) {
+    if (*c == ' ' || *c == '\n' || *c == '\0') {
+      const std::string candidate = line.empty() ? word : line + " " + word;
+      if (!line.empty() && ImGui::CalcTextSize(candidate.c_str()).x > width) {
+        emit(line);
+        line = word;
+      } else {
+        line = candidate;
+      }
+      word.clear();
+      if (*c == '\n' || *c == '\0') {
+        emit(line);
+        line.clear();
+        if (*c == '\0') break;
+      }
+    } else {
+      word += *c;
+    }
+  }
+}
+void text_wrapped(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+void text_wrapped(const char* fmt, ...) {
+  char buf[2048];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  text_at_spaces(nullptr, buf);
+}
+void text_colored_wrapped(const ImVec4& color, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+void text_colored_wrapped(const ImVec4& color, const char* fmt, ...) {
+  char buf[2048];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  text_at_spaces(&color, buf);
+}
 
 // An error inside an auto-sized dialog, wrapped at the width of its path field (TextColored
 // does not wrap, and long messages ran off the dialog's edge).
@@ -524,10 +573,10 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   const bool wrap_won = s.result && s.result->cage_source != "voxels";
   for (size_t i = 0; i < 2; ++i) {
     if (i < finalists.size())
-      ImGui::TextDisabled("%s %.4g: the method's cage there %d vertices, %s%s", i == 0 ? "size kept" : "tried",
-                          finalists[i]->voxel_size, finalists[i]->cage_vertices,
-                          measure_text("E_c", finalists[i]->quality).c_str(),
-                          i == 0 && wrap_won ? (" (the cage is from the " + s.result->cage_source + ")").c_str() : "");
+      text_colored_wrapped(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], "%s %.4g: method's cage %d vertices, %s%s",
+                           i == 0 ? "size kept" : "tried", finalists[i]->voxel_size, finalists[i]->cage_vertices,
+                           measure_text("E_c", finalists[i]->quality).c_str(),
+                           i == 0 && wrap_won ? ("; the cage: " + s.result->cage_source).c_str() : "");
     else
       ImGui::TextDisabled(i == 0 && s.result && s.result->auto_sized ? "one size carried through" : " ");
   }
@@ -535,37 +584,37 @@ void cage_section(EditorState& s, PanelsUi& ui) {
 
 void stats_section(const EditorState& s) {
   if (s.model)
-    ImGui::TextWrapped("model: %d vertices, %d faces", int(s.model->V.rows()), int(s.model->F.rows()));
-  ImGui::TextWrapped("frame: %.1f ms to draw (idle: waits for input)", s.stats.draw_ms);
+    text_wrapped("model: %d vertices, %d faces", int(s.model->V.rows()), int(s.model->F.rows()));
+  text_wrapped("frame: %.1f ms to draw (idle: waits for input)", s.stats.draw_ms);
   if (s.stats.frames_busy > 0)
-    ImGui::TextWrapped("frame while generating: avg %.1f, max %.1f ms", s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
-  if (s.stats.open_to_cage_ms >= 0) ImGui::TextWrapped("open -> cage on screen: %.0f ms", s.stats.open_to_cage_ms);
-  if (s.stats.preview_latency_ms >= 0) ImGui::TextWrapped("slider -> layers on screen: %.0f ms", s.stats.preview_latency_ms);
+    text_wrapped("frame while generating: avg %.1f, max %.1f ms", s.stats.frame_ms_busy_avg, s.stats.frame_ms_busy_max);
+  if (s.stats.open_to_cage_ms >= 0) text_wrapped("open -> cage on screen: %.0f ms", s.stats.open_to_cage_ms);
+  if (s.stats.preview_latency_ms >= 0) text_wrapped("slider -> layers on screen: %.0f ms", s.stats.preview_latency_ms);
   const CageResult* r = s.result.get();
   if (!r) return;
   const Eigen::Vector3i d = r->grid.frame.interior_dims();
   ImGui::Separator();
-  ImGui::TextWrapped("voxel size %.4g%s, grid %dx%dx%d", r->voxel_size, r->auto_sized ? " (auto)" : "", d.x(), d.y(), d.z());
-  ImGui::TextWrapped("voxels: %lld surface, %lld inner, %lld outer", static_cast<long long>(r->grid.count(VoxelClass::Surface)),
+  text_wrapped("voxel size %.4g%s, grid %dx%dx%d", r->voxel_size, r->auto_sized ? " (auto)" : "", d.x(), d.y(), d.z());
+  text_wrapped("voxels: %lld surface, %lld inner, %lld outer", static_cast<long long>(r->grid.count(VoxelClass::Surface)),
               static_cast<long long>(r->grid.count(VoxelClass::Inner)), static_cast<long long>(r->grid.count(VoxelClass::Outer)));
-  ImGui::TextWrapped("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
-  ImGui::TextWrapped("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
+  text_wrapped("groups: %d inner, %d dilated; %d narrow parts", r->parts.inner_groups, r->parts.broad_parts, r->parts.narrow_parts);
+  text_wrapped("initial cage: %d vertices, %d faces", int(r->initial_cage.V.rows()), int(r->initial_cage.F.rows()));
   if (std::isfinite(r->evaluation.volume_ratio))
-    ImGui::TextWrapped("cage: %d vertices, %d faces, volume ratio %.3f, from the %s", int(r->cage.V.rows()),
+    text_wrapped("cage: %d vertices, %d faces, volume ratio %.3f, from the %s", int(r->cage.V.rows()),
                        int(r->cage.F.rows()), r->evaluation.volume_ratio, r->cage_source.c_str());
   else
-    ImGui::TextWrapped("cage: %d vertices, %d faces, from the %s", int(r->cage.V.rows()), int(r->cage.F.rows()),
+    text_wrapped("cage: %d vertices, %d faces, from the %s", int(r->cage.V.rows()), int(r->cage.F.rows()),
                        r->cage_source.c_str());
-  ImGui::TextWrapped("union: %s", r->union_path.c_str());
-  if (!r->union_fallback_reason.empty()) ImGui::TextWrapped("fallback: %s", r->union_fallback_reason.c_str());
+  text_wrapped("union: %s", r->union_path.c_str());
+  if (!r->union_fallback_reason.empty()) text_wrapped("fallback: %s", r->union_fallback_reason.c_str());
   // The method refines only when its cage is kept (with a budget the tightened wrap may win first).
   const RefineStats& rs = r->refine_stats;
   if (rs.coplanar_merges + rs.close_merges + rs.refused + rs.shrink_moves == 0 && r->method_volume == 0.0)
-    ImGui::TextWrapped("refine: not refined (the tightened wrap was kept first)");
+    text_wrapped("refine: not refined (the tightened wrap was kept first)");
   else
-    ImGui::TextWrapped("refine: %d coplanar, %d close merges, %d refused", rs.coplanar_merges, rs.close_merges, rs.refused);
+    text_wrapped("refine: %d coplanar, %d close merges, %d refused", rs.coplanar_merges, rs.close_merges, rs.refused);
   if (r->tighten_target > 0) {
-    ImGui::TextWrapped("tighten to %d vertices: %d collapses, %d moves, %d flips; volume %.4g%s", r->tighten_target,
+    text_wrapped("tighten to %d vertices: %d collapses, %d moves, %d flips; volume %.4g%s", r->tighten_target,
                        r->tighten_stats.collapses, r->tighten_stats.moves, r->tighten_stats.flips, r->tightened_volume,
                        r->method_volume > 0.0 ? (" (method's cage " + std::to_string(r->method_volume) + ")").c_str()
                                               : " (the method's cage was not refined)");
@@ -594,7 +643,7 @@ void stats_section(const EditorState& s) {
   }
   const Evaluation& e = r->evaluation;
   if (std::isfinite(e.quality)) ImGui::Text("E_c %.3f  (Vc/Vm %.3f, S %.3f)", e.quality, e.volume_ratio, e.similarity);
-  else ImGui::TextWrapped("E_c, Vc/Vm and S: n/a (the model has no faces, so no volume)");
+  else text_wrapped("E_c, Vc/Vm and S: n/a (the model has no faces, so no volume)");
   ImGui::Text("triangles: smallest angle %.1f deg, median aspect %.2f", e.min_angle_degrees, e.median_aspect_ratio);
   const CageChecks& c = e.checks;
   pass_fail("closed", c.closed);
@@ -697,7 +746,7 @@ void animation_section(EditorState& s, PanelsUi& ui) {
   if (ImGui::Button("Export frames")) export_animation_frames(s);
   hook_item(ui, "anim_frames");
   ImGui::EndDisabled();
-  if (!a.status.empty()) ImGui::TextWrapped("%s", a.status.c_str());
+  if (!a.status.empty()) text_wrapped("%s", a.status.c_str());
 }
 
 void deform_section(EditorState& s, PanelsUi& ui) {
@@ -711,13 +760,13 @@ void deform_section(EditorState& s, PanelsUi& ui) {
   } else if (deform_bound(s)) {
     // A cancelled bind leaves the cage bound before, which a newer generation has replaced.
     const bool earlier = d.source == "generated" && s.result && d.rest.get() != &s.result->cage;
-    ImGui::TextWrapped("bound to %s cage: %d vertices (%s)", earlier ? "an older" : d.source.c_str(),
+    text_wrapped("bound to %s cage: %d vertices (%s)", earlier ? "an older" : d.source.c_str(),
                        int(d.cage.rows()), d.deformer->coordinates() == Coordinates::Green ? "Green" : "MVC");
     if (earlier && s.result->cage.F.rows() > 0 && !deform_edited(s)) {
       ImGui::SameLine();
       if (ImGui::SmallButton("Bind new")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
     }
-    ImGui::TextWrapped("bind: %d model vertices, %.0f ms, %.1f MiB of weights", d.stats.bind_points, d.stats.bind_ms,
+    text_wrapped("bind: %d model vertices, %.0f ms, %.1f MiB of weights", d.stats.bind_points, d.stats.bind_ms,
                        double(d.deformer->weight_bytes()) / 1048576.0);
     if (const int folded = d.folds.folded_faces(); folded > 0 && d.mode != CageMode::Edit) {  // Edit: its own check
       ImGui::PushTextWrapPos(0.0f);
@@ -1016,7 +1065,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
                                              : "no model (File > Open)");
   if (s.model && !s.model_warning.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.75f, 0.3f, 1));
-    ImGui::TextWrapped("%s", s.model_warning.c_str());
+    text_wrapped("%s", s.model_warning.c_str());
     ImGui::PopStyleColor();
   }
   // Progress and errors first: they are what the user waits for. A fixed height (a long message
@@ -1037,32 +1086,30 @@ void side_panel(EditorState& s, PanelsUi& ui) {
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) cancel_generation(s);
   } else if (s.result && s.error.empty()) {  // an error takes the area
-    ImGui::PushTextWrapPos(0.0f);  // wraps at the panel's edge (TextColored alone runs past it)
     const ImVec4 colour = s.result->evaluation.checks.all_pass() ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(0.95f, 0.3f, 0.3f, 1);
     const char* what = deform_bound(s) && s.deform.source != "generated" ? "generated cage" : "cage ready";
     if (std::isfinite(s.result->evaluation.volume_ratio))
-      ImGui::TextColored(colour, "%s: %d vertices, volume ratio %.3f, E_c %.3f", what, int(s.result->cage.V.rows()),
-                         s.result->evaluation.volume_ratio, s.result->evaluation.quality);
+      text_colored_wrapped(colour, "%s: %d vertices, volume ratio %.3f, E_c %.3f", what, int(s.result->cage.V.rows()),
+                           s.result->evaluation.volume_ratio, s.result->evaluation.quality);
     else  // no faces (a point cloud, drawn as its points): no volume to compare
-      ImGui::TextColored(colour, "%s: %d vertices around the model's points (the model has no faces: no volume "
-                         "ratio or E_c)", what, int(s.result->cage.V.rows()));
+      text_colored_wrapped(colour, "%s: %d vertices around the model's points (the model has no faces: no volume "
+                           "ratio or E_c)", what, int(s.result->cage.V.rows()));
     if (!s.result->far_pieces.empty())  // where it is seen; the Cage section offers to drop them
-      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s (%s; see Cage)", far_pieces_text(s.result->far_pieces).c_str(),
-                         s.result->far_pieces_dropped ? "not caged" : "caged too");
-    ImGui::PopTextWrapPos();
+      text_colored_wrapped(ImVec4(1.0f, 0.75f, 0.3f, 1), "%s (%s; see Cage)", far_pieces_text(s.result->far_pieces).c_str(),
+                           s.result->far_pieces_dropped ? "not caged" : "caged too");
   }
   if (deform_bound(s) && s.deform.source != "generated")
-    ImGui::TextWrapped("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));
+    text_wrapped("editing the loaded cage %s: %d vertices", file_name(s.deform.source).c_str(), int(s.deform.cage.rows()));
   if (!s.error.empty()) {
     // The button first: after a long message it was below the area's fold.
     if (ImGui::SmallButton("dismiss")) s.error.clear();
     ImGui::SameLine();
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.38f, 1));
-    ImGui::TextWrapped("%s", s.error.c_str());
+    text_wrapped("%s", s.error.c_str());
     ImGui::PopStyleColor();
     wrapped_tooltip(s.error);  // whole, where the status area cuts a long one
   } else if (!s.notice.empty()) {
-    ImGui::TextWrapped("%s", s.notice.c_str());
+    text_wrapped("%s", s.notice.c_str());
   }
   ImGui::EndChild();
   // Edit mode's section first (its checks and edits are what the user is at), else after Deform.
