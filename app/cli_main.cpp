@@ -38,7 +38,7 @@ const char* kUsage =
     "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--coordinates mvc|green]\n"
     "                       [--report R.json]\n"
     "  cagekit-cli animate MESH CAGE (--key T POSE ... | --animation A.json) -o OUT.glb | -o FOLDER/\n"
-    "                       [--fps N] [--interpolation linear|smooth] [--coordinates mvc|green]\n"
+    "                       [--fps N] [--interpolation linear|smooth|constant] [--coordinates mvc|green]\n"
     "                       [--cage-frames] [--report R.json]\n"
     "  cagekit-cli edit MESH CAGE -o OUT.(obj|off|ply|stl) --ops OPS.json [--mirror auto|x|y|z|off]\n"
     "                       [--mirror-tolerance F] [--report R.json]\n"
@@ -70,7 +70,7 @@ const char* kHelp =
     "    --key T POSE            the cage is POSE at T seconds (times increase; repeat for each key)\n"
     "    --animation A.json      the keys of an editor animation file instead\n"
     "    --fps N                 frames per second of baked playback and OBJ frames (default 24)\n"
-    "    --interpolation linear|smooth   between keys (default linear)\n"
+    "    --interpolation linear|smooth|constant   between keys (default linear; the file's own per key)\n"
     "    --coordinates mvc|green (default mvc); --cage-frames also writes the cage per frame\n"
     "    --report R.json         counts, frames, sizes, timings\n"
     "  edit MESH CAGE -o OUT --ops OPS.json   apply cage edits; write OUT only when every check passes\n"
@@ -436,7 +436,8 @@ int run_animate(int argc, char** argv) {
       const std::string v = value();
       if (v == "linear") interpolation = Interpolation::Linear;
       else if (v == "smooth") interpolation = Interpolation::Smooth;
-      else throw UsageError("--interpolation takes linear or smooth, got '" + v + "'");
+      else if (v == "constant") interpolation = Interpolation::Constant;
+      else throw UsageError("--interpolation takes linear, smooth or constant, got '" + v + "'");
       interpolation_given = true;
     } else if (a == "--coordinates") bind.coordinates = parse_coordinates(value());
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
@@ -488,7 +489,7 @@ int run_animate(int argc, char** argv) {
   for (const auto& [t, pose] : keys) animation.set_key(t, pose_of(cage.mesh, cage_path, pose));
   if (interpolation_given || animation_path.empty()) animation.interpolation = interpolation;
   check_export_size(animation, fps, model.mesh.V.rows(), model.mesh.F.rows(), !to_folder,
-                    bind.coordinates == Coordinates::MeanValue && animation.interpolation == Interpolation::Linear,
+                    bind.coordinates == Coordinates::MeanValue && animation.all_linear(),
                     out_path);
   const double t1 = now_ms();
   const CageDeformer deformer(cage.mesh, model.mesh.V, bind);

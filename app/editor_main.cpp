@@ -465,6 +465,15 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
     appendf(out, "params %d %.6g %.3g %.3g %d %d\n", s.params.auto_size ? 1 : 0, s.params.voxel_size, s.params.mu0,
             s.params.mu1, s.params.max_vertices, s.params.union_method);
   }
+  {
+    std::string times;
+    for (const CageKey& k : s.anim.animation.keys()) {
+      char t[32];
+      std::snprintf(t, sizeof t, "%s%.3f", times.empty() ? "" : " ", k.time);
+      times += t;
+    }
+    appendf(out, "anim_key_times %s\n", times.empty() ? "-" : times.substr(0, 400).c_str());
+  }
   appendf(out, "anim_keys %d\nanim_time %.3f\nanim_playing %d\nanim_status %s\n", int(s.anim.animation.keys().size()),
           s.anim.time, s.anim.playing ? 1 : 0, s.anim.status.empty() ? "-" : s.anim.status.c_str());
   appendf(out, "mode %s\nmirror %d\nproportional %d\n",

@@ -671,15 +671,47 @@ void animation_section(EditorState& s, PanelsUi& ui) {
     ui.hook_items["anim_slider"] = glm::vec2(lo.x, 0.5f * (lo.y + hi.y));
     ui.hook_items["anim_slider_end"] = glm::vec2(lo.x + 220.0f, 0.5f * (lo.y + hi.y));
   }
-  // The keys as ticks under the slider.
+  // The keys as ticks under the slider; a tick dragged along it retimes its key (on release, an
+  // undo step; onto another key's time it is refused and stays).
   {
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-    for (const CageKey& k : anim.keys()) {
-      const float x = lo.x + 5.0f + float(k.time / timeline_length(a)) * (220.0f - 10.0f);
-      draw->AddTriangleFilled(ImVec2(x - 4, hi.y + 1), ImVec2(x + 4, hi.y + 1), ImVec2(x, hi.y - 4),
-                              IM_COL32(250, 200, 60, 255));
+    const ImVec2 after = ImGui::GetCursorScreenPos();
+    const double length = timeline_length(a);
+    const auto x_of = [&](double time) { return lo.x + 5.0f + float(time / length) * (220.0f - 10.0f); };
+    for (size_t k = 0; k < anim.keys().size(); ++k) {
+      const double time = anim.keys()[k].time;
+      float x = x_of(time);
+      ImGui::SetCursorScreenPos(ImVec2(x - 5, hi.y + 1));  // under the slider: it takes clicks on itself
+      ImGui::PushID(int(k) + 1000);
+      ImGui::InvisibleButton("tick", ImVec2(10, 9));
+      if (k == 0) hook_item(ui, "anim_tick_0");
+      if (ImGui::IsItemActive()) {
+        const float mx = std::clamp(ImGui::GetIO().MousePos.x, lo.x + 5.0f, lo.x + 215.0f);
+        x = mx;
+        ImGui::SetTooltip("%.3f s", double(mx - lo.x - 5.0f) / 210.0 * length);
+      }
+      if (ImGui::IsItemDeactivated() && std::abs(x_of(time) - ImGui::GetIO().MousePos.x) > 1.0f) {
+        const double to = std::round(std::clamp(double(ImGui::GetIO().MousePos.x - lo.x - 5.0f) / 210.0, 0.0, 1.0) *
+                                     length * a.fps) / a.fps;  // onto the frame grid
+        try {
+          CageAnimation retimed = anim;
+          const int moved = retimed.retime_key(int(k), to);
+          push_undo(s, s.deform.cage);
+          anim = std::move(retimed);
+          a.status = "key " + std::to_string(moved + 1) + " moved to " + std::to_string(to) + " s";
+          set_animation_time(s, a.time);
+        } catch (const Error& e) {
+          a.status = e.what();
+        }
+      }
+      ImGui::PopID();
+      draw->AddTriangleFilled(ImVec2(x - 4, hi.y + 9), ImVec2(x + 4, hi.y + 9), ImVec2(x, hi.y + 2),
+                              ImGui::IsItemHovered() || ImGui::IsItemActive() ? IM_COL32(255, 240, 150, 255)
+                                                                              : IM_COL32(250, 200, 60, 255));
     }
+    ImGui::SetCursorScreenPos(after);
+    ImGui::Dummy(ImVec2(1, 6));  // room for the ticks
   }
   if (ImGui::Button("Insert key (K)")) insert_key(s);
   hook_item(ui, "anim_insert");
@@ -695,14 +727,16 @@ void animation_section(EditorState& s, PanelsUi& ui) {
   ImGui::SetNextItemWidth(80);
   if (ImGui::InputFloat("fps", &a.fps, 0, 0, "%.0f", ImGuiInputTextFlags_EnterReturnsTrue)) a.fps = std::clamp(a.fps, 1.0f, 240.0f);
   ImGui::SameLine();
-  int smooth = anim.interpolation == Interpolation::Smooth ? 1 : 0;
-  const char* kinds[] = {"linear", "smooth"};
+  int kind = int(anim.interpolation);
+  const char* kinds[] = {"linear", "smooth", "constant"};
   ImGui::SetNextItemWidth(90);
-  if (ImGui::Combo("##interpolation", &smooth, kinds, 2)) {
-    anim.interpolation = smooth ? Interpolation::Smooth : Interpolation::Linear;
+  if (ImGui::Combo("##interpolation", &kind, kinds, 3)) {
+    push_undo(s, s.deform.cage);
+    anim.interpolation = Interpolation(kind);
     set_animation_time(s, a.time);
   }
-  wrapped_tooltip("How the cage moves between keys: linear, or smooth (Catmull-Rom through the keys).");
+  wrapped_tooltip("How the cage moves between keys: linear, smooth (Catmull-Rom through the keys) or constant "
+                  "(held until the next key). Each key can have its own, for the stretch after it.");
   // The keys: click a time to go there; type another to move the key.
   for (size_t k = 0; k < anim.keys().size(); ++k) {
     ImGui::PushID(int(k));
@@ -722,6 +756,18 @@ void animation_section(EditorState& s, PanelsUi& ui) {
       }
     }
     ImGui::SameLine();
+    if (k + 1 < anim.keys().size()) {  // the stretch after the key: its own interpolation, or the animation's
+      const std::optional<Interpolation> own = anim.keys()[k].interpolation;
+      int choice = own ? int(*own) + 1 : 0;
+      const char* options[] = {"(as all)", "linear", "smooth", "constant"};
+      ImGui::SetNextItemWidth(90);
+      if (ImGui::Combo("##keyinterp", &choice, options, 4)) {
+        push_undo(s, s.deform.cage);
+        anim.set_key_interpolation(int(k), choice == 0 ? std::nullopt : std::optional<Interpolation>(Interpolation(choice - 1)));
+        set_animation_time(s, a.time);
+      }
+      ImGui::SameLine();
+    }
     if (ImGui::SmallButton("go")) set_animation_time(s, anim.keys()[k].time);
     ImGui::SameLine();
     ImGui::TextDisabled("key %zu%s", k + 1, anim.key_at(a.time) == int(k) ? " (here: edits go into it)" : "");

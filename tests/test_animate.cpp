@@ -248,3 +248,36 @@ TEST(AnimationExport, ObjFramesAreTheDeformationAtEachFrame) {
                                  folder.string()),
                Error);  // no keys
 }
+
+// Issue 25: interpolation per key. A constant segment holds its first key's pose, a linear one
+// blends, a smooth one passes through the keys; the file keeps each key's own; the .glb of a
+// constant segment is baked (not exact) and plays the held pose.
+TEST(CageAnimation, EachKeyMayHaveItsOwnInterpolation) {
+  const Scene& s = cow();
+  CageAnimation a = three_keys(s, Interpolation::Linear);
+  const auto& k = a.keys();
+  ASSERT_EQ(k.size(), 3u);
+  a.set_key_interpolation(0, Interpolation::Constant);
+  const double mid0 = 0.5 * (k[0].time + k[1].time), mid1 = 0.5 * (k[1].time + k[2].time);
+  EXPECT_TRUE(a.pose_at(mid0) == k[0].pose);                                            // held
+  EXPECT_LT((a.pose_at(mid1) - 0.5 * (k[1].pose + k[2].pose)).cwiseAbs().maxCoeff(), 1e-12);  // linear (the default)
+  EXPECT_TRUE(a.pose_at(k[1].time) == k[1].pose);
+  EXPECT_FALSE(a.all_linear());
+  a.set_key_interpolation(1, Interpolation::Smooth);
+  EXPECT_GT((a.pose_at(mid1) - 0.5 * (k[1].pose + k[2].pose)).cwiseAbs().maxCoeff(), 1e-9);  // curves
+  // Retiming keeps a key's interpolation; the file keeps every key's.
+  CageAnimation moved = a;
+  moved.retime_key(0, k[0].time - 0.25);
+  EXPECT_EQ(moved.segment_interpolation(0), Interpolation::Constant);
+  const CageAnimation back = animation_from_json(animation_to_json(a), "a.json", a.cage_vertices(), a.cage_faces());
+  EXPECT_TRUE(back == a);
+  EXPECT_EQ(back.segment_interpolation(0), Interpolation::Constant);
+  EXPECT_EQ(back.segment_interpolation(1), Interpolation::Smooth);
+  EXPECT_THROW(interpolation_from_name("cubic"), Error);
+  // A constant stretch cannot be a linear blend of targets: the export bakes it.
+  const fs::path glb = scratch() / "constant.glb";
+  const CageDeformer d(s.cage, s.model.V);
+  const AnimationExport e = export_glb(s.model, d, a, 24.0, glb.string());
+  EXPECT_FALSE(e.exact);
+  EXPECT_GT(e.frames, int(a.keys().size()));
+}

@@ -128,7 +128,7 @@ AnimationExport export_glb(const Mesh& model, const CageDeformer& deformer, cons
                            const std::string& path) {
   check_exportable(model, deformer, animation, fps);
   AnimationExport out;
-  out.exact = deformer.coordinates() == Coordinates::MeanValue && animation.interpolation == Interpolation::Linear;
+  out.exact = deformer.coordinates() == Coordinates::MeanValue && animation.all_linear();
   check_export_size(animation, fps, model.V.rows(), model.F.rows(), true, out.exact);
   std::vector<double> times;
   if (out.exact)

@@ -34,9 +34,10 @@ constexpr int64_t kMaxExportFrames = 100000;
 void check_export_size(const CageAnimation& animation, double fps, int64_t model_vertices, int64_t model_faces,
                        bool glb, bool exact, const std::string& folder = ".");
 
-// `model` bound to the animation's cage by `deformer`. Mean value coordinates with linear
-// interpolation: one morph target per key (the deformation is linear in the cage, so glTF's
-// linear blend of the weights is exact); otherwise (smooth, or Green coordinates) one target per
+// `model` bound to the animation's cage by `deformer`. Mean value coordinates with every segment
+// linear: one morph target per key (the deformation is linear in the cage, so glTF's
+// linear blend of the weights is exact); otherwise (smooth or constant segments, or Green
+// coordinates) one target per
 // frame at `fps`, baked, and max_error says how far playback strays between frames. The file
 // is written atomically. Error for an animation without keys or a model without faces.
 AnimationExport export_glb(const Mesh& model, const CageDeformer& deformer, const CageAnimation& animation,

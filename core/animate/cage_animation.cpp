@@ -23,7 +23,30 @@ void check_pose(const Points& pose, int vertices, const std::string& what) {
 
 }  // namespace
 
-const char* interpolation_name(Interpolation i) { return i == Interpolation::Smooth ? "smooth" : "linear"; }
+const char* interpolation_name(Interpolation i) {
+  return i == Interpolation::Smooth ? "smooth" : i == Interpolation::Constant ? "constant" : "linear";
+}
+
+Interpolation interpolation_from_name(const std::string& name) {
+  for (Interpolation i : {Interpolation::Linear, Interpolation::Smooth, Interpolation::Constant})
+    if (name == interpolation_name(i)) return i;
+  throw Error("interpolation '" + name + "' is none of linear, smooth and constant");
+}
+
+Interpolation CageAnimation::segment_interpolation(int index) const {
+  return keys_.at(size_t(index)).interpolation.value_or(interpolation);
+}
+
+void CageAnimation::set_key_interpolation(int index, std::optional<Interpolation> i) {
+  if (index < 0 || index >= int(keys_.size())) throw Error("no key " + std::to_string(index));
+  keys_[size_t(index)].interpolation = i;
+}
+
+bool CageAnimation::all_linear() const {
+  for (size_t k = 0; k + 1 < keys_.size(); ++k)
+    if (segment_interpolation(int(k)) != Interpolation::Linear) return false;
+  return true;
+}
 
 int CageAnimation::key_at(double time) const {
   for (size_t k = 0; k < keys_.size(); ++k)
@@ -40,7 +63,7 @@ int CageAnimation::set_key(double time, const Points& pose) {
   }
   const auto at = std::find_if(keys_.begin(), keys_.end(), [&](const CageKey& key) { return key.time > time; });
   const int index = int(at - keys_.begin());
-  keys_.insert(at, CageKey{time, pose});
+  keys_.insert(at, CageKey{time, pose, std::nullopt});
   return index;
 }
 
@@ -50,7 +73,8 @@ bool CageAnimation::operator==(const CageAnimation& other) const {
     return false;
   for (size_t k = 0; k < keys_.size(); ++k) {
     const CageKey &a = keys_[k], &b = other.keys_[k];
-    if (a.time != b.time || a.pose.rows() != b.pose.rows() || a.pose != b.pose) return false;
+    if (a.time != b.time || a.interpolation != b.interpolation || a.pose.rows() != b.pose.rows() || a.pose != b.pose)
+      return false;
   }
   return true;
 }
@@ -65,9 +89,11 @@ int CageAnimation::retime_key(int index, double time) {
   if (!std::isfinite(time)) throw Error("a key's time must be a finite number of seconds");
   if (const int other = key_at(time); other >= 0 && other != index)
     throw Error("another key is already at " + std::to_string(time) + " s");
-  const Points pose = keys_[size_t(index)].pose;
+  const CageKey key = keys_[size_t(index)];
   keys_.erase(keys_.begin() + index);
-  return set_key(time, pose);
+  const int moved = set_key(time, key.pose);
+  keys_[size_t(moved)].interpolation = key.interpolation;
+  return moved;
 }
 
 Points CageAnimation::pose_at(double time) const {
@@ -79,7 +105,9 @@ Points CageAnimation::pose_at(double time) const {
                           keys_.begin()) - 1;
   const CageKey &a = keys_[k], &b = keys_[k + 1];
   const double h = b.time - a.time, s = (time - a.time) / h;
-  if (interpolation == Interpolation::Linear) return (1.0 - s) * a.pose + s * b.pose;
+  const Interpolation segment = segment_interpolation(int(k));
+  if (segment == Interpolation::Constant) return a.pose;
+  if (segment == Interpolation::Linear) return (1.0 - s) * a.pose + s * b.pose;
   // Hermite between a and b with Catmull-Rom tangents (per second).
   const auto tangent = [&](size_t i) -> Points {
     const size_t lo = i == 0 ? 0 : i - 1, hi = std::min(i + 1, keys_.size() - 1);
@@ -101,7 +129,9 @@ std::string animation_to_json(const CageAnimation& a) {
     out << (k ? ",\n  " : "\n  ") << "{\"time\": " << key.time << ", \"positions\": [";
     for (Eigen::Index i = 0; i < key.pose.rows(); ++i)
       out << (i ? ", " : "") << "[" << key.pose(i, 0) << ", " << key.pose(i, 1) << ", " << key.pose(i, 2) << "]";
-    out << "]}";
+    out << "]";
+    if (key.interpolation) out << ", \"interpolation\": \"" << interpolation_name(*key.interpolation) << "\"";
+    out << "}";
   }
   out << "\n ]}\n";
   return out.str();
@@ -128,10 +158,14 @@ CageAnimation animation_from_json(const std::string& text, const std::string& sh
       throw bad("it animates a cage of " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                 " faces, this cage has " + std::to_string(want_vertices) + " and " + std::to_string(want_faces));
     CageAnimation a(nv, nf);
-    const std::string interpolation = j.value("interpolation", std::string("linear"));
-    if (interpolation != "linear" && interpolation != "smooth")
-      throw bad("interpolation '" + interpolation + "' is neither linear nor smooth");
-    a.interpolation = interpolation == "smooth" ? Interpolation::Smooth : Interpolation::Linear;
+    const auto named = [&](const std::string& name) {
+      try {
+        return interpolation_from_name(name);
+      } catch (const Error& e) {
+        throw bad(e.what());
+      }
+    };
+    a.interpolation = named(j.value("interpolation", std::string("linear")));
     double last = -INFINITY;
     const nlohmann::json& keys = j.at("keys");
     if (!keys.is_array()) throw bad("\"keys\" is not a list");
@@ -151,7 +185,8 @@ CageAnimation animation_from_json(const std::string& text, const std::string& sh
         for (int c = 0; c < 3; ++c) pose(i, c) = pos[size_t(i)][size_t(c)].get<double>();
       }
       if (!pose.allFinite()) throw bad("key " + std::to_string(k) + " has a NaN or infinite position");
-      a.set_key(t, pose);
+      const int at = a.set_key(t, pose);
+      if (keys[k].contains("interpolation")) a.set_key_interpolation(at, named(keys[k].at("interpolation").get<std::string>()));
     }
     return a;
   } catch (const nlohmann::json::exception& e) {

@@ -4,10 +4,13 @@
 // File (JSON, ".json"):
 //   {"format": "cagekit-animation", "version": 1,
 //    "cage": {"vertices": N, "faces": M},
-//    "interpolation": "linear" | "smooth",
-//    "keys": [{"time": T, "positions": [[x, y, z], ... N of them]}, ...]}
+//    "interpolation": "linear" | "smooth" | "constant",
+//    "keys": [{"time": T, "positions": [[x, y, z], ... N of them]
+//              [, "interpolation": "linear" | "smooth" | "constant"]}, ...]}
+// A key's own interpolation is that of the segment after it; without one it takes the file's.
 // Times strictly increase; positions are finite. The cage counts say which cage the poses move.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,12 +18,16 @@
 
 namespace cagekit {
 
-enum class Interpolation { Linear, Smooth };
-const char* interpolation_name(Interpolation i);  // "linear" or "smooth"
+// Between two keys: blended linearly, smoothly (Catmull-Rom), or held at the first (constant).
+enum class Interpolation { Linear, Smooth, Constant };
+const char* interpolation_name(Interpolation i);  // "linear", "smooth" or "constant"
+// Error for another name.
+Interpolation interpolation_from_name(const std::string& name);
 
 struct CageKey {
   double time = 0.0;  // seconds
   Points pose;        // the cage's vertex positions at that time
+  std::optional<Interpolation> interpolation;  // of the segment after it; none: the animation's
 };
 
 class CageAnimation {
@@ -30,13 +37,19 @@ class CageAnimation {
 
   int cage_vertices() const { return vertices_; }
   int cage_faces() const { return faces_; }
-  Interpolation interpolation = Interpolation::Linear;
+  Interpolation interpolation = Interpolation::Linear;  // of every segment whose key has none of its own
+  // The interpolation of the segment from key `index` to the next.
+  Interpolation segment_interpolation(int index) const;
+  // Key `index`'s own interpolation (none: the animation's). Error for no such key.
+  void set_key_interpolation(int index, std::optional<Interpolation> interpolation);
+  bool all_linear() const;  // every segment linear: a linear blend of the keys plays it
   const std::vector<CageKey>& keys() const { return keys_; }
   bool empty() const { return keys_.empty(); }
   double start() const { return keys_.empty() ? 0.0 : keys_.front().time; }
   double end() const { return keys_.empty() ? 0.0 : keys_.back().time; }
 
-  // Adds a key at `time`, or replaces the pose of the key already there (within 1e-9 s). Returns
+  // Adds a key at `time`, or replaces the pose of the key already there (within 1e-9 s; its
+  // interpolation stays). Returns
   // its index. Error for a pose with another vertex count, a non-finite time or position.
   int set_key(double time, const Points& pose);
   void remove_key(int index);

@@ -68,6 +68,23 @@ press k
 wait_state anim_keys 2 10
 snap 1-two-keys
 
+echo "drag the first key's tick to about 0.5 s: the key moves (an undo step); Ctrl+Z puts it back"
+[[ "$(state anim_key_times)" == "0.000 1.000" ]] || fail "the keys are at $(state anim_key_times)"
+read -r KX KY <<< "$(state anim_tick_0)"
+read -r SX _ <<< "$(state anim_slider)"
+read -r EX _ <<< "$(state anim_slider_end)"
+TO=$(( SX + 5 + (EX - SX - 10) / 4 ))  # 0.5 s of a 2 s line
+xdotool mousemove --window "$WIN" "$KX" "$KY"; sleep 0.15
+xdotool mousedown 1
+for i in 1 2 3 4; do xdotool mousemove --window "$WIN" $(( KX + (TO - KX) * i / 4 )) "$KY"; sleep 0.1; done
+xdotool mouseup 1; sleep 0.3
+read -r K0 K1 <<< "$(state anim_key_times)"
+python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) - 0.5) < 0.1 and sys.argv[2] == '1.000' else 1)" "$K0" "$K1" ||
+  fail "dragging the first tick to 0.5 s left the keys at $(state anim_key_times)"
+xdotool mousemove --window "$WIN" 820 120
+press ctrl+z
+wait_state anim_key_times "0.000 1.000" 10
+
 echo "scrub back to 0: the cage is at rest again (nothing counts as an edit)"
 scrub 100 0
 wait_state anim_time 0.000 10
