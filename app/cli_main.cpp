@@ -20,6 +20,7 @@
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/cage_folds.hpp"
 #include "core/edit/edit_script.hpp"
+#include "core/mesh/symmetry_plane.hpp"
 #include "core/evaluate/evaluate.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -574,7 +575,10 @@ int run_edit(int argc, char** argv) {
 
   std::optional<MirrorPlane> plane;
   const double diag = bounding_diagonal(model.mesh.V);
-  if (mirror != "off") {
+  if (mirror == "auto" && model.mesh.F.rows() > 0) {  // the model's own plane when it is symmetric
+    if (const SymmetryPlane sp = find_symmetry_plane(model.mesh); sp.symmetric) plane = sp.plane, mirror = "model";
+  }
+  if (mirror != "off" && mirror != "model") {
     const int axis = mirror == "auto" ? best_mirror_axis(cage.mesh.V, model.mesh.V, tolerance * diag)
                                       : mirror == "x" ? 0 : mirror == "y" ? 1 : 2;
     plane = axis_mirror_plane(model.mesh.V, axis);

@@ -341,6 +341,8 @@ void clear_deform(EditorState& s) {
   d.partners.clear();
   if (d.mode == CageMode::Edit) d.mode = CageMode::Deform;
   d.edit = RestEditing{};  // its clearance is of the old model
+  d.symmetry.reset();
+  if (d.mirror_axis == 3) d.mirror_axis = 0;
   d.stats = DeformStats{};
   d.model_dirty = d.colors_dirty = true;
   s.cage_dirty = true;
@@ -386,10 +388,23 @@ bool rebinding_with_pose(const EditorState& s) {
 }
 
 MirrorPlane editor_mirror_plane(const EditorState& s) {
+  const DeformState& d = s.deform;
+  if (d.mirror_axis == 3 && d.symmetry) return d.symmetry->plane;
+  const int axis = std::clamp(d.mirror_axis, 0, 2);
   MirrorPlane p;
-  p.normal = Vec3::Unit(s.deform.mirror_axis);
-  if (s.model && s.model->V.rows() > 0) p = axis_mirror_plane(s.model->V, s.deform.mirror_axis);
+  p.normal = Vec3::Unit(axis);
+  if (s.model && s.model->V.rows() > 0) p = axis_mirror_plane(s.model->V, axis);
   return p;
+}
+
+void set_mirror(EditorState& s, bool on) {
+  DeformState& d = s.deform;
+  d.mirror = on;
+  s.cage_dirty = true;  // vertices without a partner are drawn apart
+  if (!on || d.symmetry || !s.model || s.model->F.rows() == 0) return;
+  // Once per model (0.05 s on cow; the AABB tree of a million triangles takes about a second).
+  d.symmetry = std::make_shared<const SymmetryPlane>(find_symmetry_plane(*s.model));
+  if (d.symmetry->symmetric) d.mirror_axis = 3;  // a symmetric model: its own plane by default
 }
 
 void rebind_coordinates(EditorState& s) {

@@ -96,6 +96,9 @@ bool proportional_wheel(EditorState& s, float wheel);
 // tolerance of the pairing, in model sizes.
 constexpr double kMirrorTolerance = 0.02;
 MirrorPlane editor_mirror_plane(const EditorState& s);
+// Mirroring on or off; turned on the first time for a model, it finds the model's symmetry plane
+// and, when the model is symmetric, uses it.
+void set_mirror(EditorState& s, bool on);
 
 // The step Ctrl snaps a grab to: a power of ten, about a tenth of the model's size.
 double grab_grid_step(const EditorState& s);

@@ -308,9 +308,10 @@ bool edit_key(EditorState& s, int key, int mods) {
     case GLFW_KEY_W: topology_edit(s, EditOp::Kind::SplitEdge); return true;
     case GLFW_KEY_M:
       if (shift) {
-        d.mirror = !d.mirror;
-        s.cage_dirty = true;  // vertices without a partner are drawn apart
-        d.edit.status = d.mirror ? std::string("mirror on (") + "XYZ"[d.mirror_axis] + ")" : "mirror off";
+        set_mirror(s, !d.mirror);
+        d.edit.status = !d.mirror            ? std::string("mirror off")
+                        : d.mirror_axis == 3 ? "mirror on: the model's own plane"
+                                             : std::string("mirror on (") + "XYZ"[d.mirror_axis] + ")";
       } else {
         topology_edit(s, EditOp::Kind::CollapseEdge);
       }

@@ -136,6 +136,7 @@ struct KeyPress {
   int key, mods;
 };
 std::vector<KeyPress> g_key_presses;
+KeyPress g_last_key{0, 0};  // the test hook's last_key line
 
 // Key and character events for Dear ImGui, handed over in order, a frame apart where ImGui
 // 1.86 would lose them or take them out of order: it samples key state once a frame (a press and
@@ -183,7 +184,7 @@ void hand_input_to_imgui(GLFWwindow* w) {
 // Installed after ImGui's backend, replacing its key and character callbacks (called from
 // hand_input_to_imgui).
 void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
-  if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
+  if (action == GLFW_PRESS) g_key_presses.push_back({key, mods}), g_last_key = {key, mods};
   g_imgui_input.push_back({false, key, scancode, action, mods, 0});
   hand_input_to_imgui(w);
   on_input();
@@ -447,6 +448,8 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   };
   appendf(out, "error %s\nmodel_warning %s\n", one_line(s.error).c_str(), one_line(s.model_warning).c_str());
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
+  appendf(out, "last_key %d %d\nwant_capture_keyboard %d\ngesture %d\n", g_last_key.key, g_last_key.mods,
+          ImGui::GetIO().WantCaptureKeyboard ? 1 : 0, int(s.deform.gesture));
   appendf(out, "anim_unsaved %d\ncage_edited %d\n", animation_unsaved(s) ? 1 : 0, deform_edited(s) ? 1 : 0);
   {  // the project: its file, unsaved changes, and fingerprints of what it holds
     const Project p = current_project(s);
@@ -513,6 +516,11 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
         if (const int q = p[size_t(f)]; q >= 0 && q != f)
           appendf(out, "partner_position %d %.9g %.9g %.9g\n", q, d.cage(q, 0), d.cage(q, 1), d.cage(q, 2));
       }
+    }
+    if (d.mirror) {
+      const MirrorPlane mp = editor_mirror_plane(s);
+      appendf(out, "mirror_plane %.9g %.9g %.9g %.9g %.9g %.9g\n", mp.normal.x(), mp.normal.y(), mp.normal.z(),
+              mp.point.x(), mp.point.y(), mp.point.z());
     }
     if (d.mirror) {  // a vertex with a mirror partner other than itself, to click
       const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);

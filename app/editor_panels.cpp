@@ -278,7 +278,7 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
       else s.deform.mode = d.mode == CageMode::Deform ? CageMode::View : CageMode::Deform;
     }
     if (ImGui::MenuItem("Edit cage at rest", "E", d.mode == CageMode::Edit, deform_bound(s))) toggle_edit_mode(s);
-    if (ImGui::MenuItem("Mirror edits", "Shift+M", d.mirror)) s.deform.mirror = !d.mirror;
+    if (ImGui::MenuItem("Mirror edits", "Shift+M", d.mirror)) set_mirror(s, !d.mirror);
     if (ImGui::MenuItem("Proportional editing", "O", d.proportional)) {
       s.deform.proportional = !d.proportional;
       if (!(s.deform.radius > 0.0)) s.deform.radius = 0.2 * s.model_extent;
@@ -974,16 +974,22 @@ void edit_section(EditorState& s, PanelsUi& ui) {
   wrapped_tooltip("The selected vertices go; each hole is filled from a neighbour.");
   ImGui::SameLine();
   if (ImGui::Button("Flip edge (T)")) topology_edit(s, EditOp::Kind::FlipEdge);
-  bool mirror_changed = ImGui::Checkbox("mirror (Shift+M)", &d.mirror);
+  bool mirror_on = d.mirror;
+  bool mirror_changed = ImGui::Checkbox("mirror (Shift+M)", &mirror_on);
+  if (mirror_changed) set_mirror(s, mirror_on);
   wrapped_tooltip("Edits are repeated on the mirror partners across the plane normal to the axis through the model "
                   "box's centre: the vertex nearest each one's mirror image, within 2% of the model's size (purple: "
                   "no partner).");
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < 4; ++axis) {
+    if (axis == 3 && !d.symmetry) break;  // known once mirroring was on
     ImGui::SameLine();
-    const char* names[] = {"X##mirror", "Y##mirror", "Z##mirror"};
+    const char* names[] = {"X##mirror", "Y##mirror", "Z##mirror", "model's##mirror"};
     mirror_changed |= ImGui::RadioButton(names[axis], &d.mirror_axis, axis);
   }
   if (mirror_changed) s.cage_dirty = true;
+  if (d.symmetry)
+    ImGui::TextDisabled("the model's plane: %s (mean %.4f of the diagonal)",
+                        d.symmetry->symmetric ? "symmetric" : "not symmetric", d.symmetry->mean);
   if (d.mirror) {
     const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
     const int unmatched = int(std::count(p.begin(), p.end(), -1));

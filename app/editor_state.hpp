@@ -14,6 +14,7 @@
 #include "core/deform/cage_folds.hpp"
 #include "core/edit/cage_edit.hpp"
 #include "core/edit/cage_validity.hpp"
+#include "core/mesh/symmetry_plane.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/project/project_file.hpp"
 #include "render/orbit_camera.hpp"
@@ -181,7 +182,9 @@ struct DeformState {
 
   // Tools' options (both modes): mirrored edits and proportional (soft) editing
   bool mirror = false;                 // repeat edits on the mirror partners
-  int mirror_axis = 0;                 // 0..2: the plane normal to world X, Y or Z through the model box's centre
+  int mirror_axis = 0;                 // 0..2: the plane normal to world X, Y or Z through the model box's centre;
+                                       // 3: the model's own symmetry plane (symmetry_plane.hpp)
+  std::shared_ptr<const SymmetryPlane> symmetry;  // of s.model, found when mirroring is first turned on
   std::vector<int> partners;           // per cage vertex, when a tool or drag began (mirror_partners), or -1
   bool proportional = false;           // O: unselected vertices near the selection follow, by falloff
   int falloff = 0;                     // Falloff (soft_selection.hpp): 0 smooth, 1 linear, 2 sharp

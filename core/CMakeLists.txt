@@ -11,6 +11,7 @@ add_library(core STATIC
   mesh/read_stl.cpp
   mesh/mesh_topology.cpp
   mesh/subdivide.cpp
+  mesh/symmetry_plane.cpp      # CGAL (AABB tree): the model's mirror plane, if any
   mesh/far_pieces.cpp          # pieces far from the rest (stray triangles, outliers)
   mesh/unit_scale.cpp          # coordinates by a power of two near their size (exact)
   mesh/cage_checks.cpp         # CGAL (AABB tree, Side_of_triangle_mesh, self-intersections)

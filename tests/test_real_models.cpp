@@ -6,6 +6,7 @@
 #include "core/generate/convex_hull_cage.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/mesh/far_pieces.hpp"
+#include "core/mesh/symmetry_plane.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/mesh/mesh_topology.hpp"
 #include "core/generate/partial_cages.hpp"
@@ -276,4 +277,24 @@ TEST(AutoSize, AStepInRangeButRefusedSaysWhy) {
   }
   EXPECT_FALSE(r.converged);
   EXPECT_GE(refused, 1) << "creature had a step in range, refused by volume";
+}
+
+// Issue 26's first part: the mirror plane. Cow is symmetric (its best plane's mean distance of
+// the reflected surface is measured at 0.0002 of the diagonal); armadillo is not (0.012). A cow
+// turned and moved gets the plane turned and moved with it.
+TEST(SymmetryPlane, CowIsSymmetricArmadilloIsNotAndThePlaneFollowsAPose) {
+  const Mesh cow = load_mesh(cgal_model("cow.off"));
+  const SymmetryPlane p = find_symmetry_plane(cow);
+  std::printf("cow: mean %.5f, max %.4f of the diagonal\n", p.mean, p.max);
+  EXPECT_TRUE(p.symmetric);
+  const Mesh armadillo = load_mesh(cgal_model("armadillo.off"));
+  const SymmetryPlane a = find_symmetry_plane(armadillo);
+  std::printf("armadillo: mean %.5f, max %.4f of the diagonal\n", a.mean, a.max);
+  EXPECT_FALSE(a.symmetric);
+  const Mat3 r = test::rotation(0.4, -0.3, 1.1);
+  const Vec3 t(3, -2, 0.5);
+  const SymmetryPlane q = find_symmetry_plane(test::transformed(cow, r, t));
+  EXPECT_TRUE(q.symmetric);
+  EXPECT_GT(std::abs(q.plane.normal.dot(r * p.plane.normal)), 0.999);  // the same plane, posed
+  EXPECT_LT(std::abs((q.plane.point - (r * p.plane.point + t)).dot(q.plane.normal)), 1e-3 * bounding_diagonal(cow.V));
 }

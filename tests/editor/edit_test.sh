@@ -2,7 +2,8 @@
 # Edit mode (issue 24), driven by real X input under Xvfb: E enters edit mode at rest; a cage
 # vertex moved into the model (typed grabs to the model's centre) makes the live check fail with
 # a count, undo makes it pass again; a shift+clicked edge is split (W); with mirroring on
-# (Shift+M) a move of a vertex moves its mirror partner to the mirror image; E leaves edit mode
+# (Shift+M: the cow's own plane) a move of a vertex moves its mirror partner by the mirror image of
+# its motion, and one undo takes both back; E leaves edit mode
 # and binds the edited cage (one vertex more); a drag in deform mode poses it; an edge of the
 # posed cage split (W) leaves the deformed model where it was, and equals `cagekit-cli deform`
 # with the editor's rest and posed cages; Ctrl+E exports the edited cage, which `cagekit-cli
@@ -115,22 +116,44 @@ wait_state selected 1 10
 wait_state selected_vertex "$M" 10
 read -r AX AY AZ <<< "$(state selected_position)"
 read -r Q BX BY BZ <<< "$(state partner_position)"
-# Outward along Y (away from the model's centre), 2% of the model's size.
-DY=$(python3 -c "print('%.4f' % (0.02 if $AY > $CY else -0.02))")
+# Outward (away from the model's centre) along the axis in the mirror plane that points most so,
+# 1% of the model's size.
+read -r NX NY NZ _ <<< "$(state mirror_plane)"
+read -r AXIS D <<< "$(python3 -c "
+n = ($NX, $NY, $NZ); p = ($AX, $AY, $AZ); c = ($CX, $CY, $CZ)
+k = max((i for i in range(3) if abs(n[i]) < 0.5), key=lambda i: abs(p[i] - c[i]))
+print('xyz'[k], '%.4f' % (0.01 if p[k] > c[k] else -0.01))")"
 xdotool mousemove --window "$WIN" 820 120
-typed_grab y "$DY"
+typed_grab "$AXIS" "$D"
 checked
 read -r AX2 AY2 AZ2 <<< "$(state selected_position)"
 P2=$(awk -v q="$Q" '$1 == "partner_position" && $2 == q { print $3, $4, $5 }' "$STATE")
 [[ -n "$P2" ]] || fail "the moved vertex lost its mirror partner $Q"
-python3 - "$AY" "$AY2" "$BX" "$BY" "$BZ" $P2 <<'PY' || fail "the partner did not follow the mirrored move"
+# The cow is symmetric: the plane is its own (not quite a world axis'); the partner moves by the
+# mirror image of the vertex's motion.
+python3 - "$AX" "$AY" "$AZ" "$AX2" "$AY2" "$AZ2" "$BX" "$BY" "$BZ" $P2 "$NX" "$NY" "$NZ" <<'PY' || fail "the partner did not follow the mirrored move"
 import sys
-ay, ay2, bx, by, bz, bx2, by2, bz2 = map(float, sys.argv[1:])
-print(f"moved {ay2 - ay:+.4f} along y; partner {by2 - by:+.4f} along y, {bx2 - bx:+.1e} x, {bz2 - bz:+.1e} z")
-sys.exit(0 if abs((by2 - by) - (ay2 - ay)) < 1e-6 and abs(ay2 - ay) > 1e-3 and abs(bx2 - bx) < 1e-6 and abs(bz2 - bz) < 1e-6 else 1)
+ax, ay, az, ax2, ay2, az2, bx, by, bz, bx2, by2, bz2, nx, ny, nz = map(float, sys.argv[1:])
+m = (ax2 - ax, ay2 - ay, az2 - az)
+moved = max(abs(v) for v in m)
+dot = m[0] * nx + m[1] * ny + m[2] * nz
+image = (m[0] - 2 * dot * nx, m[1] - 2 * dot * ny, m[2] - 2 * dot * nz)
+got = (bx2 - bx, by2 - by, bz2 - bz)
+err = max(abs(a - b) for a, b in zip(image, got))
+print(f"moved by ({m[0]:+.4f}, {m[1]:+.4f}, {m[2]:+.4f}); the partner by ({got[0]:+.4f}, {got[1]:+.4f}, {got[2]:+.4f}), its image off by {err:.1e}")
+sys.exit(0 if moved > 1e-3 and err < 1e-6 else 1)
 PY
-[[ "$(state validity)" == valid ]] || fail "the mirrored move broke the cage: $(state validity)"
 snap 3-mirrored
+echo "Ctrl+Z takes the mirrored move back, both vertices at once"
+press ctrl+z
+checked
+[[ "$(state selected_position)" == "$AX $AY $AZ" ]] || fail "undo left the vertex at $(state selected_position)"
+[[ "$(awk -v q="$Q" '$1 == "partner_position" && $2 == q { print $3, $4, $5 }' "$STATE")" == "$BX $BY $BZ" ]] ||
+  fail "undo left the partner moved"
+[[ "$(state validity)" == valid ]] || fail "after undo the check says '$(state validity)'"
+xdotool mousemove --window "$WIN" 820 120
+press shift+m
+wait_state mirror 0 10
 
 echo "E: leave edit mode; the edited cage is bound (one vertex more)"
 press e
