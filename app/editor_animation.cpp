@@ -15,6 +15,7 @@ namespace {
 
 // The cage at the current time, when there are keys.
 void pose_cage(EditorState& s) {
+  s.anim.edit_pending = false;  // the cage follows the keys: no edit of the user's
   const CageAnimation& a = s.anim.animation;
   if (a.empty() || !deform_bound(s) || s.deform.mode == CageMode::Edit || a.cage_vertices() != s.deform.cage.rows()) return;
   const Points pose = a.pose_at(s.anim.time);
@@ -118,10 +119,13 @@ void update_animation(EditorState& s) {
     pose_cage(s);
     return;
   }
-  // An edit (a drag, G/R/S, a typed position, undo, redo) while the time sits on a key.
+  // An edit (a drag, G/R/S, a typed position, undo, redo) while the time sits on a key. Only the
+  // user's: a cage set by the program (a project opened, a binding) went into the key at 0 s
+  // and overwrote it with the pose of another time.
+  if (editing || !a.edit_pending) return;
+  a.edit_pending = false;
   const int k = a.animation.key_at(a.time);
-  if (!editing && k >= 0 && a.animation.cage_vertices() == d.cage.rows() &&
-      a.animation.keys()[size_t(k)].pose != d.cage)
+  if (k >= 0 && a.animation.cage_vertices() == d.cage.rows() && a.animation.keys()[size_t(k)].pose != d.cage)
     a.animation.set_key(a.time, d.cage);
 }
 

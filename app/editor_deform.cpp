@@ -556,6 +556,7 @@ void push_undo(EditorState& s, const Points& before) {
   s.error.clear();
   CageEdit e = current_edit_step(s);  // the key is updated after the edit
   e.cage = before;
+  s.anim.edit_pending = true;
   d.undo.push_back(std::move(e));
   if (d.undo.size() > kUndoLimit) d.undo.erase(d.undo.begin());
   d.redo.clear();
@@ -593,6 +594,7 @@ void restore_edit(EditorState& s, const CageEdit& e) {
   s.anim.animation = e.animation;
   s.anim.time = e.time;
   set_cage_positions(s, e.cage, true);
+  s.anim.edit_pending = true;
 }
 
 }  // namespace

@@ -465,6 +465,10 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
                          fnv(p.cage->F.data(), size_t(p.cage->F.size()) * sizeof(int))
                    : 0ull,
             fnv(p.pose.data(), size_t(p.pose.size()) * sizeof(double)));
+    uint64_t keys = 0;
+    for (const CageKey& k : s.anim.animation.keys())
+      keys = keys * 31 + fnv(k.pose.data(), size_t(k.pose.size()) * sizeof(double)) + fnv(&k.time, sizeof k.time);
+    appendf(out, "anim_hash %016llx\n", static_cast<unsigned long long>(keys));
     appendf(out, "params %d %.6g %.3g %.3g %d %d\n", s.params.auto_size ? 1 : 0, s.params.voxel_size, s.params.mu0,
             s.params.mu1, s.params.max_vertices, s.params.union_method);
   }

@@ -91,6 +91,7 @@ Project current_project(const EditorState& s) {
   }
   if (p.cage && p.animation.cage_vertices() != p.cage->V.rows())
     p.animation = CageAnimation(int(p.cage->V.rows()), int(p.cage->F.rows()));
+  p.time = s.anim.time;
   const glm::vec3& t = s.camera.target;
   p.view.target = Vec3(t.x, t.y, t.z);
   p.view.distance = s.camera.distance;
@@ -172,6 +173,8 @@ void bind_project_cage(EditorState& s, const Project& p) {
   const Points pose = p.pose.rows() == p.cage->V.rows() ? p.pose : p.cage->V;
   rebind_with_pose(s, std::make_shared<const Mesh>(*p.cage), pose, p.animation);
   s.deform.binding_source = p.cage_source;
+  s.anim.time = p.time;  // the pose is the cage at that time
+  s.anim.edit_pending = false;
 }
 
 bool opening_project_model_shown(const EditorState& s) {

@@ -217,6 +217,7 @@ struct AnimationState {
   float fps = 24.0f;
   std::string file;              // base path of its files: .json, .glb, _frames/
   std::string status;            // the last save, load or export, or its error
+  bool edit_pending = false;     // the user edited the cage (push_undo, undo, redo): on a key, it goes in
   Clock::time_point last_tick;   // playback: the previous frame
 };
 

@@ -115,3 +115,25 @@ TEST(ProjectFile, BrokenFilesAreRefusedWithAMessage) {
   bad_face.replace(first, 1, "[9999, 0, 1], [");
   refused(bad_face, "names a vertex that does not exist");
 }
+
+// Regression (a new user's trial): reopening a project put the saved pose (of 0.5 s) into the key
+// at 0 s. The project keeps the time, and a pose the keys give at it is no unsaved change.
+TEST(ProjectFile, KeepsTheTimeAndScrubbingIsNoChange) {
+  const fs::path model = scratch() / "ball3.off", file = scratch() / "t.cagekit";
+  save_mesh(test::sphere({0, 0, 0}, 1.0, 2), model.string());
+  Project p = sample(model.string());
+  p.animation.interpolation = Interpolation::Linear;
+  p.time = 1.0 / 6.0;  // between the keys at 0 and 1/3 s
+  p.pose = p.animation.pose_at(p.time);
+  save_project(p, file.string());
+  const Project q = load_project(file.string());
+  EXPECT_EQ(q.time, p.time);
+  EXPECT_TRUE(q.pose == q.animation.pose_at(q.time));
+  Project scrubbed = q;
+  scrubbed.time = 0.3;
+  scrubbed.pose = scrubbed.animation.pose_at(scrubbed.time);
+  EXPECT_TRUE(same_document(q, scrubbed));
+  Project edited = scrubbed;
+  edited.pose(0, 0) += 0.01;  // off the keys: an edit to keep
+  EXPECT_FALSE(same_document(q, edited));
+}

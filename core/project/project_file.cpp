@@ -76,6 +76,7 @@ std::string project_to_json(const Project& p) {
   j["coordinates"] = p.green ? "green" : "mvc";
   j["pose"] = points_json(p.pose);
   j["animation"] = p.animation.cage_vertices() >= 4 ? json::parse(animation_to_json(p.animation)) : json(nullptr);
+  j["time"] = p.time;
   j["view"] = {{"target", {p.view.target.x(), p.view.target.y(), p.view.target.z()}},
                {"distance", p.view.distance}, {"yaw", p.view.yaw}, {"pitch", p.view.pitch}};
   // 17 digits: doubles come back as they were.
@@ -145,6 +146,8 @@ Project project_from_json(const std::string& text, const std::string& shown) {
     } else if (p.cage) {
       p.animation = CageAnimation(nv, int(p.cage->F.rows()));
     }
+    p.time = j.value("time", 0.0);
+    if (!std::isfinite(p.time) || p.time < 0.0) throw bad("its time is not a finite number of seconds");
     const json& v = j.at("view");
     p.view.target = Vec3(v.at("target")[0].get<double>(), v.at("target")[1].get<double>(), v.at("target")[2].get<double>());
     p.view.distance = v.at("distance").get<double>();
@@ -193,9 +196,15 @@ std::string model_change(const Project& p) {
 
 bool same_document(const Project& a, const Project& b) {
   auto same_points = [](const Points& x, const Points& y) { return x.rows() == y.rows() && x == y; };
+  // A pose the keys give at the time is no work of its own: scrubbing changes nothing to save.
+  auto from_keys = [&](const Project& p) {
+    return !p.animation.empty() && p.animation.cage_vertices() == p.pose.rows() &&
+           same_points(p.pose, p.animation.pose_at(p.time));
+  };
+  const bool pose_matters = !(from_keys(a) && from_keys(b));
   if (a.model_path != b.model_path || !(a.settings == b.settings) || a.z_up != b.z_up || a.green != b.green ||
-      a.cage_source != b.cage_source || a.cage.has_value() != b.cage.has_value() || !same_points(a.pose, b.pose) ||
-      a.animation != b.animation)
+      a.cage_source != b.cage_source || a.cage.has_value() != b.cage.has_value() || a.animation != b.animation ||
+      (pose_matters && (!same_points(a.pose, b.pose) || a.time != b.time)))
     return false;
   return !a.cage || (same_points(a.cage->V, b.cage->V) && a.cage->F.rows() == b.cage->F.rows() && a.cage->F == b.cage->F);
 }

@@ -10,7 +10,7 @@
 //    "cage": {"source": S, "vertices": [[x, y, z], ...], "faces": [[i, j, k], ...]} or null,
 //    "coordinates": "mvc" | "green",
 //    "pose": [[x, y, z], ...] (the cage's vertex count),
-//    "animation": the animation file's object (cage_animation.hpp),
+//    "animation": the animation file's object (cage_animation.hpp), "time": seconds,
 //    "view": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b}}
 // The model path is stored as given (absolute when the editor saves it).
 #pragma once
@@ -51,6 +51,7 @@ struct Project {
   bool green = false;        // Green coordinates, else mean value
   Points pose;               // the posed cage (the cage's vertex count), or empty
   CageAnimation animation;
+  double time = 0.0;         // the animation's time (the pose is the cage then)
   ProjectView view;
 };
 
@@ -71,7 +72,8 @@ Project load_project(const std::string& path);
 // 182974): ...", or that it is missing).
 std::string model_change(const Project& p);
 
-// The same state, the view aside: what "unsaved changes" compares.
+// The same state, the view aside, and the time and pose too when both poses are what the keys give
+// at the time (scrubbing is no change to save): what "unsaved changes" compares.
 bool same_document(const Project& a, const Project& b);
 
 }  // namespace cagekit

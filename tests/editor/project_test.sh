@@ -47,6 +47,15 @@ wait_state undo 1 10
 xdotool mousemove --window "$WIN" 820 120
 press k
 wait_state anim_keys 1 10
+# A second key at 0.5 s with another pose; the project is saved there (a regression: reopening it
+# put the 0.5 s pose into the key at 0 s).
+for _ in $(seq 12); do xdotool key Right; sleep 0.05; done
+wait_state anim_time 0.500 10
+read -r V X Y _ <<< "$(state target_vertex)"
+drag_vertex "$X" "$Y" -40 30
+xdotool mousemove --window "$WIN" 820 120
+press k
+wait_state anim_keys 2 10
 wait_state project_dirty 1 10
 press ctrl+shift+s
 wait_state dialog project 10
@@ -57,7 +66,7 @@ wait_file "$PROJECT" 10
 wait_state dialog none 10
 wait_state project_dirty 0 10
 [[ "$(state project)" == session.cagekit ]] || fail "the project is '$(state project)'"
-CAGE=$(state cage_hash) POSE=$(state pose_hash) KEYS=$(state anim_keys) PARAMS=$(state params)
+CAGE=$(state cage_hash) POSE=$(state pose_hash) KEYS=$(state anim_keys) PARAMS=$(state params) ANIM=$(state anim_hash)
 snap 1-saved
 press ctrl+q   # nothing unsaved: no question
 wait_quit
@@ -70,6 +79,9 @@ wait_state project session.cagekit 20
 [[ "$(state cage_hash)" == "$CAGE" ]] || fail "the cage came back as $(state cage_hash), not $CAGE"
 [[ "$(state pose_hash)" == "$POSE" ]] || fail "the pose came back as $(state pose_hash), not $POSE"
 [[ "$(state anim_keys)" == "$KEYS" ]] || fail "$(state anim_keys) keys came back, not $KEYS"
+sleep 0.5
+[[ "$(state anim_hash)" == "$ANIM" ]] || fail "the keys came back changed ($(state anim_key_times))"
+[[ "$(state anim_time)" == 0.500 ]] || fail "the time came back as $(state anim_time), not 0.500"
 [[ "$(state params)" == "$PARAMS" ]] || fail "the settings came back as '$(state params)', not '$PARAMS'"
 [[ "$(state project_dirty)" == 0 ]] || fail "a project just opened has unsaved changes"
 [[ "$(state cage_edited)" == 1 ]] || fail "the pose did not come back off rest"
