@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <iomanip>
 #include <iostream>
 #include <regex>
 #include <set>
@@ -19,6 +20,7 @@
 #include "core/animate/cage_animation.hpp"
 #include "core/deform/cage_deformer.hpp"
 #include "core/deform/cage_folds.hpp"
+#include "core/edit/cage_validity.hpp"
 #include "core/edit/edit_script.hpp"
 #include "core/mesh/symmetry_plane.hpp"
 #include "core/evaluate/evaluate.hpp"
@@ -587,41 +589,51 @@ int run_edit(int argc, char** argv) {
   // Every op's result is kept: when the last fails a check, the op that broke it is named.
   std::vector<Mesh> states{cage.mesh};
   int mirrored = 0;
-  for (size_t n = 0; n < ops.size(); ++n) {
+  std::string refused;  // an op refused (exit 3): its position, name and reason
+  for (size_t n = 0; n < ops.size() && refused.empty(); ++n) {
     bool was_mirrored = false;
     try {
       states.push_back(apply_edit_op(states.back(), ops[n], plane, tolerance * diag, &was_mirrored).cage);
     } catch (const EditRefused& e) {
       const std::string where = "'" + ops_path + "', op " + std::to_string(n + 1) + " (" + edit_op_name(ops[n].kind) + ")";
       if (e.names_nothing) throw Error(where + ": " + e.what());
-      std::fprintf(stderr, "cagekit-cli: %s refused: %s; nothing written\n", where.c_str(), e.what());
-      return 3;
+      refused = where + " refused: " + e.what();
     }
     mirrored += was_mirrored ? 1 : 0;
   }
-  const CageChecks final_checks = check_cage(states.back(), model.mesh);
+  // The checks with counts (the editor's live check): "12 model vertices outside, ...".
+  const ModelClearance clearance(model.mesh);
+  const auto check = [&](const Mesh& m) { return check_cage_validity(m, model.mesh, clearance); };
+  const CageValidity final_check = refused.empty() ? check(states.back()) : CageValidity{};
+  const bool pass = refused.empty() && final_check.checks.all_pass();
   const double t1 = now_ms();
   int broke = 0;  // the op after the last state that passed (0: none broke it)
-  std::string broke_what;
-  if (!final_checks.all_pass()) {
+  std::string broke_what = refused.empty() ? "" : refused;
+  if (refused.empty() && !pass) {
     int last_good = -1;
     for (int k = int(states.size()) - 2; k >= 0 && last_good < 0; --k)
-      if (check_cage(states[size_t(k)], model.mesh).all_pass()) last_good = k;
+      if (check(states[size_t(k)]).checks.all_pass()) last_good = k;
     broke = last_good + 1;
-    broke_what = final_checks.failures();
+    broke_what = final_check.summary();
+  } else if (!refused.empty()) {
+    broke = int(states.size());  // the op after the last state reached
   }
-  if (!report_path.empty()) {
+  if (!report_path.empty()) {  // on exit 3 too
     std::ostringstream j;
     j << "{\"model\": {\"vertices\": " << model.info.vertices << ", \"faces\": " << model.info.faces
       << "}, \"cage\": {\"vertices\": " << cage.mesh.V.rows() << ", \"faces\": " << cage.mesh.F.rows()
       << "}, \"ops\": " << ops.size() << ", \"mirror\": \"" << mirror << "\", \"mirrored_ops\": " << mirrored
       << ", \"result\": {\"vertices\": " << states.back().V.rows() << ", \"faces\": " << states.back().F.rows()
-      << "}, \"checks\": {\"all_pass\": " << (final_checks.all_pass() ? "true" : "false") << ", \"failures\": \""
-      << broke_what << "\", \"broken_by_op\": " << broke << "}, \"written\": "
-      << (final_checks.all_pass() ? "true" : "false") << ", \"timings_ms\": {\"total\": " << t1 - t0 << "}}\n";
+      << "}, \"checks\": {\"all_pass\": " << (pass ? "true" : "false") << ", \"failures\": " << std::quoted(broke_what)
+      << ", \"broken_by_op\": " << broke << ", \"refused\": " << (refused.empty() ? "false" : "true")
+      << "}, \"written\": " << (pass ? "true" : "false") << ", \"timings_ms\": {\"total\": " << t1 - t0 << "}}\n";
     write_file_atomically(report_path, j.str());
   }
-  if (!final_checks.all_pass()) {
+  if (!refused.empty()) {
+    std::fprintf(stderr, "cagekit-cli: %s; nothing written\n", refused.c_str());
+    return 3;
+  }
+  if (!pass) {
     if (broke == 0)
       std::fprintf(stderr, "cagekit-cli: the input cage already fails: %s; nothing written\n", broke_what.c_str());
     else

@@ -174,7 +174,7 @@ void topology_edit(EditorState& s, EditOp::Kind kind) {
   std::vector<EditOp> ops;
   std::string why;
   if (!op_for_selection(d, kind, ops, why)) {
-    d.edit.status = why;
+    d.edit.status = s.notice = why;
     return;
   }
   std::optional<MirrorPlane> plane;
@@ -195,6 +195,7 @@ void topology_edit(EditorState& s, EditOp::Kind kind) {
     }
   } catch (const EditRefused& e) {
     d.edit.status = std::string(edit_op_name(ops.front().kind)) + " refused: " + e.what();
+    s.notice = d.edit.status;  // along the viewport's bottom, where it is seen
     return;
   }
   const std::string done = std::string(edit_op_name(ops.front().kind == EditOp::Kind::SplitEdge && selection(d).size() == 3
@@ -210,14 +211,14 @@ void topology_edit(EditorState& s, EditOp::Kind kind) {
     d.folds = CageFolds{};  // of the faces before; the check below names the new ones
     d.cage = cage.V;
     d.edit.validity_stale = true;
-    d.edit.status = done;
+    d.edit.status = s.notice = done;
   } else {
     // The posed cage was edited: the rest cage gets the same vertices (blended as in the pose)
     // and faces, every key too; then it is bound again with the pose.
     const Mesh rest{apply_vertex_map(d.rest->V, map), cage.F};
     const CageAnimation keys = mapped_animation(s.anim.animation, map, rest, Points());
     rebind_with_pose(s, std::make_shared<const Mesh>(rest), cage.V, keys);
-    d.edit.status = done + "; binding it";
+    d.edit.status = s.notice = done + "; binding it";
   }
   s.cage_dirty = true;
 }

@@ -805,9 +805,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
     if (ImGui::Button("Cancel##bind")) cancel_bind(s);
   } else if (deform_bound(s)) {
     // A cancelled bind leaves the cage bound before, which a newer generation has replaced.
-    const bool earlier = d.source == "generated" && s.result && d.rest.get() != &s.result->cage;
-    text_wrapped("bound to %s cage: %d vertices (%s)", earlier ? "an older" : d.source.c_str(),
-                       int(d.cage.rows()), d.deformer->coordinates() == Coordinates::Green ? "Green" : "MVC");
+    const bool earlier = d.source == "generated" && s.result && d.rest.get() != &s.result->cage && !d.rest_edited;
+    text_wrapped("bound to %s cage: %d vertices (%s)", d.rest_edited ? "the edited" : earlier ? "an older" : d.source.c_str(),
+                 int(d.rest->V.rows()), d.deformer->coordinates() == Coordinates::Green ? "Green" : "MVC");
     if (earlier && s.result->cage.F.rows() > 0 && !deform_edited(s)) {
       ImGui::SameLine();
       if (ImGui::SmallButton("Bind new")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
@@ -986,7 +986,12 @@ void edit_section(EditorState& s, PanelsUi& ui) {
     const char* names[] = {"X##mirror", "Y##mirror", "Z##mirror", "model's##mirror"};
     mirror_changed |= ImGui::RadioButton(names[axis], &d.mirror_axis, axis);
   }
-  if (mirror_changed) s.cage_dirty = true;
+  if (mirror_changed) {
+    s.cage_dirty = true;
+    e.status = !d.mirror            ? std::string("mirror off")
+               : d.mirror_axis == 3 ? "mirror on: the model's own plane"
+                                    : std::string("mirror on (") + "XYZ"[d.mirror_axis] + ")";
+  }
   if (d.symmetry)
     ImGui::TextDisabled("the model's plane: %s (mean %.4f of the diagonal)",
                         d.symmetry->symmetric ? "symmetric" : "not symmetric", d.symmetry->mean);
@@ -1039,9 +1044,14 @@ void discard_dialog(EditorState& s, PanelsUi& ui) {
   // Keys count from the frame after the dialog opened: the Enter that submitted a path or a
   // voxel size (and so asked) must not also answer, throwing the edits away unseen.
   const bool keys = ImGui::GetFrameCount() > ui.discard_opened_frame;
-  const bool edited = deform_edited(s), unsaved_keys = animation_unsaved(s);
+  // With a project, what differs from it; else the cage edits and the keys not in their .json.
+  const bool in_project = s.saved_project != nullptr;
+  const bool edited = !in_project && deform_edited(s), unsaved_keys = !in_project && animation_unsaved(s);
   const int edits = int(d.undo.size());  // as the Deform panel counts
   ImGui::TextUnformatted("Going on throws this away:");
+  if (in_project)
+    for (const std::string& change : project_changes(*s.saved_project, current_project(s)))
+      ImGui::BulletText("%s (since %s was saved)", change.c_str(), file_name(s.project_path).c_str());
   if (edited && d.rest_edited)
     ImGui::BulletText("the edited cage: %d vertices, edited at rest or in its topology (Export cage keeps it)",
                       int(d.rest ? d.rest->V.rows() : 0));

@@ -100,6 +100,20 @@ Project current_project(const EditorState& s) {
   return p;
 }
 
+std::vector<std::string> project_changes(const Project& a, const Project& b) {
+  std::vector<std::string> out;
+  auto same = [](const Points& x, const Points& y) { return x.rows() == y.rows() && x == y; };
+  if (a.cage.has_value() != b.cage.has_value() ||
+      (a.cage && (!same(a.cage->V, b.cage->V) || a.cage->F.rows() != b.cage->F.rows() || a.cage->F != b.cage->F)))
+    out.push_back("the edited cage (" + std::to_string(b.cage ? b.cage->V.rows() : 0) + " vertices)");
+  if (a.animation != b.animation)
+    out.push_back("the animation (" + std::to_string(b.animation.keys().size()) + " keys)");
+  if (!same(a.pose, b.pose)) out.push_back("the cage's pose");
+  if (!(a.settings == b.settings) || a.z_up != b.z_up || a.green != b.green) out.push_back("the settings");
+  if (out.empty() && !same_document(a, b)) out.push_back("changes");
+  return out;
+}
+
 bool project_dirty(const EditorState& s) {
   if (s.opening_project) return false;  // being opened: nothing of it is lost yet
   if (s.saved_project) return !same_document(current_project(s), *s.saved_project);
@@ -206,10 +220,17 @@ void update_project(EditorState& s) {
     }
   }
   if (s.opening_project && (s.load_failed || s.generation_failed)) s.opening_project.reset();
+  // The first unsaved change is saved at once (a crash in the first minute lost it), then every
+  // period while there are unsaved changes.
   const auto now = Clock::now();
-  if (std::chrono::duration<double>(now - s.last_autosave).count() >= autosave_seconds()) {
-    s.last_autosave = now;
-    if (project_dirty(s)) write_autosave(s, false);
+  const bool due = std::chrono::duration<double>(now - s.last_autosave).count() >= autosave_seconds();
+  if (due || !s.autosaved_dirty) {
+    const bool dirty = project_dirty(s);
+    if (dirty && (due || !s.autosaved_dirty)) {
+      write_autosave(s, false);
+      s.last_autosave = now;
+    }
+    s.autosaved_dirty = dirty;
   }
 }
 
@@ -229,7 +250,8 @@ std::string crashed_session_time() {
     const std::time_t t = m.value("time", std::time_t(0));
     char text[64];
     std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
-    return text;
+    const std::string project = m.value("project_path", std::string());
+    return std::string(text) + (project.empty() ? "" : ", of the project " + file_name(project));
   } catch (const std::exception&) {
     return "";
   }

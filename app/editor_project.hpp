@@ -10,11 +10,16 @@
 // after a session that ended without quitting offers to restore it.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "app/editor_state.hpp"
 #include "core/project/project_file.hpp"
 
 namespace cagekit::editor {
+
+// What differs between two states of a project, for the discard dialog ("the cage", "the pose",
+// "2 animation keys", "the settings", ...).
+std::vector<std::string> project_changes(const Project& saved, const Project& now);
 
 // The state as a project (the model's path absolute).
 Project current_project(const EditorState& s);

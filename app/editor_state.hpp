@@ -254,6 +254,7 @@ struct EditorState {
   std::string opening_project_path;
   bool opening_restored = false;                    // the project opened is the crash autosave
   Clock::time_point last_autosave = Clock::now();
+  bool autosaved_dirty = false;  // the unsaved changes are in the autosave (the first at once)
 
   // Generation
   CageParams params;

@@ -282,12 +282,18 @@ TEST(Cli, EditAppliesEachOpAndRefusesWhatBreaksAGuarantee) {
   // Refusals: a guarantee broken (exit 3, the op named), nothing written.
   EXPECT_EQ(edit("[{\"op\": \"split_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}, {\"op\": \"move\", \"vertex\": 7, "
                  "\"to\": " + pt(centre) + "}]", &err), 3);
-  EXPECT_NE(err.find("op 2 (move) broke a guarantee: model vertices outside"), std::string::npos) << err;
+  EXPECT_NE(err.find("op 2 (move) broke a guarantee: "), std::string::npos) << err;
+  EXPECT_NE(err.find(" model vertices outside"), std::string::npos) << err;  // with its count
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(edit("[{\"op\": \"subdivide_face\", \"face\": [" + num(a) + ", " + num(b) + ", " + num(c) +
                  "]}, {\"op\": \"collapse_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}]", &err), 3);
   EXPECT_NE(err.find("op 2 (collapse_edge) refused"), std::string::npos) << err;
   EXPECT_NE(err.find("non-manifold"), std::string::npos) << err;
+  EXPECT_EQ(edit("[{\"op\": \"subdivide_face\", \"face\": [" + num(a) + ", " + num(b) + ", " + num(c) +
+                 "]}, {\"op\": \"collapse_edge\", \"edge\": [" + num(a) + ", " + num(b) + "]}]", &err,
+                 " --report " + report.string()), 3);
+  EXPECT_NE(slurp(report).find("\"refused\": true"), std::string::npos) << slurp(report);  // a report on a refusal too
+  EXPECT_NE(slurp(report).find("\"broken_by_op\": 2"), std::string::npos) << slurp(report);
   EXPECT_EQ(edit("[{\"op\": \"subdivide_face\", \"face\": [" + num(a) + ", " + num(b) + ", " + num(c) +
                  "]}, {\"op\": \"flip_edge\", \"edge\": [" + num(a) + ", " + num(n) + "]}]", &err), 3);
   EXPECT_NE(err.find("it is an edge already"), std::string::npos) << err;
@@ -304,6 +310,8 @@ TEST(Cli, EditAppliesEachOpAndRefusesWhatBreaksAGuarantee) {
   while (around_a.count(far)) ++far;
   EXPECT_EQ(edit("[{\"op\": \"flip_edge\", \"edge\": [" + num(a) + ", " + num(far) + "]}]", &err), 1);
   EXPECT_NE(err.find("is not an edge"), std::string::npos) << err;
+  EXPECT_EQ(edit("[{\"op\": \"delete_vertex\", \"vertex\": 1, \"extra\": 1}]", &err), 1);
+  EXPECT_NE(err.find("not \"extra\""), std::string::npos) << err;
   EXPECT_EQ(edit("[]", &err, " --mirror w"), 2);
   EXPECT_FALSE(fs::exists(out));
 }

@@ -70,12 +70,15 @@ std::vector<EditOp> parse_edit_ops(const std::string& text, const std::string& s
     op.kind = it->first;
     const int count = corners(op.kind);
     const char* field = count == 1 ? "vertex" : count == 2 ? "edge" : "face";
+    for (const auto& [key, value] : o.items())  // a misspelt field was silently ignored
+      if (key != "op" && key != field && !(op.kind == Kind::Move && key == "to"))
+        throw bad(name + " takes \"" + field + "\"" + (op.kind == Kind::Move ? " and \"to\"" : "") + ", not \"" + key + "\"");
     if (!o.contains(field)) throw bad(name + " needs \"" + field + "\"");
     const nlohmann::json& f = o[field];
     auto index = [&](const nlohmann::json& v) {
       if (!v.is_number_integer()) throw bad(std::string("\"") + field + "\" takes vertex numbers (whole numbers)");
       const int64_t i = v.get<int64_t>();
-      if (i < 0 || i > int64_t(1) << 30) throw bad("vertex " + std::to_string(i) + " does not exist");
+      if (i < 0 || i > int64_t(1) << 30) throw bad(name + ": vertex " + std::to_string(i) + " does not exist");
       return int(i);
     };
     if (count == 1) op.v[0] = index(f);
