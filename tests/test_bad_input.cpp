@@ -231,13 +231,7 @@ std::vector<Case> corpus() {
     }
     c.push_back({"cow_2e38.stl", stl, Expect::Cage});
     // A stray triangle 1e8 away: caged with the cow (a box of the span, reported as a far piece).
-    Mesh stray = cow;
-    const Eigen::Index n = cow.V.rows();
-    stray.V.conservativeResize(n + 3, 3);
-    stray.V.bottomRows(3) << 1e8, 0, 0, 1e8, 0.01, 0, 1e8, 0, 0.01;
-    stray.F.conservativeResize(cow.F.rows() + 1, 3);
-    stray.F.bottomRows(1) << int(n), int(n) + 1, int(n) + 2;
-    c.push_back({"cow_stray_triangle.off", off_text(stray), Expect::Cage});
+    c.push_back({"cow_stray_triangle.off", off_text(test::with_stray_triangle(cow)), Expect::Cage});
   }
   return c;
 }

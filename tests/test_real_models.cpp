@@ -221,12 +221,7 @@ TEST(Refinement, DeltaFarBeyondTheModelStillCollapses) {
 // Two balls side by side are one body; no closed model of the CGAL data has a far piece.
 TEST(FarPieces, AStrayTriangleIsFoundAndCanBeDropped) {
   const Mesh cow = load_mesh(cgal_model("cow.off"));
-  Mesh stray = cow;
-  const Eigen::Index n = cow.V.rows();
-  stray.V.conservativeResize(n + 3, 3);
-  stray.V.bottomRows(3) << 1e8, 0, 0, 1e8, 0.01, 0, 1e8, 0, 0.01;
-  stray.F.conservativeResize(cow.F.rows() + 1, 3);
-  stray.F.bottomRows(1) << int(n), int(n) + 1, int(n) + 2;
+  const Mesh stray = test::with_stray_triangle(cow);
   const PieceSplit split = find_far_pieces(stray);
   ASSERT_EQ(split.far.size(), 1u);
   EXPECT_EQ(split.far[0].vertices, 3);

@@ -92,6 +92,16 @@ Mesh transformed(const Mesh& m, const Mat3& linear, const Vec3& shift) {
   return out;
 }
 
+Mesh with_stray_triangle(const Mesh& m) {
+  Mesh out = m;
+  const Eigen::Index n = m.V.rows();
+  out.V.conservativeResize(n + 3, 3);
+  out.V.bottomRows(3) << 1e8, 0, 0, 1e8, 0.01, 0, 1e8, 0, 0.01;
+  out.F.conservativeResize(m.F.rows() + 1, 3);
+  out.F.bottomRows(1) << int(n), int(n) + 1, int(n) + 2;
+  return out;
+}
+
 Mat3 rotation(double ax, double ay, double az) {
   return (Eigen::AngleAxisd(az, Vec3::UnitZ()) * Eigen::AngleAxisd(ay, Vec3::UnitY()) *
           Eigen::AngleAxisd(ax, Vec3::UnitX())).toRotationMatrix();

@@ -48,6 +48,16 @@ typed_grab() {
   press Return
   wait_state tool none 10
 }
+# Shift+clicks a neighbour of the one selected vertex: the two vertices of an edge are selected.
+select_neighbour() {
+  read -r NB NX NY <<< "$(state selected_neighbour)"
+  [[ -n "${NY:-}" ]] || fail "no neighbour of the selected vertex on screen"
+  xdotool mousemove --window "$WIN" "$NX" "$NY"; sleep 0.15
+  xdotool keydown shift; sleep 0.05
+  xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.1
+  xdotool keyup shift
+  wait_state selected 2 10
+}
 # Waits until the live check has run on the latest edit.
 checked() { sleep 0.2; wait_state validity_stale 0 10; }
 
@@ -92,13 +102,7 @@ checked
 [[ "$(state selected_position)" == "$PX $PY $PZ" ]] || fail "undo did not put the vertex back"
 
 echo "shift+click a neighbour, W: the edge is split, the cage still passes"
-read -r NB NX NY <<< "$(state selected_neighbour)"
-[[ -n "${NY:-}" ]] || fail "no neighbour of the selected vertex on screen"
-xdotool mousemove --window "$WIN" "$NX" "$NY"; sleep 0.15
-xdotool keydown shift; sleep 0.05
-xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.1
-xdotool keyup shift
-wait_state selected 2 10
+select_neighbour
 xdotool mousemove --window "$WIN" 820 120
 press w
 wait_state cage_vertices $(( N + 1 )) 10
@@ -204,13 +208,7 @@ export_file ctrl+shift+e "$BEFORE"
 read -r V X Y _ <<< "$(state target_vertex)"
 click_at "$X" "$Y"
 wait_state selected 1 10
-read -r NB NX NY <<< "$(state selected_neighbour)"
-[[ -n "${NY:-}" ]] || fail "no neighbour of the selected vertex on screen (deform mode)"
-xdotool mousemove --window "$WIN" "$NX" "$NY"; sleep 0.15
-xdotool keydown shift; sleep 0.05
-xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.1
-xdotool keyup shift
-wait_state selected 2 10
+select_neighbour
 xdotool mousemove --window "$WIN" 820 120
 press w
 wait_state bind ready 30
