@@ -525,10 +525,10 @@ void cage_section(EditorState& s, PanelsUi& ui) {
                                            [](const AutoSizeIteration& it) { return it.refused_by_volume; }));
     char state[96];
     if (as.converged) std::snprintf(state, sizeof state, "converged");
-    else if (in_range > 0)
-      std::snprintf(state, sizeof state, "f in range at %d size%s, refused by volume (?)", in_range, in_range == 1 ? "" : "s");
+    else if (in_range > 0) std::snprintf(state, sizeof state, "in range %dx, refused", in_range);  // (the tooltip says why)
     else std::snprintf(state, sizeof state, "f never in range");
-    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d iterations, %s", int(as.iterations.size()), state);
+    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d %s, %s", int(as.iterations.size()),
+                                      in_range > 0 ? "steps" : "iterations", state);
     wrapped_tooltip(mu_help + " A size whose f is in range is refused when its partial cages hold over 10% more "
                     "volume than the least seen at the sizes before it (they would give a looser cage): marked "
                     "'refused' in the table.");
