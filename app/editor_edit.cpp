@@ -3,7 +3,6 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <set>
 
 #include "app/editor_deform.hpp"
 #include "core/edit/snap_to_model.hpp"
