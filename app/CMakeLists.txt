@@ -47,6 +47,13 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
               $<TARGET_FILE:cagekit> $<TARGET_FILE:cagekit-cli> ${CAGEKIT_DATA_DIR}/cow.off
               ${CMAKE_BINARY_DIR}/editor-edit-test)
     set_tests_properties(editor_edit PROPERTIES LABELS editor TIMEOUT 150 RESOURCE_LOCK x_display)
+    # Bug 5 of issue 25: the finalists' E_c says whose it is (armadillo carries two sizes through).
+    if(EXISTS ${CAGEKIT_DATA_DIR}/armadillo.off)
+      add_test(NAME editor_finalists
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/finalists_test.sh
+                $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/armadillo.off ${CMAKE_BINARY_DIR}/editor-finalists-test)
+      set_tests_properties(editor_finalists PROPERTIES LABELS editor TIMEOUT 150 RESOURCE_LOCK x_display)
+    endif()
   endif()
   find_program(CAGEKIT_PYTHON3 python3)
   if(CAGEKIT_XVFB AND CAGEKIT_XDOTOOL AND CAGEKIT_CONVERT AND CAGEKIT_PYTHON3 AND EXISTS ${CAGEKIT_DATA_DIR}/cow.off)

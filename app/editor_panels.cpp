@@ -572,13 +572,18 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   // the tightened wrap won, the cage (and the status line's E_c) is another one, and they say so.
   const bool wrap_won = s.result && s.result->cage_source != "voxels";
   for (size_t i = 0; i < 2; ++i) {
-    if (i < finalists.size())
-      text_colored_wrapped(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], "%s %.4g: method's cage %d vertices, %s%s",
-                           i == 0 ? "size kept" : "tried", finalists[i]->voxel_size, finalists[i]->cage_vertices,
-                           measure_text("E_c", finalists[i]->quality).c_str(),
-                           i == 0 && wrap_won ? ("; the cage: " + s.result->cage_source).c_str() : "");
-    else
+    if (i < finalists.size()) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s %.4g: method's cage %d vertices, %s%s", i == 0 ? "size kept" : "tried",
+                    finalists[i]->voxel_size, finalists[i]->cage_vertices,
+                    measure_text("E_c", finalists[i]->quality).c_str(),
+                    i == 0 && wrap_won ? ("; the cage: " + s.result->cage_source).c_str() : "");
+      text_at_spaces(&ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], line);
+      ui.finalist_lines[i] = line;
+    } else {
+      ui.finalist_lines[i].clear();
       ImGui::TextDisabled(i == 0 && s.result && s.result->auto_sized ? "one size carried through" : " ");
+    }
   }
 }
 
