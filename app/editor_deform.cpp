@@ -915,6 +915,14 @@ void deform_overlay(const EditorState& s) {
     }
     std::snprintf(hint, sizeof hint, "%s%s %s   X/Y/Z axis, type a value, Enter or click confirms, Esc or right click cancels",
                   names[int(d.tool)], d.axis >= 0 ? (d.tool == CageTool::Rotate ? about : axes)[d.axis] : "", amount);
+    if (d.proportional && d.radius > 0.0) {  // the falloff's reach, around the selection
+      const Vec3 c = selection_centroid(d, d.start);
+      const glm::mat4 inv = glm::inverse(v.view);
+      const Vec3 right(inv[0][0], inv[0][1], inv[0][2]);
+      glm::vec2 a, b;
+      if (project_to_window(v, c, a) && project_to_window(v, c + d.radius * right, b))
+        dl->AddCircle(ImVec2(a.x, a.y), glm::length(b - a), IM_COL32(255, 220, 120, 160), 64, 1.5f);
+    }
     if (d.axis >= 0) {
       const Vec3 c = selection_centroid(d, d.start);
       const double r = 0.75 * s.model_extent;
