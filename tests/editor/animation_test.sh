@@ -74,10 +74,17 @@ read -r KX KY <<< "$(state anim_tick_0)"
 read -r SX _ <<< "$(state anim_slider)"
 read -r EX _ <<< "$(state anim_slider_end)"
 TO=$(( SX + 5 + (EX - SX - 10) / 4 ))  # 0.5 s of a 2 s line
-xdotool mousemove --window "$WIN" "$KX" "$KY"; sleep 0.15
+# Each step waits for frames: under load a press in the frame of the move missed the tick.
+xdotool mousemove --window "$WIN" "$KX" "$KY"
+f=$(state frame); sleep 0.05; wait_frames "$f" 2
 xdotool mousedown 1
-for i in 1 2 3 4; do xdotool mousemove --window "$WIN" $(( KX + (TO - KX) * i / 4 )) "$KY"; sleep 0.1; done
-xdotool mouseup 1; sleep 0.3
+f=$(state frame); sleep 0.05; wait_frames "$f" 2
+for i in 1 2 3 4; do
+  xdotool mousemove --window "$WIN" $(( KX + (TO - KX) * i / 4 )) "$KY"
+  f=$(state frame); sleep 0.03; wait_frames "$f" 1
+done
+xdotool mouseup 1
+f=$(state frame); sleep 0.05; wait_frames "$f" 2
 read -r K0 K1 <<< "$(state anim_key_times)"
 python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) - 0.5) < 0.1 and sys.argv[2] == '1.000' else 1)" "$K0" "$K1" ||
   fail "dragging the first tick to 0.5 s left the keys at $(state anim_key_times)"

@@ -96,3 +96,6 @@ wait_quit() {
   kill -0 "$PID" 2>/dev/null && fail "the editor did not quit"
   return 0
 }
+# A test starts without an earlier session's autosave: a run that failed (its editor killed)
+# left one, and the next run met the restore offer instead of its first key.
+if [[ -n "${XDG_CONFIG_HOME:-}" ]]; then rm -f "$XDG_CONFIG_HOME/cagekit/autosave.json" "$XDG_CONFIG_HOME/cagekit/autosave.cagekit"; fi
