@@ -507,6 +507,8 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
     if (v >= 0)
       appendf(out, "target_vertex %d %d %d %.9g %.9g %.9g\n", v, int(std::lround(at.x)), int(std::lround(at.y)),
               d.cage(v, 0), d.cage(v, 1), d.cage(v, 2));
+    const std::vector<int> partners =
+        d.mirror ? mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent) : std::vector<int>();
     if (const int f = first_selected(s); f >= 0) {
       appendf(out, "selected_vertex %d\nselected_position %.9g %.9g %.9g\n", f, d.cage(f, 0), d.cage(f, 1), d.cage(f, 2));
       // One selected vertex: a neighbour of it the test can shift+click (an edge to split).
@@ -519,19 +521,15 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
       if (selected_count(s) == 1)
         if (const int n = well_separated_cage_vertex(s, &nat, [&](int i) { return adjacent[size_t(i)] != 0; }); n >= 0)
           appendf(out, "selected_neighbour %d %d %d\n", n, int(std::lround(nat.x)), int(std::lround(nat.y)));
-      if (d.mirror) {
-        const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
-        if (const int q = p[size_t(f)]; q >= 0 && q != f)
+      if (!partners.empty())
+        if (const int q = partners[size_t(f)]; q >= 0 && q != f)
           appendf(out, "partner_position %d %.9g %.9g %.9g\n", q, d.cage(q, 0), d.cage(q, 1), d.cage(q, 2));
-      }
     }
-    if (d.mirror) {
+    if (d.mirror) {  // the plane, and a vertex with a mirror partner other than itself, to click
       const MirrorPlane mp = editor_mirror_plane(s);
       appendf(out, "mirror_plane %.9g %.9g %.9g %.9g %.9g %.9g\n", mp.normal.x(), mp.normal.y(), mp.normal.z(),
               mp.point.x(), mp.point.y(), mp.point.z());
-    }
-    if (d.mirror) {  // a vertex with a mirror partner other than itself, to click
-      const std::vector<int> p = mirror_partners(d.cage, editor_mirror_plane(s), kMirrorTolerance * s.model_extent);
+      const std::vector<int>& p = partners;
       glm::vec2 mat;
       if (const int m = well_separated_cage_vertex(s, &mat, [&](int i) { return p[size_t(i)] >= 0 && p[size_t(i)] != i; });
           m >= 0)
@@ -560,11 +558,11 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   return out;
 }
 
-std::string window_title(const EditorState& s) {
-  // "*" after the name: unsaved changes (against the project, else cage edits or unsaved keys).
+// `unsaved`: project_dirty, shown as "*" after the name.
+std::string window_title(const EditorState& s, bool unsaved) {
   std::string t = "cagekit";
   if (!s.project_path.empty()) t += " - " + file_name(s.project_path);
-  if (s.model && project_dirty(s)) t += "*";
+  if (unsaved) t += "*";
   if (s.model) t += " - " + file_name(s.model_path);
   if (s.model) t += std::string(" - ") + status_word(s);
   return t;
@@ -669,6 +667,7 @@ int main(int argc, char** argv) {
     std::string ui_state_written;
     int frames_since_ready_log = -1;
     bool was_dragging = false;
+    bool unsaved = false;  // project_dirty, as update_project found it this frame
     double bind_ms_logged = -1;
     Clock::time_point frame_start = Clock::now();
     while (!s.quit) {
@@ -736,7 +735,7 @@ int main(int argc, char** argv) {
       handle_input(s, ui, float(vh) / sy);
       update_animation(s);
       update_edit_validity(s);
-      update_project(s);
+      unsaved = update_project(s);
       if (s.deform.mode != CageMode::View) deform_overlay(s);
       status_overlay(s);
       const bool dragging = deform_dragging(s);
@@ -829,7 +828,7 @@ int main(int argc, char** argv) {
           ui_state_written = text;
         }
       }
-      if (const std::string t = window_title(s); t != title) {
+      if (const std::string t = window_title(s, unsaved); t != title) {
         title = t;
         glfwSetWindowTitle(window, title.c_str());
       }

@@ -815,7 +815,9 @@ void deform_section(EditorState& s, PanelsUi& ui) {
                  int(d.rest->V.rows()), d.deformer->coordinates() == Coordinates::Green ? "Green" : "MVC");
     if (earlier && s.result->cage.F.rows() > 0 && !deform_edited(s)) {
       ImGui::SameLine();
-      if (ImGui::SmallButton("Bind new")) request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated");
+      // Binding another cage starts its animation over: unsaved keys ask first.
+      if (ImGui::SmallButton("Bind new"))
+        confirm_discard_edits(s, [&s] { request_bind(s, std::shared_ptr<const Mesh>(s.result, &s.result->cage), "generated"); });
     }
     text_wrapped("bind: %d model vertices, %.0f ms, %.1f MiB of weights", d.stats.bind_points, d.stats.bind_ms,
                        double(d.deformer->weight_bytes()) / 1048576.0);

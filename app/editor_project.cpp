@@ -196,7 +196,7 @@ bool opening_project_model_shown(const EditorState& s) {
          absolute_path(s.model_path) == absolute_path(s.opening_project->model_path);
 }
 
-void update_project(EditorState& s) {
+bool update_project(EditorState& s) {
   // An opened project is the saved state once its model is in and its cage bound (a model
   // opened before it may still be generating or binding meanwhile).
   if (opening_project_model_shown(s) && deform_bound(s) && !s.generation.busy() && !s.deform.bind_job.busy()) {
@@ -224,14 +224,13 @@ void update_project(EditorState& s) {
   // period while there are unsaved changes.
   const auto now = Clock::now();
   const bool due = std::chrono::duration<double>(now - s.last_autosave).count() >= autosave_seconds();
-  if (due || !s.autosaved_dirty) {
-    const bool dirty = project_dirty(s);
-    if (dirty && (due || !s.autosaved_dirty)) {
-      write_autosave(s, false);
-      s.last_autosave = now;
-    }
-    s.autosaved_dirty = dirty;
+  const bool dirty = s.model && project_dirty(s);
+  if (dirty && (due || !s.autosaved_dirty)) {
+    write_autosave(s, false);
+    s.last_autosave = now;
   }
+  s.autosaved_dirty = dirty;
+  return dirty;
 }
 
 void autosave_at_quit(EditorState& s) {

@@ -47,8 +47,9 @@ void bind_project_cage(EditorState& s, const Project& p);
 bool opening_project_model_shown(const EditorState& s);
 
 // UI thread, every frame: applies an opened project once its model and generation are in, and
-// writes the autosave when it is due.
-void update_project(EditorState& s);
+// writes the autosave when it is due. Returns whether there are unsaved changes (project_dirty,
+// computed once a frame: the title shows it).
+bool update_project(EditorState& s);
 // At quit: the autosave of unsaved work (marked as a clean exit), or none without any.
 void autosave_at_quit(EditorState& s);
 // At start: whether the last session ended without quitting and left unsaved work, with the
