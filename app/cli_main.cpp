@@ -263,7 +263,9 @@ int run_generate(int argc, char** argv) {
   note_point_cloud(mesh_path, model.mesh);
   std::printf("%s: %d vertices -> cage %d vertices, %d faces; voxel %.4g (%dx%dx%d%s), %d broad + %d narrow parts, union %s%s, %s, %.0f ms; %s\n",
               mesh_path.c_str(), model.info.vertices, e.cage_vertices, e.cage_faces, result.voxel_size,
-              g.x(), g.y(), g.z(), !result.auto_sized ? "" : result.auto_finalists.empty() ? ", auto" : ", auto, better of 2 sizes", result.parts.broad_parts,
+              g.x(), g.y(), g.z(), !result.auto_sized ? ""
+              : (", auto by the " + result.auto_size.rule + " rule" +
+                 (result.auto_finalists.empty() ? "" : ", better of 2 sizes")).c_str(), result.parts.broad_parts,
               result.parts.narrow_parts, result.union_path.c_str(),
               result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(),
               measure_text("E_c", e.quality).c_str(), total,

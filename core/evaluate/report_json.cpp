@@ -123,12 +123,12 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
     j.open("vertex_budget").integer("max", r.max_cage_vertices).boolean("met", r.vertex_budget_met).close();
   if (!r.union_fallback_reason.empty()) j.str("union_fallback_reason", r.union_fallback_reason);
   j.open("auto").boolean("used", r.auto_sized).boolean("converged", r.auto_size.converged);
+  if (r.auto_sized) j.str("rule", r.auto_size.rule).num("mu0", r.auto_size.mu0).num("mu1", r.auto_size.mu1);
   j.open("iterations", '[');
   for (const auto& it : r.auto_size.iterations)
     j.open().num("voxel_size", it.voxel_size).num("f", it.f).integer("narrow_parts", it.narrow_parts)
         .integer("inner_voxels", it.inner_voxels).num("broad_fraction", it.broad_fraction)
-        .num("partial_volume", it.partial_volume).num("largest_box_share", it.largest_box_share)
-        .boolean("refused_by_volume", it.refused_by_volume).close();
+        .num("partial_volume", it.partial_volume).num("largest_box_share", it.largest_box_share).close();
   j.close(']');
   j.open("finalists", '[');
   for (const auto& f : r.auto_finalists)

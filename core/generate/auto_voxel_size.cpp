@@ -32,12 +32,10 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   };
   while (!within_cap(fine)) fine *= 1.25;  // keep the finest grid within the cap
   AutoSizeResult result;
+  result.mu0 = opt.mu0;
+  result.mu1 = opt.mu1;
   const double inf = std::numeric_limits<double>::infinity();
-  auto distance = [&](double f) {  // log distance of f to [mu0, mu1]
-    if (f >= opt.mu0 && f <= opt.mu1) return 0.0;
-    if (f <= 0.0 || f == inf) return inf;
-    return f < opt.mu0 ? std::log(opt.mu0 / f) : std::log(f / opt.mu1);
-  };
+  auto in_range = [&](double f) { return f >= opt.mu0 && f <= opt.mu1; };
   // Layers of every evaluated size, by size (a guess still running may add one after the result
   // has taken them: it is dropped with the store).
   struct Store {
@@ -75,14 +73,14 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
       step.largest_box_share = std::max(step.largest_box_share, v / box_volume);
     }
     if (step.inner_voxels == 0) step.f = inf;
-    else if (parts.narrow_parts == 0) step.f = 0.0;
+    else if (parts.paper_narrow_parts == 0) step.f = 0.0;
     else {
-      // The paper's boxes of P_j^n (narrow components before splitting): the model vertices
-      // lying in each one's voxels (the enclosing boxes of decompose() also hold every touching
-      // triangle, so they are about two voxels thicker and would keep f above any mu1).
-      std::vector<std::vector<Vec3>> points(static_cast<size_t>(parts.narrow_components));
+      // The paper's P_j^n, shell remnants included (decompose() joins those to a broad part, and
+      // splits loose parts; its boxes also hold every touching triangle): the PCA box of the
+      // model vertices lying in each one's voxels.
+      std::vector<std::vector<Vec3>> points(static_cast<size_t>(parts.paper_narrow_parts));
       for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
-        const int p = parts.vertex_narrow_component[size_t(v)];
+        const int p = parts.vertex_paper_narrow_part[size_t(v)];
         if (p >= 0) points[size_t(p)].push_back(vertex(model, int(v)));
       }
       double sum = 0.0;
@@ -103,21 +101,20 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     const AutoSizeIteration probe = evaluate(fine);
     result.iterations.push_back(probe);
     ++it;
+    if (in_range(probe.f)) {
+      result.converged = true;
+      result.rule = "paper";
+      result.voxel_size = fine;
+      result.layers = taken(*store);
+      return result;
+    }
     if (probe.inner_voxels > 0 || !within_cap(fine / 1.5)) break;
     coarse = fine;
     fine /= 1.5;
   }
-  // s_f itself is the first candidate (the finest grid usually holds the least volume).
-  if (result.iterations.empty() && it < opt.max_iterations) {
-    if (keep_going && !keep_going(0.0)) throw Cancelled();
-    result.iterations.push_back(evaluate(fine));
-    ++it;
-  }
-  double least_seen = inf;
-  for (const auto& step : result.iterations) least_seen = std::min(least_seen, step.partial_volume);
   bool probe_fine = false;
-  // The step after s, when f(s) > mu1 (nearly always: a narrow part is under about three voxels
-  // thick), is sqrt(fine * s): it is evaluated on a second thread meanwhile, and used if it is
+  // The step after s, when f(s) > mu1 (the first steps mostly: f grows with s, the search
+  // starts coarse), is sqrt(fine * s): it is evaluated on a second thread meanwhile, and used if it is
   // the next step (the same size, so the same result; the search is the same, only faster).
   std::future<AutoSizeIteration> ahead;
   double ahead_size = 0.0;
@@ -142,16 +139,13 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     ahead = std::move(next);
     ahead_size = guess;
     result.iterations.push_back(step);
-    least_seen = std::min(least_seen, step.partial_volume);
-    result.iterations.back().refused_by_volume =
-        distance(step.f) == 0.0 && step.partial_volume > (1.0 + opt.volume_tolerance) * least_seen;
-    if (distance(step.f) == 0.0 && step.partial_volume <= (1.0 + opt.volume_tolerance) * least_seen) {
+    if (in_range(step.f)) {  // the paper's rule: the first size whose f is in [mu0, mu1]
       result.converged = true;
+      result.rule = "paper";
       result.voxel_size = s;
       result.layers = taken(*store);
       return result;
     }
-    // f in range but partial cages holding much more than a finer grid's count as too coarse.
     if (step.f < opt.mu0) fine = s;
     else coarse = s;
     if (coarse < 1.01 * fine) {
@@ -178,6 +172,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   for (const auto& step : result.iterations)
     if (candidate(step)) least = std::min(least, step.partial_volume);
   result.voxel_size = 0.0;
+  result.rule = "least volume";
   for (const auto& step : result.iterations)
     if (candidate(step)) {
       if (step.partial_volume <= (1.0 + opt.volume_tolerance) * least)
@@ -185,7 +180,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
       if (result.finest_candidate == 0.0 || step.voxel_size < result.finest_candidate)
         result.finest_candidate = step.voxel_size;
     }
-  if (result.iterations.empty()) result.voxel_size = std::sqrt(fine * coarse);
+  if (result.iterations.empty()) result.voxel_size = std::sqrt(fine * coarse), result.rule = "no step";
   result.layers = taken(*store);
   return result;
 }

@@ -1,9 +1,12 @@
 // Automatic voxel size (paper, section 3.6, Algorithm 1): bisection on the voxel size until the
-// guidance function f(s) = mean over narrow-part boxes of (shortest box edge) / s is in [mu0, mu1].
+// guidance function f(s) = mean over narrow-part boxes of (shortest box edge) / s is in [mu0, mu1];
+// the first size whose f is in range is the answer (AutoSizeResult::rule "paper"). f < mu0 moves
+// s_f up, f > mu1 moves s_c down, so a higher [mu0, mu1] gives a coarser (or the same) size.
 #pragma once
 #include <functional>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/generate/decompose.hpp"
@@ -16,11 +19,10 @@ namespace cagekit {
 struct AutoSizeOptions {
   double mu0 = 0.8;        // lower end of the accepted range of f
   double mu1 = 1.2;        // upper end
-  int max_iterations = 14; // cap, s_f's step included; the best candidate seen is kept when f
-                           // never enters the range
+  int max_iterations = 14; // cap; the fallback (below) picks a step when f never enters the range
   double max_box_share = 0.3;     // unconverged: no narrow box over this share of the model box
-  double volume_tolerance = 0.1;  // steps within this of the least partial volume are as good
-  double finest_voxels = 8000.0;  // s_f: the size at which the model box holds this many voxels
+  double volume_tolerance = 0.1;  // unconverged: steps within this of the least partial volume
+  double finest_voxels = 64000.0; // s_f: the size at which the model box holds this many voxels
 };
 
 struct AutoSizeIteration {
@@ -31,9 +33,6 @@ struct AutoSizeIteration {
   double broad_fraction = 0.0;  // share of the model's vertices in broad parts
   double partial_volume = 0.0;  // broad voxels plus narrow boxes (overlaps counted twice)
   double largest_box_share = 0.0;  // the largest narrow box's volume / the model box's
-  // f was in [mu0, mu1] but the step was refused: its partial cages held more than
-  // volume_tolerance over the least volume seen up to it (a looser cage to come).
-  bool refused_by_volume = false;
 };
 
 // A size's voxels and parts as a step computed them: the method's first two stages at that size
@@ -46,6 +45,10 @@ struct SizeLayers {
 struct AutoSizeResult {
   double voxel_size = 0.0;            // the chosen size
   bool converged = false;             // f(voxel_size) in [mu0, mu1]
+  // Which rule decided: "paper" (converged: the first step in range), "least volume" (the
+  // fallback below) or "no step" (no iteration ran).
+  std::string rule;
+  double mu0 = 0.0, mu1 = 0.0;        // the range searched (AutoSizeOptions)
   double finest_candidate = 0.0;      // not converged: the finest step the choice considered
   std::vector<AutoSizeIteration> iterations;
   // Every evaluated size's layers, by size (a few MB each on a million-triangle model: a caller
@@ -53,31 +56,27 @@ struct AutoSizeResult {
   std::map<double, std::shared_ptr<const SizeLayers>> layers;
 };
 
-// f uses, like the paper, the PCA box of the model vertices inside each narrow part (P_j^n).
+// f as the paper reads it: the P_j^n are all groups of surface voxels outside the dilated
+// groups, shell remnants included (decompose() joins those to broad parts and splits loose
+// parts, and its boxes hold every touching triangle: about two voxels thicker, f above any mu1),
+// each bounded by the PCA box of the model vertices in its voxels. f then grows with s (remnants
+// are thin at fine sizes, limbs and merged parts thicker at coarse ones), as the direction rule
+// assumes; not strictly (measurements: docs/method.md).
 // Choices where the paper is silent:
-//  - start: s_f = cbrt(box volume / finest_voxels) (at most L / 8, L: longest model box edge)
-//    and s_c = L / 3; s_f raised if the grid would exceed the voxel cap. A size from the box
-//    volume rather than from L changes little when the model is stretched along one axis.
-//    Each step takes the geometric mean (sizes span decades); the search stops early once
-//    s_c < 1.01 s_f;
-//  - a thin model (box under 4 s_f thick) without inner voxels at s_f: s_f shrinks by 1.5 until
-//    it has some (down to L / 256), each probe an iteration;
+//  - bounds: s_f = cbrt(box volume / finest_voxels) (at most L / 8, L: longest model box edge)
+//    and s_c = L / 3; s_f raised if the grid would exceed the voxel cap. Each step takes the
+//    geometric mean (sizes span decades), s_f and s_c themselves are not steps; the search stops
+//    once s_c < 1.01 s_f;
+//  - a thin model (box under 4 s_f thick): s_f is probed first and, without inner voxels, shrinks
+//    by 1.5 until it has some (down to L / 256), each probe an iteration (in range: the answer);
 //  - no inner voxel at s (all narrow): f = +infinity, i.e. s is too coarse and moves s_c down;
 //  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
-//  - the search closes at s_f (every f above mu1) while a narrow box still holds over
-//    `max_box_share` of the model box's volume (one shell around a holed block): s_f was too
-//    coarse for the narrow parts; it shrinks by 1.5, the new s_f is the next step, and the
-//    search goes on (down to L / 128);
-//  - best candidate: the first step in range; else (f rarely enters the range on real models:
-//    a narrow part is by construction under about three voxels thick) among the steps without a
-//    box over `max_box_share` (if any; one box around a compact model holds little volume but
-//    makes a loose cage), the one whose partial cages (broad voxels and narrow boxes) hold the
-//    least volume, the main term of E_c, and among those within `volume_tolerance` of it the
-//    coarsest;
-//  - s_f itself is the first step evaluated, and a step whose f is in range counts as converged
-//    only if its partial cages hold at most `volume_tolerance` more than the least seen so far;
-//    otherwise it is treated as too coarse (f in range at 9x8x3 on the default creature gave
-//    E_c 0.07).
+//  - only when no step's f is in range: the search closes at s_f while a narrow box still holds
+//    over `max_box_share` of the model box's volume (one shell around a holed block): s_f shrinks
+//    by 1.5, the new s_f is the next step, and the search goes on (down to L / 128); then the
+//    fallback "least volume" picks, among the steps without a box over `max_box_share` (if any),
+//    the one whose partial cages (broad voxels and narrow boxes) hold the least volume, and among
+//    those within `volume_tolerance` of it the coarsest (finest_candidate: the finest of them).
 // Throws Error for mu0 <= 0 or mu1 < mu0, Cancelled when `keep_going` returns false.
 AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& model_box,
                                const AutoSizeOptions& options,

@@ -126,12 +126,15 @@ Decomposition decompose(const Mesh& model, const VoxelGrid& grid) {
   d.vertex_broad_part.resize(size_t(model.V.rows()));
   d.vertex_narrow_part.resize(size_t(model.V.rows()));
   d.vertex_narrow_component.resize(size_t(model.V.rows()));
+  d.paper_narrow_parts = candidates;
+  d.vertex_paper_narrow_part.resize(size_t(model.V.rows()));
   for (Eigen::Index v = 0; v < model.V.rows(); ++v) {
     const Eigen::Vector3i c = voxel_of_point(frame, vertex(model, int(v)));
     const size_t id = size_t(frame.index(c.x(), c.y(), c.z()));
     d.vertex_broad_part[size_t(v)] = d.broad_part[id];
     d.vertex_narrow_part[size_t(v)] = d.narrow_part[id];
     d.vertex_narrow_component[size_t(v)] = component[id];
+    d.vertex_paper_narrow_part[size_t(v)] = candidate[id];
   }
   return d;
 }

@@ -26,6 +26,10 @@ struct Decomposition {
   std::vector<int> vertex_broad_part;
   std::vector<int> vertex_narrow_part;
   std::vector<int> vertex_narrow_component;
+  // The paper's P_j^n as it defines them: every group of surface voxels outside the dilated
+  // groups, shell remnants included (Algorithm 1's f, auto_voxel_size.hpp); per vertex (or -1).
+  int paper_narrow_parts = 0;
+  std::vector<int> vertex_paper_narrow_part;
 };
 
 // Groups inner voxels, dilates each group by one layer of surface voxels (26-neighbourhood),
