@@ -450,6 +450,8 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   if (s.result) {
     appendf(out, "status_ec %.3f\ncage_source %s\n", s.result->evaluation.quality, s.result->cage_source.c_str());
     for (int i = 0; i < 2; ++i) appendf(out, "finalist_%d %s\n", i, one_line(ui.finalist_lines[i]).c_str());
+    appendf(out, "auto_rule %s\nvoxel_size %.6g\n", s.result->auto_sized ? s.result->auto_size.rule.c_str() : "-",
+            s.result->voxel_size);
   }
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
   appendf(out, "last_key %d %d\nwant_capture_keyboard %d\ngesture %d\n", g_last_key.key, g_last_key.mods,

@@ -387,6 +387,50 @@ bool number_field(PanelsUi& ui, const char* label, float* v, float speed, float 
   return changed;
 }
 
+// f over Algorithm 1's steps (x: step, y: f), the [mu0, mu1] band shaded, the chosen step ringed
+// and named with the rule that chose it. An infinite f (no inner voxel) sits on the top edge.
+void f_plot(const AutoSizeResult& as, double chosen_size) {
+  const float w = std::max(200.0f, ImGui::GetContentRegionAvail().x), h = 90.0f;
+  const ImVec2 a = ImGui::GetCursorScreenPos(), b(a.x + w, a.y + h);
+  ImGui::InvisibleButton("f_plot", ImVec2(w, h));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  double top = 1.5 * as.mu1;
+  for (const auto& it : as.iterations)
+    if (std::isfinite(it.f)) top = std::max(top, std::min(it.f * 1.1, 4.0 * as.mu1));
+  auto y_of = [&](double f) { return b.y - float(std::min(std::isfinite(f) ? f : top, top) / top) * (h - 4.0f) - 2.0f; };
+  const int n = int(as.iterations.size());
+  auto x_of = [&](int i) { return a.x + 8.0f + (n > 1 ? float(i) / float(n - 1) : 0.5f) * (w - 16.0f); };
+  dl->AddRectFilled(a, b, IM_COL32(30, 30, 34, 255));
+  dl->AddRectFilled(ImVec2(a.x, y_of(as.mu1)), ImVec2(b.x, y_of(as.mu0)), IM_COL32(70, 160, 90, 90));
+  dl->AddRect(a, b, IM_COL32(90, 90, 100, 255));
+  int chosen = -1;
+  for (int i = 0; i < n; ++i) {
+    const AutoSizeIteration& it = as.iterations[size_t(i)];
+    const ImVec2 p(x_of(i), y_of(it.f));
+    if (i > 0) dl->AddLine(ImVec2(x_of(i - 1), y_of(as.iterations[size_t(i) - 1].f)), p, IM_COL32(200, 200, 210, 255));
+    const bool in = it.f >= as.mu0 && it.f <= as.mu1;
+    dl->AddCircleFilled(p, 3.0f, in ? IM_COL32(120, 230, 140, 255) : IM_COL32(220, 220, 230, 255));
+    if (it.voxel_size == chosen_size) chosen = i;
+  }
+  if (chosen >= 0) dl->AddCircle(ImVec2(x_of(chosen), y_of(as.iterations[size_t(chosen)].f)), 6.0f, IM_COL32(255, 200, 60, 255), 0, 2.0f);
+  char band[64];
+  std::snprintf(band, sizeof band, "[%.2f, %.2f]", as.mu0, as.mu1);
+  dl->AddText(ImVec2(a.x + 4.0f, y_of(as.mu1) - ImGui::GetTextLineHeight()), IM_COL32(150, 220, 160, 255), band);
+  if (ImGui::IsItemHovered()) {
+    std::string tip = "f at each step of the search, in order; the green band is [mu0, mu1], the ring the size kept.";
+    for (int i = 0; i < n; ++i) {
+      char line[96];
+      std::snprintf(line, sizeof line, "\n%2d  s_v %.4g  f %.3g%s", i + 1, as.iterations[size_t(i)].voxel_size,
+                    as.iterations[size_t(i)].f, i == chosen ? "  <- kept" : "");
+      tip += line;
+    }
+    ImGui::SetTooltip("%s", tip.c_str());
+  }
+  if (chosen >= 0)
+    ImGui::TextDisabled("kept: step %d, s_v %.4g, f %.3g (%s)", chosen + 1, chosen_size, as.iterations[size_t(chosen)].f,
+                        as.converged ? "paper's rule: the first f in range" : (as.rule + " rule").c_str());
+}
+
 void cage_section(EditorState& s, PanelsUi& ui) {
   CageParams& p = s.params;
   if (!s.model) {
@@ -451,19 +495,20 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   }
   ImGui::SameLine();
   ImGui::TextDisabled(sliding ? "fixed size, on release" : p.auto_size ? "Algorithm 1 picks the size" : "fixed size");
-  // What mu does, and why it may do nothing: when f stayed outside [mu0, mu1] at every size
-  // tried, the search ended on the size whose partial cages held the least volume.
-  std::string mu_help = "Algorithm 1 stops at a voxel size whose f (mean over the narrow parts' boxes of "
-                        "their shortest edge / voxel size) lies in [mu0, mu1].";
+  // What mu does: the search stops at the first size whose f is in [mu0, mu1]; only when none is,
+  // the fallback decides.
+  std::string mu_help = "Algorithm 1 stops at the first voxel size whose f (mean over the narrow parts' boxes of "
+                        "their shortest edge / voxel size) lies in [mu0, mu1]. f < mu0 moves the search coarser, "
+                        "f > mu1 finer: a higher range gives a coarser size (fewer cage vertices), a lower one a finer.";
   if (s.result && s.result->auto_sized && !s.result->auto_size.converged && !s.result->auto_size.iterations.empty()) {
     double lo = 1e300, hi = -1e300;
     for (const auto& it : s.result->auto_size.iterations)
       if (std::isfinite(it.f)) lo = std::min(lo, it.f), hi = std::max(hi, it.f);
     char text[256];
     if (lo <= hi)
-      std::snprintf(text, sizeof text, " Here f was %.3g to %.3g at every size tried, never in range: the size kept is the "
-                    "one whose partial cages hold the least volume. A range reaching into %.3g-%.3g can let it stop there.",
-                    lo, hi, lo, hi);
+      std::snprintf(text, sizeof text, " Here f was %.3g to %.3g at every size tried, never in range: the %s rule "
+                    "picked the size. A range reaching into %.3g-%.3g can let it stop there.",
+                    lo, hi, s.result->auto_size.rule.c_str(), lo, hi);
     else
       std::snprintf(text, sizeof text, " Here no size tried had a finite f (no inner voxels): mu has no effect.");
     mu_help += text;
@@ -479,6 +524,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   number_field(ui, "mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
+  ImGui::TextDisabled(p.auto_size ? "higher mu: coarser size, fewer vertices" : "mu: used by Auto size");
   if (ImGui::Checkbox("delta = voxel size", &p.delta_is_voxel)) request_generation(s);
   if (!p.delta_is_voxel) {
     ImGui::SameLine();
@@ -519,26 +565,19 @@ void cage_section(EditorState& s, PanelsUi& ui) {
 
   if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
     const auto& as = s.result->auto_size;
-    // A step in range is refused when its partial cages hold over 10% more volume than the least
-    // seen up to it (AutoSizeOptions::volume_tolerance): the label said "never in range" then.
-    const int in_range = int(std::count_if(as.iterations.begin(), as.iterations.end(),
-                                           [](const AutoSizeIteration& it) { return it.refused_by_volume; }));
     char state[96];
-    if (as.converged) std::snprintf(state, sizeof state, "converged");
-    else if (in_range > 0) std::snprintf(state, sizeof state, "in range %dx, refused", in_range);  // (the tooltip says why)
-    else std::snprintf(state, sizeof state, "f never in range");
-    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d %s, %s", int(as.iterations.size()),
-                                      in_range > 0 ? "steps" : "iterations", state);
-    wrapped_tooltip(mu_help + " A size whose f is in range is refused when its partial cages hold over 10% more "
-                    "volume than the least seen at the sizes before it (they would give a looser cage): marked "
-                    "'refused' in the table.");
+    if (as.converged) std::snprintf(state, sizeof state, "paper's rule: f in range");
+    else std::snprintf(state, sizeof state, "f never in range: %s rule", as.rule.c_str());
+    ui.auto_rule_line = state;
+    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d steps, %s", int(as.iterations.size()), state);
+    wrapped_tooltip(mu_help);
+    f_plot(as, s.result->voxel_size);
     if (open) {
-      if (ImGui::BeginTable("iters", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+      if (ImGui::BeginTable("iters", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("s_v");
         ImGui::TableSetupColumn("f");
         ImGui::TableSetupColumn("narrow");
         ImGui::TableSetupColumn("inner");
-        ImGui::TableSetupColumn("");
         ImGui::TableHeadersRow();
         for (const AutoSizeIteration& it : as.iterations) {
           ImGui::TableNextRow();
@@ -551,14 +590,13 @@ void cage_section(EditorState& s, PanelsUi& ui) {
           ImGui::Text("%d", it.narrow_parts);
           ImGui::TableNextColumn();
           ImGui::Text("%lld", static_cast<long long>(it.inner_voxels));
-          ImGui::TableNextColumn();
-          if (it.refused_by_volume) ImGui::TextDisabled("refused: volume");
         }
         ImGui::EndTable();
       }
       ImGui::TreePop();
     }
   } else {
+    ui.auto_rule_line.clear();
     ImGui::TextDisabled(s.result ? "Algorithm 1: not run (fixed voxel size)" : "Algorithm 1: no cage yet");
   }
   // The finalists, the kept one first, on two lines that are there (empty) without them: the
