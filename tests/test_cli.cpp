@@ -55,6 +55,11 @@ TEST(Cli, GenerateWritesCageAndReportAndEvaluateAgrees) {
                           "\"encloses\": true", "\"vertices_outside\": 0"})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_EQ(run("evaluate " + cow + " " + cage.string()), 0);
+  // Which rule chose the size (issue 27): cow converges by the paper's rule at the defaults; a
+  // range no f reaches leaves it to the fallback.
+  EXPECT_NE(json.find("\"rule\": \"paper\""), std::string::npos) << json.substr(0, 2000);
+  ASSERT_EQ(run("generate " + cow + " -o " + cage.string() + " --report " + report.string() + " --mu0 100 --mu1 200"), 0);
+  EXPECT_NE(slurp(report).find("\"rule\": \"least volume\""), std::string::npos);
 }
 
 TEST(Cli, CageThatDoesNotEncloseExitsThree) {

@@ -9,6 +9,7 @@
 #include "core/mesh/symmetry_plane.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/mesh/mesh_topology.hpp"
+#include "core/mesh/unit_scale.hpp"
 #include "core/generate/partial_cages.hpp"
 #include "test_shapes.hpp"
 
@@ -255,23 +256,55 @@ TEST(FarPieces, NoClosedModelOfTheCgalDataHasOne) {
   EXPECT_GT(models, 50);
 }
 
-// Bug 3 of issue 25: on creature (the default model) Algorithm 1 ended unconverged with a step
-// whose f was in [mu0, mu1] (the editor's label said "f never in range"). Such a step was refused
-// for its partial volume, and says so: in range, over 10% above the least volume before it.
-TEST(AutoSize, AStepInRangeButRefusedSaysWhy) {
-  const Mesh creature = load_mesh(CAGEKIT_SOURCE_DIR "/assets/creature.off");
-  const AutoSizeOptions opt;
-  const AutoSizeResult r = auto_voxel_size(creature, validated_model_box(creature), opt);
-  double least = INFINITY;
-  int refused = 0;
-  for (const AutoSizeIteration& it : r.iterations) {
-    least = std::min(least, it.partial_volume);
-    const bool in_range = it.f >= opt.mu0 && it.f <= opt.mu1;
-    EXPECT_EQ(it.refused_by_volume, in_range && it.partial_volume > (1.0 + opt.volume_tolerance) * least) << it.voxel_size;
-    refused += it.refused_by_volume;
+// A model as generate_cage searches it: at unit scale, in its box's own frame.
+static std::pair<Mesh, OrientedBox> as_searched(const Mesh& world) {
+  const Mesh scaled = scaled_down(world, unit_scale(world.V));
+  const OrientedBox box = validated_model_box(scaled);
+  OrientedBox own;
+  own.half_extents = box.half_extents;
+  return {world_to_box(box, scaled), own};
+}
+
+// Issue 27: Algorithm 1 as the paper writes it. On real models the search stops at the first
+// step whose f is in [mu0, mu1] (rule "paper"): that step is the last one, and no step before it
+// was in range. A higher range gives a coarser size (f < mu0 moves the search coarser).
+TEST(AutoSize, PaperRuleStopsAtTheFirstStepInRangeAndHigherMuIsCoarser) {
+  for (const char* name : {"dino", "elephant", "camel"}) {
+    const auto [model, box] = as_searched(load_mesh(cgal_model(std::string(name) + ".off")));
+    double previous = 0.0;
+    for (const auto& [mu0, mu1] : {std::pair<double, double>{0.5, 0.8}, {0.8, 1.2}, {1.2, 2.0}}) {
+      AutoSizeOptions opt;
+      opt.mu0 = mu0, opt.mu1 = mu1;
+      const AutoSizeResult r = auto_voxel_size(model, box, opt);
+      ASSERT_TRUE(r.converged) << name << " [" << mu0 << ", " << mu1 << "]";
+      EXPECT_EQ(r.rule, "paper");
+      ASSERT_FALSE(r.iterations.empty());
+      EXPECT_EQ(r.voxel_size, r.iterations.back().voxel_size);
+      for (size_t i = 0; i < r.iterations.size(); ++i) {
+        const bool in_range = r.iterations[i].f >= mu0 && r.iterations[i].f <= mu1;
+        EXPECT_EQ(in_range, i + 1 == r.iterations.size()) << name << " step " << i;
+      }
+      EXPECT_GT(r.voxel_size, previous) << name << " [" << mu0 << ", " << mu1 << "]";
+      previous = r.voxel_size;
+    }
   }
+}
+
+// The extensions act only when no step's f is in range: with [100, 200] none is, and the
+// fallback picks one of the steps, and says so.
+TEST(AutoSize, FallbackDecidesWhenNoStepIsInRange) {
+  const auto [model, box] = as_searched(load_mesh(cgal_model("dino.off")));
+  AutoSizeOptions opt;
+  opt.mu0 = 100.0, opt.mu1 = 200.0;
+  const AutoSizeResult r = auto_voxel_size(model, box, opt);
   EXPECT_FALSE(r.converged);
-  EXPECT_GE(refused, 1) << "creature had a step in range, refused by volume";
+  EXPECT_EQ(r.rule, "least volume");
+  bool listed = false;
+  for (const AutoSizeIteration& it : r.iterations) {
+    EXPECT_FALSE(it.f >= opt.mu0 && it.f <= opt.mu1);
+    listed |= it.voxel_size == r.voxel_size;
+  }
+  EXPECT_TRUE(listed);
 }
 
 // Issue 26's first part: the mirror plane. Cow is symmetric (its best plane's mean distance of
