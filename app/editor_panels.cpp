@@ -522,6 +522,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(100);
   number_field(ui, "mu1", &p.mu1, 0.01f, p.mu0, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+  hook_item(ui, "mu1_field");
   wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
   ImGui::TextDisabled(p.auto_size ? "higher mu: coarser size, fewer vertices" : "mu: used by Auto size");
