@@ -426,9 +426,12 @@ void f_plot(const AutoSizeResult& as, double chosen_size) {
     }
     ImGui::SetTooltip("%s", tip.c_str());
   }
-  if (chosen >= 0)
-    ImGui::TextDisabled("kept: step %d, s_v %.4g, f %.3g (%s)", chosen + 1, chosen_size, as.iterations[size_t(chosen)].f,
-                        as.converged ? "paper's rule: the first f in range" : (as.rule + " rule").c_str());
+  if (chosen >= 0) {
+    char line[160];
+    std::snprintf(line, sizeof line, "kept: step %d, s_v %.4g, f %.3g (%s)", chosen + 1, chosen_size,
+                  as.iterations[size_t(chosen)].f, as.converged ? "paper's rule: the first f in range" : (as.rule + " rule").c_str());
+    text_at_spaces(&ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], line);
+  }
 }
 
 void cage_section(EditorState& s, PanelsUi& ui) {
