@@ -528,7 +528,6 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   hook_item(ui, "mu1_field");
   wrapped_tooltip(mu_help);
   if (ImGui::IsItemDeactivatedAfterEdit() && p.auto_size) request_generation(s);
-  ImGui::TextDisabled(p.auto_size ? "higher mu: coarser size, fewer vertices" : "mu: used by Auto size");
   if (ImGui::Checkbox("delta = voxel size", &p.delta_is_voxel)) request_generation(s);
   if (!p.delta_is_voxel) {
     ImGui::SameLine();
@@ -574,9 +573,11 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     else std::snprintf(state, sizeof state, "f never in range: %s rule", as.rule.c_str());
     ui.auto_rule_line = state;
     const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d steps, %s", int(as.iterations.size()), state);
+    hook_item(ui, "auto_iters");
     wrapped_tooltip(mu_help);
-    f_plot(as, s.result->voxel_size);
-    if (open) {
+    if (open) {  // (folded by default: the sections below keep their place)
+      ImGui::TextDisabled("higher mu: coarser size, fewer vertices");
+      f_plot(as, s.result->voxel_size);
       if (ImGui::BeginTable("iters", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("s_v");
         ImGui::TableSetupColumn("f");

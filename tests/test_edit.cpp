@@ -253,7 +253,21 @@ TEST(PosedEdit, SplittingAnEdgeOfAPosedCageKeepsTheDeformedModel) {
     BindOptions o;
     o.coordinates = kind;
     const Points before = CageDeformer(rest, model.V, o).deform(posed);
-    for (int f : {0, 17, 101}) {  // edges in the moved part, the still part, and between
+    // Edges in the moved part, the still part, and between (found by where their faces lie: the
+    // cage's face count follows the auto size).
+    std::vector<int> faces;
+    for (int side : {3, 0, 1}) {  // corners on the +x side: all three, none, some
+      for (Eigen::Index f = 0; f < rest.F.rows(); ++f) {
+        int moved = 0;
+        for (int k = 0; k < 3; ++k) moved += posed(rest.F(f, k), 0) != rest.V(rest.F(f, k), 0);
+        if (side == 1 ? moved == 1 || moved == 2 : moved == side) {
+          faces.push_back(int(f));
+          break;
+        }
+      }
+    }
+    ASSERT_EQ(faces.size(), 3u);
+    for (int f : faces) {
       const EditResult split = split_edge(rest, rest.F(f, 0), rest.F(f, 1));
       const Points posed_after = apply_vertex_map(posed, split.map);
       const Points after = CageDeformer(split.cage, model.V, o).deform(posed_after);
