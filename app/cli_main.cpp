@@ -36,7 +36,7 @@ const char* kUsage =
     "usage:\n"
     "  cagekit-cli generate MESH -o CAGE.(obj|off|ply|stl) [--voxel-size S | --resolution N | --auto]\n"
     "                       [--mu0 A --mu1 B] [--delta D] [--max-vertices N] [--union corefine|nef] [--no-refine]\n"
-    "                       [--no-tighten] [--drop-far-pieces] [--report R.json]\n"
+    "                       [--no-tighten] [--drop-far-pieces] [--symmetry auto|off|x|y|z] [--report R.json]\n"
     "  cagekit-cli evaluate MESH CAGE [--report R.json]\n"
     "  cagekit-cli deform MESH CAGE DEFORMED_CAGE -o OUT.(obj|off|ply|stl) [--coordinates mvc|green]\n"
     "                       [--report R.json]\n"
@@ -63,6 +63,9 @@ const char* kHelp =
     "    --no-tighten            keep the method's own cage (no tightened wrap)\n"
     "    --drop-far-pieces       cage the model without pieces far from the rest (stray triangles,\n"
     "                            outliers; they are always reported)\n"
+    "    --symmetry auto|off|x|y|z  a cage exactly mirror-symmetric across the model's plane (auto:\n"
+    "                            when the model is symmetric), across the plane normal to a world\n"
+    "                            axis (x, y, z: always), or not (off, the default: looser today)\n"
     "    --report R.json         write the stages, timings, E_c and checks as JSON\n"
     "  evaluate MESH CAGE        E_c, volume ratio and the checks of any closed cage\n"
     "    --report R.json         write them as JSON\n"
@@ -216,6 +219,15 @@ int run_generate(int argc, char** argv) {
     else if (a == "--no-refine") opt.refine = false;
     else if (a == "--no-tighten") opt.tighten = false;
     else if (a == "--drop-far-pieces") opt.drop_far_pieces = true;
+    else if (a == "--symmetry") {
+      const std::string m = value();
+      if (m == "auto") opt.symmetry = SymmetryMode::Auto;
+      else if (m == "off") opt.symmetry = SymmetryMode::Off;
+      else if (m == "x") opt.symmetry = SymmetryMode::X;
+      else if (m == "y") opt.symmetry = SymmetryMode::Y;
+      else if (m == "z") opt.symmetry = SymmetryMode::Z;
+      else throw UsageError("--symmetry takes auto, off, x, y or z, got '" + m + "'");
+    }
     else if (a == "--union") {
       const std::string m = value();
       if (m == "corefine") opt.union_method = UnionMethod::Corefine;
@@ -265,7 +277,12 @@ int run_generate(int argc, char** argv) {
               mesh_path.c_str(), model.info.vertices, e.cage_vertices, e.cage_faces, result.voxel_size,
               g.x(), g.y(), g.z(), !result.auto_sized ? "" : result.auto_finalists.empty() ? ", auto" : ", auto, better of 2 sizes", result.parts.broad_parts,
               result.parts.narrow_parts, result.union_path.c_str(),
-              result.cage_source == "voxels" ? "" : ("; cage from the " + result.cage_source).c_str(),
+              (std::string(result.cage_source == "voxels" ? "" : "; cage from the " + result.cage_source) +
+               (result.symmetry.symmetric_cage ? "; symmetric (" + std::to_string(result.symmetry.pairs.size()) +
+                                                     " pairs, " + std::to_string(result.symmetry.on_plane.size()) +
+                                                     " on the plane)"
+                                               : ""))
+                  .c_str(),
               measure_text("E_c", e.quality).c_str(), total,
               (std::string(e.checks.all_pass() ? "all checks pass" : "CHECK FAILED: " + e.checks.failures()) +
                (result.far_pieces.empty() ? ""
@@ -280,6 +297,9 @@ int run_generate(int argc, char** argv) {
       std::fprintf(stderr, "cagekit-cli: warning: %s: the cage encloses it too, over the whole span; "
                    "--drop-far-pieces cages the rest\n", pieces.c_str());
   }
+  if (opt.symmetry != SymmetryMode::Auto && opt.symmetry != SymmetryMode::Off && !result.symmetry.symmetric_cage)
+    std::fprintf(stderr, "cagekit-cli: warning: no symmetric cage: %s; the cage is not symmetric\n",
+                 result.symmetry.reason.c_str());
   if (!result.vertex_budget_met && (!opt.refine || opt.delta < 0.0))
     std::fprintf(stderr, "cagekit-cli: warning: the cage has %d vertices, over the budget of %d: refinement is off "
                  "(--no-refine or a negative --delta), so the budget does not apply\n", e.cage_vertices, opt.max_cage_vertices);

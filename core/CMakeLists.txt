@@ -30,6 +30,7 @@ add_library(core STATIC
   generate/wrap_model.cpp      # CGAL (alpha_wrap_3)
   generate/tighten_cage.cpp
   generate/auto_voxel_size.cpp
+  generate/symmetric_cage.cpp   # CGAL (clip): a cage cut at a plane, one half mirrored
   generate/generate_cage.cpp
   # edit/: edits of a cage as a mesh, with vertex maps; mirror partners
   edit/cage_edit.cpp

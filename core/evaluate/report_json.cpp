@@ -88,6 +88,22 @@ void write_quality(Json& j, const Evaluation& e) {
   write_checks(j, e.checks);
 }
 
+// The plane as {normal, offset}: its points p have normal . p = offset.
+void write_symmetry(Json& j, const SymmetryResult& s) {
+  j.open("symmetry");
+  if (s.measured) {
+    j.open("plane").vec("normal", s.plane.plane.normal).num("offset", s.plane.plane.normal.dot(s.plane.plane.point)).close();
+    j.num("asymmetry_max", s.plane.max).num("asymmetry_mean", s.plane.mean).boolean("model_symmetric", s.plane.symmetric);
+  }
+  j.boolean("symmetric_cage", s.symmetric_cage);
+  if (!s.reason.empty()) j.str("reason", s.reason);
+  j.open("pairs", '[');
+  for (const auto& p : s.pairs) j.open(nullptr, '[').integer(nullptr, p[0]).integer(nullptr, p[1]).close(']');
+  j.close(']').open("on_plane", '[');
+  for (const int v : s.on_plane) j.integer(nullptr, v);
+  j.close(']').close();
+}
+
 }  // namespace
 
 std::string generation_report_json(const ModelInfo& model, const CageResult& r, double total_ms) {
@@ -119,6 +135,7 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
   for (const FarPiece& p : r.far_pieces)
     j.open().integer("vertices", p.vertices).num("size", p.size).num("distance", p.distance).close();
   j.close(']').boolean("far_pieces_dropped", r.far_pieces_dropped);
+  write_symmetry(j, r.symmetry);
   if (r.max_cage_vertices > 0)
     j.open("vertex_budget").integer("max", r.max_cage_vertices).boolean("met", r.vertex_budget_met).close();
   if (!r.union_fallback_reason.empty()) j.str("union_fallback_reason", r.union_fallback_reason);

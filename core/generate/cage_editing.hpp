@@ -385,6 +385,8 @@ class SafeCageEditor {
   int refused = 0;
   // > 0: a moved or new face whose smallest angle has a smaller sine is refused (no slivers).
   double min_angle_sine = 0.0;
+  const ModelClearance& model() const { return model_; }
+  double min_area2() const { return min_area2_; }
 
   // v moves to `target`; `vanishing` is the collapsed halfedge (v -> w, target = w's position)
   // or invalid for a plain move. `probe` >= 1 tests the swept region as if v went probe times

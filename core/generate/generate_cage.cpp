@@ -1,5 +1,6 @@
 #include "core/generate/generate_cage.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "core/mesh/cage_checks.hpp"
 #include "core/generate/convex_hull_cage.hpp"
+#include "core/generate/symmetric_cage.hpp"
 #include "core/mesh/mesh_topology.hpp"
 #include "core/mesh/model_clearance.hpp"
 #include "core/mesh/unit_scale.hpp"
@@ -270,8 +272,10 @@ SharedClearance clearance_of(const Mesh& model) {
 }
 
 // `clearance`: of `model`, ready by the time the wrap is (built meanwhile on another thread).
+// `mirror_axis` >= 0: the model is symmetric across the plane where that coordinate is 0; the
+// wrap is cut there and a half mirrored, then tightened in mirror mode: an exactly symmetric cage.
 TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int target, const SharedClearance& clearance,
-                              const std::function<bool()>& keep_going) {
+                              const std::function<bool()>& keep_going, int mirror_axis) {
   TightCandidate c;
   Stopwatch clock;
   const double diag = bounding_diagonal(model.V);
@@ -281,29 +285,77 @@ TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int
   } catch (const Error&) {
     return c;
   }
+  if (mirror_axis >= 0) {
+    std::optional<MirroredCage> cut = mirrored_half(wrap, +1, mirror_axis);
+    if (!cut) return c;
+    wrap = std::move(cut->cage);
+  }
   c.wrap_ms = clock.lap();
   TightenOptions t;
   t.max_vertices = target;
   t.sweeps = opt.tighten_sweeps;
   t.margin = 1e-4 * diag;
   t.keep_going = keep_going;
+  t.mirror_axis = mirror_axis;
   c.cage = tighten_cage(wrap, model.V, *clearance.get(), t, &c.stats);
+  if (mirror_axis >= 0 && !exact_mirror_pairing(c.cage, mirror_axis)) c.cage = Mesh();  // not expected: no candidate
   c.tighten_ms = clock.lap();
   return c;
+}
+
+// Symmetric generation (mirror_x): `pca`, the PCA box of a model symmetric across x = 0, with its
+// axis nearest x made exactly +-x, the others exactly in the plane, its centre on the plane and its
+// extents remeasured. Box coordinates then mirror exactly (one coordinate negated, the others
+// equal bit for bit). `axis`: that coordinate.
+OrientedBox mirror_aligned_box(const OrientedBox& pca, const Points& V, int& axis) {
+  axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(pca.axes(0, k)) > std::abs(pca.axes(0, axis))) axis = k;
+  OrientedBox box;
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;  // cyclic: col(j) = col(axis) x col(i) is right-handed
+  box.axes.col(axis) = Vec3(pca.axes(0, axis) < 0 ? -1.0 : 1.0, 0.0, 0.0);
+  Vec3 u = pca.axes.col(i);
+  u.x() = 0.0;
+  if (!(u.norm() > 0.0)) u = Vec3::UnitY();
+  box.axes.col(i) = u.normalized();
+  box.axes.col(j) = box.axes.col(axis).cross(box.axes.col(i));
+  box.center = pca.center;
+  box.center.x() = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {  // centred along i and j, then measured
+    Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+    for (Eigen::Index v = 0; v < V.rows(); ++v) {
+      const Vec3 b = box.axes.transpose() * (V.row(v).transpose() - box.center);
+      lo = lo.cwiseMin(b), hi = hi.cwiseMax(b);
+    }
+    if (pass == 0) {
+      box.center += box.axes.col(i) * (0.5 * (lo[i] + hi[i])) + box.axes.col(j) * (0.5 * (lo[j] + hi[j]));
+      box.center.x() = 0.0;
+    } else {
+      box.half_extents = 0.5 * (hi - lo);
+      box.half_extents[axis] = std::max(hi[axis], -lo[axis]);
+    }
+  }
+  return box;
 }
 
 }  // namespace
 
 namespace {
 
-// generate_cage on a model whose largest coordinate is about 1 (see unit_scale.hpp).
-CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions& opt, const ProgressCallback& progress) {
+// generate_cage on a model whose largest coordinate is about 1 (see unit_scale.hpp). `mirror_x`:
+// the model is exactly symmetric across x = 0; its box is aligned to the plane
+// (mirror_aligned_box) and the tightened wrap is symmetric (tightened_wrap); the method's cage,
+// if kept, is not.
+CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions& opt, const ProgressCallback& progress,
+                                  bool mirror_x = false) {
   auto step = [&](double fraction, const char* stage) {
     if (progress && !progress(fraction, stage)) throw Cancelled();
   };
   Stopwatch clock, total;
   CageResult r;
-  const OrientedBox world_box = validated_model_box(world_model);
+  int mirror_axis = -1;
+  const OrientedBox world_box = mirror_x ? mirror_aligned_box(validated_model_box(world_model), world_model.V, mirror_axis)
+                                         : validated_model_box(world_model);
   // The method runs in the box's own frame (box coordinates): a rotated or moved model is the
   // same model there but for rounding, where in world coordinates rounding decided near ties
   // (voxel planes a little tilted, folds seen or not by exact predicates) differently in every
@@ -326,7 +378,7 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
     const SharedClearance ready = clearance.get_future().share();
     tight_run = std::async(std::launch::async, [&, ready] {
       try {
-        return tightened_wrap(model, opt, opt.max_cage_vertices, ready, tight_keep_going);
+        return tightened_wrap(model, opt, opt.max_cage_vertices, ready, tight_keep_going, mirror_axis);
       } catch (const Cancelled&) {  // the method failed or was cancelled
         return TightCandidate{};
       } catch (const std::exception&) {  // no candidate: the method's cage is kept
@@ -451,7 +503,7 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
       r.method_volume = std::abs(signed_volume(r.cage));
       try {
         tight = tightened_wrap(model, opt, r.tighten_target, clearance_of(model),
-                               [&] { return !progress || progress(0.85, "tightening"); });
+                               [&] { return !progress || progress(0.85, "tightening"); }, mirror_axis);
       } catch (const Error&) {  // no candidate: the method's cage is kept
       }
     }
@@ -518,6 +570,101 @@ void scale_result(CageResult& r, double unit) {
   r.evaluation.cage_volume *= cube;
 }
 
+// The plane generate_cage mirrors across, or why none (options.symmetry, the model at unit scale).
+SymmetryResult symmetry_of(const Mesh& model, SymmetryMode mode) {
+  SymmetryResult s;
+  if (mode == SymmetryMode::Off) return s;
+  if (model.F.rows() == 0) {
+    s.reason = "a point cloud has no surface to mirror";
+    return s;
+  }
+  s.measured = true;
+  if (mode == SymmetryMode::Auto) {
+    s.plane = find_symmetry_plane(model);
+    if (!s.plane.symmetric) {
+      std::ostringstream why;
+      why << "the model is not symmetric (mean asymmetry " << s.plane.mean << " of its diagonal, over "
+          << kSymmetricMean << ")";
+      s.reason = why.str();
+    }
+    return s;
+  }
+  const int axis = mode == SymmetryMode::X ? 0 : mode == SymmetryMode::Y ? 1 : 2;
+  const MirrorPlane seed = axis_mirror_plane(model.V, axis);
+  s.plane = refine_symmetry_plane(model, seed);
+  if (std::abs(s.plane.plane.normal.dot(seed.normal)) < std::cos(10.0 * M_PI / 180.0))
+    s.plane = refine_symmetry_plane(model, seed, 5000, 0);  // refinement turned away: the axis's own
+  return s;
+}
+
+// The symmetric cage of `model` (unit scale) across `sym.plane`: the cage of the model and its
+// mirror image, made in the plane's frame, cut there and one half mirrored (mirrored_half; the
+// half giving the smaller valid cage). Sets `sym`; nullopt (with sym.reason) when no half gives a
+// valid cage or none within the budget.
+std::optional<CageResult> symmetric_at_unit_scale(const Mesh& model, const GenerateOptions& opt, SymmetryResult& sym,
+                                                  const ProgressCallback& progress) {
+  Stopwatch total;
+  const OrientedBox frame = mirror_plane_frame(sym.plane.plane);
+  const Mesh both = with_mirror_image(world_to_box(frame, model));
+  GenerateOptions inner = opt;
+  inner.evaluate = false;
+  inner.tighten_max_faces_without_budget = int(std::min<int64_t>(INT32_MAX, 2 * int64_t(opt.tighten_max_faces_without_budget)));
+  CageResult r;
+  std::optional<MirroredCage> best;
+  for (int pass = 0; pass < kSymmetricPasses; ++pass) {
+    try {
+      r = generate_at_unit_scale(both, inner, progress, true);
+    } catch (const Error& e) {
+      sym.reason = std::string("the cage of the model and its mirror image failed: ") + e.what();
+      return std::nullopt;
+    }
+    // The tightened wrap is symmetric already; the method's cage is cut and a half mirrored.
+    best = exact_mirror_pairing(r.cage);
+    if (best && !check_cage(best->cage, both).all_pass()) best.reset();
+    for (const int side : {+1, -1}) {
+      if (r.cage_source == "tightened wrap") break;
+      std::optional<MirroredCage> m = mirrored_half(r.cage, side);
+      if (!m || !check_cage(m->cage, both).all_pass()) continue;
+      if (!best || std::abs(signed_volume(m->cage)) < std::abs(signed_volume(best->cage))) best = std::move(m);
+    }
+    if (!best) {
+      sym.reason = "neither half of the cage of the model and its mirror image, mirrored, is a valid cage";
+      return std::nullopt;
+    }
+    const int over = int(best->cage.V.rows()) - opt.max_cage_vertices;
+    if (opt.max_cage_vertices <= 0 || over <= 0) break;
+    if (pass + 1 == kSymmetricPasses || inner.max_cage_vertices - over < 4) {
+      std::ostringstream why;
+      why << "no symmetric cage within the budget of " << opt.max_cage_vertices << " vertices (the nearest has "
+          << best->cage.V.rows() << ")";
+      sym.reason = why.str();
+      return std::nullopt;
+    }
+    inner.max_cage_vertices -= over;  // the cut's plane vertices: aim lower by the excess
+  }
+
+  r.model_box.center = frame.center + frame.axes * r.model_box.center;
+  r.model_box.axes = frame.axes * r.model_box.axes;
+  frame_to_world(frame, r.grid, r.parts);
+  r.initial_cage = box_to_world(frame, r.initial_cage);
+  r.cage = box_to_world(frame, best->cage);
+  r.max_cage_vertices = std::max(0, opt.max_cage_vertices);
+  r.vertex_budget_met = r.max_cage_vertices == 0 || r.cage.V.rows() <= r.max_cage_vertices;
+  sym.symmetric_cage = true;
+  sym.pairs = std::move(best->pairs);
+  sym.on_plane = std::move(best->on_plane);
+  if (opt.evaluate) {
+    Stopwatch check;
+    // As generate_at_unit_scale: E_c in the model box's frame, the checks on what is returned.
+    const OrientedBox box = validated_model_box(model);
+    r.evaluation = evaluate_quality(world_to_box(box, r.cage), measure_model(world_to_box(box, model)));
+    r.evaluation.checks = check_cage(r.cage, model);
+    r.ms.evaluate = check.lap();
+  }
+  r.ms.total = total.lap();
+  return r;
+}
+
 }  // namespace
 
 CageResult generate_cage(const Mesh& model, const GenerateOptions& options, const ProgressCallback& progress) {
@@ -549,8 +696,14 @@ CageResult generate_cage(const Mesh& model, const GenerateOptions& options, cons
   GenerateOptions opt = options;
   opt.voxel_size /= unit;
   if (opt.delta > 0.0) opt.delta /= unit;
-  CageResult r = generate_at_unit_scale(scaled, opt, progress);
+  SymmetryResult symmetry = symmetry_of(scaled, options.symmetry);
+  std::optional<CageResult> symmetric;
+  if (symmetry.measured && symmetry.reason.empty())
+    symmetric = symmetric_at_unit_scale(scaled, opt, symmetry, progress);
+  CageResult r = symmetric ? std::move(*symmetric) : generate_at_unit_scale(scaled, opt, progress);
   scale_result(r, unit);
+  r.symmetry = std::move(symmetry);
+  r.symmetry.plane.plane.point *= unit;
   r.far_pieces = split.far;
   for (FarPiece& p : r.far_pieces) p.size *= model_unit, p.distance *= model_unit;
   r.far_pieces_dropped = drop;

@@ -1,6 +1,7 @@
 // The whole method, stage by stage: model -> voxels -> parts -> partial cages -> union -> refine.
 // Every intermediate result is kept for the viewer's layers and the report.
 #pragma once
+#include <array>
 #include <functional>
 #include <string>
 
@@ -13,10 +14,21 @@
 #include "core/generate/tighten_cage.hpp"
 #include "core/generate/voxel_grid.hpp"
 #include "core/mesh/far_pieces.hpp"
+#include "core/mesh/symmetry_plane.hpp"
 
 namespace cagekit {
 
-constexpr int kBudgetPasses = 10;  // see GenerateOptions::max_cage_vertices
+constexpr int kBudgetPasses = 10;
+constexpr int kSymmetricPasses = 4;  // see CageResult::symmetry  // see GenerateOptions::max_cage_vertices
+
+// Symmetric cages (symmetric_cage.hpp). Off by default: at a vertex count a symmetric cage is
+// looser today (cow at 102 vertices: volume ratio 1.37 against 1.23), since every corner of its
+// section by the plane costs a plane vertex where an asymmetric cage's edges cross the plane for
+// free. Auto: when the model is symmetric (find_symmetry_plane).
+// X, Y, Z: across the plane normal to that world axis through the model's bounding-box centre,
+// refined (refine_symmetry_plane) unless that turns it over 10 degrees, whether or not the model
+// is symmetric. Off: never, and nothing is measured.
+enum class SymmetryMode { Auto, Off, X, Y, Z };
 
 struct GenerateOptions {
   double voxel_size = 0.0;   // > 0: fixed voxel edge length (model units)
@@ -51,6 +63,17 @@ struct GenerateOptions {
   // Pieces of the model far from the rest (far_pieces.hpp) are always reported; true: the cage
   // encloses the rest only (and is checked against it).
   bool drop_far_pieces = false;
+  SymmetryMode symmetry = SymmetryMode::Off;
+};
+
+// What symmetric generation found and made (model units, world coordinates).
+struct SymmetryResult {
+  bool measured = false;        // a plane was looked for (not Off, a model with faces)
+  SymmetryPlane plane;          // the model's plane and its asymmetry (see symmetry_plane.hpp)
+  bool symmetric_cage = false;  // the cage is exactly mirror-symmetric across plane.plane
+  std::string reason;           // why not, when measured and not symmetric_cage
+  std::vector<std::array<int, 2>> pairs;  // cage vertices that are each other's mirror images
+  std::vector<int> on_plane;              // cage vertices on the plane (their own images)
 };
 
 struct StageTimings {  // milliseconds; with two auto-size finalists, stages sum both runs
@@ -94,6 +117,11 @@ struct CageResult {
   Evaluation evaluation;      // E_c and checks of `cage` (when options.evaluate)
   std::vector<FarPiece> far_pieces;  // pieces of the model far from the rest (model units)
   bool far_pieces_dropped = false;   // the cage encloses the model without them (drop_far_pieces)
+  // A symmetric cage encloses the model and its mirror image (checked); its vertex count, pairs
+  // two each and plane vertices one, is what the budget limits. With a budget the cut at the
+  // plane adds vertices, so the target is lowered by the excess and the run repeated (at most
+  // kSymmetricPasses runs); a symmetric cage still over the budget gives way to today's cage.
+  SymmetryResult symmetry;
   StageTimings ms;
 };
 

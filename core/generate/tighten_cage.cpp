@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "core/generate/cage_editing.hpp"
@@ -20,6 +21,61 @@ void corners(const OMesh& m, OMesh::FaceHandle f, Vec3* c) {
   for (auto v : m.fv_range(f)) c[k++] = pos(m, v);
 }
 
+// Mirror mode (TightenOptions::mirror_axis): the cage stays exactly symmetric across the plane
+// where coordinate `axis` is 0. Every edit is followed by its mirror image (partner vertices,
+// the partner edge), tested after the first one is made; a refused image undoes the first (moves
+// and flips), or, for collapses, the image is tried first on a copy. Plane vertices move in the
+// plane; an edit that is its own image (a plane vertex's move, a collapse along a plane edge or
+// of a vertex into its partner, a flip of an edge that is its own image) is made once.
+struct Mirror {
+  int axis = -1;             // < 0: off
+  std::vector<int> partner;  // per vertex: its mirror image (itself on the plane)
+  bool on() const { return axis >= 0; }
+  Vec3 image(Vec3 p) const {
+    p[axis] = -p[axis];
+    return p;
+  }
+  VH partner_of(VH v) const { return VH(partner[size_t(v.idx())]); }
+  bool on_plane(const OMesh& m, VH v) const { return m.point(v)[axis] == 0.0; }
+  // The partner map of an exactly symmetric mesh; false when some vertex has no image.
+  bool pair_up(const OMesh& m) {
+    std::map<std::array<double, 3>, int> at;
+    for (auto v : m.vertices()) at[{m.point(v)[0], m.point(v)[1], m.point(v)[2]}] = v.idx();
+    partner.assign(m.n_vertices(), -1);
+    for (auto v : m.vertices()) {
+      std::array<double, 3> k{m.point(v)[0], m.point(v)[1], m.point(v)[2]};
+      k[size_t(axis)] = -k[size_t(axis)];
+      const auto it = at.find(k);
+      if (it == at.end()) return false;
+      partner[size_t(v.idx())] = it->second;
+    }
+    return true;
+  }
+  // A collapse into a plane vertex or into v0's partner puts the merged vertex on the plane.
+  bool pins(const OMesh& m, HH h) const {
+    const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
+    return on() && (on_plane(m, v1) || partner_of(v0) == v1);
+  }
+  // The collapse h with the merged vertex at x is one a symmetric cage can make: no plane vertex
+  // into one off it, and a merged vertex on the plane when pinned, else on v1's side.
+  bool collapse_ok(const OMesh& m, HH h, const Vec3& x) const {
+    if (!on()) return true;
+    const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
+    if (pins(m, h)) return x[axis] == 0.0;
+    if (on_plane(m, v0)) return false;
+    return (x[axis] > 0.0) == (m.point(v1)[axis] > 0.0) && x[axis] != 0.0;
+  }
+  // The collapse h needs its image made too (not its own image).
+  bool needs_image(const OMesh& m, HH h) const {
+    return on() && !(on_plane(m, m.from_vertex_handle(h)) || partner_of(m.from_vertex_handle(h)) == m.to_vertex_handle(h));
+  }
+  bool keeps_side(const OMesh& m, VH v, const Vec3& target) const {
+    if (!on()) return true;
+    const double c = m.point(v)[axis];
+    return c == 0.0 ? target[axis] == 0.0 : (target[axis] > 0.0) == (c > 0.0) && target[axis] != 0.0;
+  }
+};
+
 // Minus the gradient of the cage's volume with respect to v's position (sum of the areas times
 // normals of its faces, over 2): the direction in which moving v removes the most volume.
 Vec3 inward_direction(const OMesh& m, VH v) {
@@ -36,9 +92,12 @@ Vec3 inward_direction(const OMesh& m, VH v) {
 // Moves v along `dir` as far as the editor allows, up to `reach`: the shortest step first (most
 // vertices already rest on the model), then bisection between the longest step allowed and the
 // shortest refused. Every tested position keeps `margin` more room. Returns whether v moved.
-bool move_inward(OMesh& m, SafeCageEditor& editor, VH v, const Vec3& dir, double reach, double margin) {
+bool move_inward(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const Vec3& dir, double reach,
+                 double margin) {
   const Vec3 p0 = pos(m, v);
-  auto allowed = [&](double t) { return editor.allows(v, p0 + t * dir, HH(), (t + margin) / t); };
+  auto allowed = [&](double t) {
+    return mirror.keeps_side(m, v, p0 + t * dir) && editor.allows(v, p0 + t * dir, HH(), (t + margin) / t);
+  };
   double good = reach / 64.0, bad = reach;
   if (!allowed(good)) return false;
   if (allowed(bad)) good = bad;
@@ -179,7 +238,8 @@ struct Placement {
 // on or outside the plane of every face around v0 and v1 (then the new surface stays outside
 // the old one near the edge), within a box of the two stars grown by half its size. Volumes are
 // taken relative to the edge's midpoint (the LP in coordinates about it: better conditioned).
-Placement place_collapse(const OMesh& m, HH h, std::vector<double>& rows, std::vector<double>& rhs) {
+// `pin_axis` >= 0: x on the plane where that coordinate is 0 (mirror mode).
+Placement place_collapse(const OMesh& m, HH h, std::vector<double>& rows, std::vector<double>& rhs, int pin_axis = -1) {
   const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
   const Vec3 mid = 0.5 * (pos(m, v0) + pos(m, v1));
   rows.clear();
@@ -212,11 +272,13 @@ Placement place_collapse(const OMesh& m, HH h, std::vector<double>& rows, std::v
     }
   const Vec3 grow = 0.5 * (hi - lo);
   lo -= grow, hi += grow;
+  if (pin_axis >= 0) lo[pin_axis] = hi[pin_axis] = -mid[pin_axis];
   Placement p;
   double x[3];
   p.feasible = minimize_linear(3, rows, rhs, gradient.data(), lo.data(), hi.data(), x);
   if (!p.feasible) return p;
   p.x = mid + Vec3(x[0], x[1], x[2]);
+  if (pin_axis >= 0) p.x[pin_axis] = 0.0;
   p.added_volume = gradient.dot(p.x - mid) - old_volume;
   return p;
 }
@@ -225,11 +287,14 @@ Placement place_collapse(const OMesh& m, HH h, std::vector<double>& rows, std::v
 // farthest of its halvings down to a sixteenth, or not at all. The shortest step is tested first:
 // where it is refused (a vertex resting on the model, the common case late on) the longer ones
 // almost always are too, so such a vertex costs one test. Returns whether v moved.
-bool move_toward(OMesh& m, SafeCageEditor& editor, VH v, const Vec3& goal, double margin) {
+bool move_toward(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const Vec3& goal, double margin) {
   const Vec3 p0 = pos(m, v);
   const double len = (goal - p0).norm();
   if (!(len > 1e-3 * margin)) return false;
-  auto allowed = [&](double t) { return editor.allows(v, p0 + t * (goal - p0), HH(), (t * len + margin) / (t * len)); };
+  auto allowed = [&](double t) {
+    const Vec3 target = p0 + t * (goal - p0);
+    return mirror.keeps_side(m, v, target) && editor.allows(v, target, HH(), (t * len + margin) / (t * len));
+  };
   constexpr double kShortest = 1.0 / 16;
   if (!allowed(kShortest)) return false;
   double t = 1.0;
@@ -272,27 +337,55 @@ double mean_edge_length(const OMesh& m) {
 
 // v to its volume-optimal position, or as far towards it as allowed, or else along its inward
 // direction. Returns whether v moved.
-bool relocate(OMesh& m, SafeCageEditor& editor, VH v, const PointGrid& grid, double margin, std::vector<double>& rows,
-              std::vector<double>& rhs) {
+// Moves v and, in mirror mode, its partner to the image (or neither).
+bool relocate(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const PointGrid& grid, double margin,
+              std::vector<double>& rows, std::vector<double>& rhs);
+bool relocate_one(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const PointGrid& grid, double margin,
+                  std::vector<double>& rows, std::vector<double>& rhs) {
   double reach = 0.0;
   int n = 0;
   for (auto u : m.vv_range(v)) reach += (pos(m, u) - pos(m, v)).norm(), ++n;
   reach = n > 0 ? 0.5 * reach / n : 0.0;
   if (!(reach > 0.0)) return false;
-  const Vec3 goal = volume_optimal_position(pos(m, v), fan_edges(m, v), reach, margin, grid, rows, rhs);
-  const Vec3 dir = inward_direction(m, v);
+  Vec3 goal = volume_optimal_position(pos(m, v), fan_edges(m, v), reach, margin, grid, rows, rhs);
+  Vec3 dir = inward_direction(m, v);
+  if (mirror.on() && mirror.on_plane(m, v)) {  // within the plane (goal and dir projected)
+    goal[mirror.axis] = 0.0;
+    dir[mirror.axis] = 0.0;
+    dir = dir.squaredNorm() > 0.0 ? Vec3(dir.normalized()) : Vec3::Zero();
+  }
   // The volume is linear in v's position: a move removes volume when it has a part along dir
   // (v itself may break the linearised constraints, so the optimum may lie uphill).
-  return ((goal - pos(m, v)).dot(dir) > 0.0 && move_toward(m, editor, v, goal, margin)) ||
-         (dir.squaredNorm() > 0.0 && move_inward(m, editor, v, dir, reach, margin));
+  return ((goal - pos(m, v)).dot(dir) > 0.0 && move_toward(m, editor, mirror, v, goal, margin)) ||
+         (dir.squaredNorm() > 0.0 && move_inward(m, editor, mirror, v, dir, reach, margin));
+}
+
+bool relocate(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const PointGrid& grid, double margin,
+              std::vector<double>& rows, std::vector<double>& rhs) {
+  const Vec3 p0 = pos(m, v);
+  if (!relocate_one(m, editor, mirror, v, grid, margin, rows, rhs)) return false;
+  if (!mirror.on() || mirror.partner_of(v) == v) return true;
+  const VH w = mirror.partner_of(v);
+  const Vec3 target = mirror.image(pos(m, v));
+  auto set = [&](VH u, const Vec3& p) {
+    editor.before_change(u);
+    m.set_point(u, {p.x(), p.y(), p.z()});
+    editor.after_change(u);
+  };
+  if (editor.allows(w, target, HH())) {
+    set(w, target);
+    return true;
+  }
+  set(v, p0);  // the image refused: v goes back
+  return false;
 }
 
 // Collapses, least added volume first, until the cage has `target` vertices or no collapse is
 // allowed; each merged vertex is then relocated (see relocate). A collapse changes the
 // placements of the ring's other edges too: their queue entries keep the older cost, and a
 // placement is computed anew when an edge comes up.
-void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen::Index target, double volume_step,
-                 const TightenOptions& opt, TightenStats& s, const Points& model_vertices) {
+void collapse_to(OMesh& m, SafeCageEditor& editor, Mirror& mirror, Eigen::Index& vertices, Eigen::Index target,
+                 double volume_step, const TightenOptions& opt, TightenStats& s, const Points& model_vertices) {
   const Stopwatch clock(s.collapse_ms);
   std::vector<double> rows, rhs;
   Vec3 placed;
@@ -300,34 +393,75 @@ void collapse_to(OMesh& m, SafeCageEditor& editor, Eigen::Index& vertices, Eigen
   // count (edge lengths grow with the square root of the vertex ratio).
   const double target_edge = mean_edge_length(m) * std::sqrt(double(vertices) / double(std::max<Eigen::Index>(target, 4)));
   const PointGrid grid(model_vertices, 0.5 * target_edge, 16);
+  auto placement = [&](HH h) { return place_collapse(m, h, rows, rhs, mirror.pins(m, h) ? mirror.axis : -1); };
+  // The image of an accepted collapse, tested on a copy with the collapse made (collapses
+  // cannot be undone), made right after it.
+  struct Image {
+    bool pending = false;
+    int v0 = -1, v1 = -1;
+    Vec3 x;
+  } image;
+  auto image_allowed = [&](HH h, const Vec3& x) {
+    const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
+    const VH w0 = mirror.partner_of(v0), w1 = mirror.partner_of(v1);
+    OMesh trial = m;
+    trial.collapse(h);
+    trial.set_point(v1, {x.x(), x.y(), x.z()});
+    const HH g = trial.find_halfedge(w0, w1);
+    if (!g.is_valid() || !topology_allows(trial, g)) return false;
+    SafeCageEditor trial_editor(trial, editor.model(), editor.min_area2());
+    trial_editor.min_angle_sine = editor.min_angle_sine;
+    if (!trial_editor.allows_collapse_to(g, mirror.image(x))) return false;
+    image = {true, w0.idx(), w1.idx(), mirror.image(x)};
+    return true;
+  };
   s.collapses += queue_collapse(
       m, std::numeric_limits<double>::max(), volume_step,
       [&](HH h) {
-        const Placement p = place_collapse(m, h, rows, rhs);
+        const Placement p = placement(h);
         return p.feasible ? p.added_volume : std::numeric_limits<double>::infinity();
       },
       [&](HH h) {
         if (opt.keep_going && !opt.keep_going()) throw Cancelled();
         if (vertices <= target || !topology_allows(m, h)) return false;
-        const Placement p = place_collapse(m, h, rows, rhs);
-        if (!p.feasible || !editor.allows_collapse_to(h, p.x)) return false;
+        Placement p = placement(h);
+        if (!p.feasible || !mirror.collapse_ok(m, h, p.x) || !editor.allows_collapse_to(h, p.x)) {
+          // Pinned to the plane, the program's point is often refused where v1's own is not.
+          if (!mirror.pins(m, h)) return false;
+          p.feasible = true;
+          p.x = pos(m, m.to_vertex_handle(h));
+          if (!mirror.collapse_ok(m, h, p.x) || !editor.allows_collapse_to(h, p.x)) return false;
+        }
+        image.pending = false;
+        if (mirror.needs_image(m, h) && !image_allowed(h, p.x)) return false;
         placed = p.x;
         return true;
       },
       [&](VH v0, VH) { editor.before_change(v0); },
-      [&](VH, VH v1) {
+      [&](VH v0, VH v1) {
         m.set_point(v1, {placed.x(), placed.y(), placed.z()});
         editor.after_change(v1);
         --vertices;
-        if (relocate(m, editor, v1, grid, opt.margin, rows, rhs)) ++s.moves;
+        if (mirror.on() && mirror.partner_of(v1) == v0) mirror.partner[size_t(v1.idx())] = v1.idx();  // onto the plane
+        if (image.pending) {
+          image.pending = false;
+          const VH w0(image.v0), w1(image.v1);
+          editor.before_change(w0);
+          m.collapse(m.find_halfedge(w0, w1));
+          m.set_point(w1, {image.x.x(), image.x.y(), image.x.z()});
+          editor.after_change(w1);
+          --vertices;
+          if (relocate(m, editor, mirror, w1, grid, opt.margin, rows, rhs)) ++s.moves;
+        }
+        if (relocate(m, editor, mirror, v1, grid, opt.margin, rows, rhs)) ++s.moves;
       });
 }
 
 // Up to `sweeps` rounds: every vertex to its volume-optimal position (or as far towards it as
 // allowed, or else along its inward direction), then every flip that removes volume. A vertex
 // is tried again only if it or a neighbour changed in the last round.
-void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int sweeps, double volume_step,
-           const TightenOptions& opt, TightenStats& s) {
+void sweep(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, const Points& model_vertices, int sweeps,
+           double volume_step, const TightenOptions& opt, TightenStats& s) {
   const Stopwatch clock(s.sweep_ms);
   // Up to 16 model vertices per cell of half an edge (about one per quarter edge on a surface):
   // a dense model's vertices say the same thing, and the exact tests see every triangle.
@@ -344,11 +478,25 @@ void sweep(OMesh& m, SafeCageEditor& editor, const Points& model_vertices, int s
     for (auto v : m.vertices()) {
       if (!active[size_t(v.idx())]) continue;
       if (opt.keep_going && !opt.keep_going()) throw Cancelled();
-      if (relocate(m, editor, v, grid, opt.margin, rows, rhs)) ++s.moves, ++changed, touch(v);
+      if (relocate(m, editor, mirror, v, grid, opt.margin, rows, rhs)) ++s.moves, ++changed, touch(v);
     }
     for (auto e : m.edges()) {
       if (!(flip_added_volume(m, e) < -volume_step) || !editor.allows_flip(e)) continue;
+      const VH a = m.from_vertex_handle(m.halfedge_handle(e, 0)), b = m.to_vertex_handle(m.halfedge_handle(e, 0));
+      // The partner edge too, unless e is its own image (then so is the new one); refused, e
+      // flips back.
+      const bool own_image = !mirror.on() || (mirror.partner_of(a) == a && mirror.partner_of(b) == b) ||
+                             (mirror.partner_of(a) == b && mirror.partner_of(b) == a);
       editor.flip(e);
+      if (!own_image) {
+        const HH g = m.find_halfedge(mirror.partner_of(a), mirror.partner_of(b));
+        if (g.is_valid() && editor.allows_flip(m.edge_handle(g))) {
+          editor.flip(m.edge_handle(g));
+        } else {
+          editor.flip(e);
+          continue;
+        }
+      }
       ++s.flips, ++changed;
       touch(m.from_vertex_handle(m.halfedge_handle(e, 0))), touch(m.to_vertex_handle(m.halfedge_handle(e, 0)));
     }
@@ -371,6 +519,8 @@ Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelCl
   const double volume_step = 1e-12 * diag * diag * diag;  // volumes below this are ties
   SafeCageEditor editor(m, model, std::pow(1e-10 * diag * diag, 2));
   editor.min_angle_sine = std::sin(opt.min_angle_degrees * M_PI / 180.0);
+  Mirror mirror{opt.mirror_axis, {}};
+  if (mirror.on() && !mirror.pair_up(m)) throw Error("mirror-mode tightening needs a symmetric start");
   TightenStats s;
   Eigen::Index vertices = cage.V.rows();
   const Eigen::Index target = opt.max_vertices;
@@ -379,11 +529,11 @@ Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelCl
   for (const double factor : {2.0, 1.4}) {
     const Eigen::Index step_target = Eigen::Index(factor * double(target));
     if (target == 0 || vertices <= step_target) continue;
-    collapse_to(m, editor, vertices, step_target, volume_step, opt, s, model_vertices);
-    sweep(m, editor, model_vertices, 2, volume_step, opt, s);
+    collapse_to(m, editor, mirror, vertices, step_target, volume_step, opt, s, model_vertices);
+    sweep(m, editor, mirror, model_vertices, 2, volume_step, opt, s);
   }
-  if (target > 0) collapse_to(m, editor, vertices, target, volume_step, opt, s, model_vertices);
-  sweep(m, editor, model_vertices, opt.sweeps, volume_step, opt, s);
+  if (target > 0) collapse_to(m, editor, mirror, vertices, target, volume_step, opt, s, model_vertices);
+  sweep(m, editor, mirror, model_vertices, opt.sweeps, volume_step, opt, s);
   s.refused = editor.refused;
   if (stats) *stats = s;
   return from_openmesh(m);

@@ -30,6 +30,10 @@ struct TightenOptions {
   double min_angle_degrees = 7.5;  // no edited face gets a smaller angle
   double margin = 1e-3;            // model units: inward moves keep about this far from the model
   std::function<bool()> keep_going;  // if set, asked often; false: tighten_cage throws Cancelled
+  // >= 0: mirror mode (symmetric cages). The start and the model are exactly symmetric across
+  // the plane where this coordinate is 0 (the start: mirrored_half's output); so is the result.
+  // Every edit is made with its mirror image (see Mirror in tighten_cage.cpp).
+  int mirror_axis = -1;
 };
 
 struct TightenStats {

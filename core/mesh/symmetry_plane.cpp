@@ -57,53 +57,79 @@ MirrorPlane refined(const Tree& tree, const std::vector<Vec3>& samples, const Mi
   return out;
 }
 
-}  // namespace
-
-SymmetryPlane find_symmetry_plane(const Mesh& model, int samples) {
-  if (model.F.rows() == 0) throw Error("symmetry needs a model with faces");
+// The model's triangles in an AABB tree, and up to `samples` of its vertices (evenly strided).
+struct SymmetryProbe {
   std::vector<Triangle> triangles;
-  triangles.reserve(size_t(model.F.rows()));
-  for (Eigen::Index f = 0; f < model.F.rows(); ++f)
-    triangles.emplace_back(point(model.V.row(model.F(f, 0)).transpose()), point(model.V.row(model.F(f, 1)).transpose()),
-                           point(model.V.row(model.F(f, 2)).transpose()));
-  Tree tree(triangles.begin(), triangles.end());
-  tree.accelerate_distance_queries();
-  const double diag = std::max(bounding_diagonal(model.V), 1e-300);
+  Tree tree;
   std::vector<Vec3> sample;
-  const Eigen::Index stride = std::max<Eigen::Index>(1, model.V.rows() / std::max(1, samples));
-  for (Eigen::Index i = 0; i < model.V.rows(); i += stride) sample.push_back(model.V.row(i).transpose());
-  // PCA of the vertices: the candidates' normals, through the centroid.
-  Vec3 centroid = Vec3::Zero();
-  for (const Vec3& p : sample) centroid += p;
-  centroid /= double(sample.size());
-  Mat3 cov = Mat3::Zero();
-  for (const Vec3& p : sample) cov += (p - centroid) * (p - centroid).transpose();
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(cov);
-  // Each candidate refined a little, the best of them to the end: a symmetric model's plane is
-  // clear-cut after a step or two, the others' stay far off.
-  SymmetryPlane best;
-  best.mean = INFINITY;
-  auto refine = [&](MirrorPlane& plane, Measure& m, int steps) {
-    for (int step = 0; step < steps; ++step) {  // while it improves
+  double diag = 1.0;
+
+  SymmetryProbe(const Mesh& model, int samples) {
+    if (model.F.rows() == 0) throw Error("symmetry needs a model with faces");
+    triangles.reserve(size_t(model.F.rows()));
+    for (Eigen::Index f = 0; f < model.F.rows(); ++f)
+      triangles.emplace_back(point(model.V.row(model.F(f, 0)).transpose()),
+                             point(model.V.row(model.F(f, 1)).transpose()),
+                             point(model.V.row(model.F(f, 2)).transpose()));
+    tree.insert(triangles.begin(), triangles.end());
+    tree.accelerate_distance_queries();
+    diag = std::max(bounding_diagonal(model.V), 1e-300);
+    const Eigen::Index stride = std::max<Eigen::Index>(1, model.V.rows() / std::max(1, samples));
+    for (Eigen::Index i = 0; i < model.V.rows(); i += stride) sample.push_back(model.V.row(i).transpose());
+  }
+  Measure measured(const MirrorPlane& plane) const { return measure(tree, sample, plane, diag); }
+  // ICP steps while the mean improves, at most `steps`.
+  void refine(MirrorPlane& plane, Measure& m, int steps) const {
+    for (int step = 0; step < steps; ++step) {
       const MirrorPlane next = refined(tree, sample, plane);
-      const Measure mn = measure(tree, sample, next, diag);
+      const Measure mn = measured(next);
       if (!(mn.mean < m.mean)) break;
       plane = next, m = mn;
     }
-  };
+  }
+};
+
+SymmetryPlane result(const MirrorPlane& plane, const Measure& m) {
+  SymmetryPlane out;
+  out.plane = plane;
+  out.mean = m.mean, out.max = m.max;
+  out.symmetric = m.mean < kSymmetricMean;
+  return out;
+}
+
+}  // namespace
+
+SymmetryPlane find_symmetry_plane(const Mesh& model, int samples) {
+  const SymmetryProbe probe(model, samples);
+  // PCA of the vertices: the candidates' normals, through the centroid.
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& p : probe.sample) centroid += p;
+  centroid /= double(probe.sample.size());
+  Mat3 cov = Mat3::Zero();
+  for (const Vec3& p : probe.sample) cov += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(cov);
+  // Each candidate refined a little, the best of them to the end: a symmetric model's plane is
+  // clear-cut after a step or two, the others' stay far off.
+  MirrorPlane best;
+  Measure best_m{INFINITY, INFINITY};
   for (int axis = 0; axis < 3; ++axis) {
     MirrorPlane plane;
     plane.point = centroid;
     plane.normal = eig.eigenvectors().col(axis).normalized();
-    Measure m = measure(tree, sample, plane, diag);
-    refine(plane, m, 2);
-    if (m.mean < best.mean) best.plane = plane, best.mean = m.mean, best.max = m.max;
+    Measure m = probe.measured(plane);
+    probe.refine(plane, m, 2);
+    if (m.mean < best_m.mean) best = plane, best_m = m;
   }
-  Measure m{best.mean, best.max};
-  refine(best.plane, m, 8);
-  best.mean = m.mean, best.max = m.max;
-  best.symmetric = best.mean < kSymmetricMean;
-  return best;
+  probe.refine(best, best_m, 8);
+  return result(best, best_m);
+}
+
+SymmetryPlane refine_symmetry_plane(const Mesh& model, const MirrorPlane& seed, int samples, int steps) {
+  const SymmetryProbe probe(model, samples);
+  MirrorPlane plane = seed;
+  Measure m = probe.measured(plane);
+  probe.refine(plane, m, steps);
+  return result(plane, m);
 }
 
 }  // namespace cagekit

@@ -23,4 +23,8 @@ constexpr double kSymmetricMean = 0.002;
 // to `samples` vertices are measured (evenly strided).
 SymmetryPlane find_symmetry_plane(const Mesh& model, int samples = 5000);
 
+// `seed` refined the same way (a plane the user chose, such as a world axis's), at most `steps`
+// steps, and measured.
+SymmetryPlane refine_symmetry_plane(const Mesh& model, const MirrorPlane& seed, int samples = 5000, int steps = 8);
+
 }  // namespace cagekit
