@@ -40,6 +40,8 @@ endif()
 add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(tools)
+add_subdirectory(python)   # the Python module cagekit (pybind11; skipped without it), its tests
+add_subdirectory(blender)  # the Blender add-on's zip, its headless test
 
 if(CAGEKIT_BUILD_TESTS)
   enable_testing()
