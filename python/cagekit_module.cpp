@@ -10,6 +10,7 @@
 //   model) are Python warnings (UserWarning).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <atomic>
 #include <chrono>
