@@ -60,6 +60,15 @@ def put_cage(context, obj, vertices, faces):
     return cage
 
 
+def unbind(context, obj):
+    """Unbinds the "cagekit" modifier if bound (before its cage's mesh is replaced: a bound Mesh
+    Deform whose cage changes vertex count reports an error on the next evaluation)."""
+    mod = obj.modifiers.get(MODIFIER)
+    if mod is not None and mod.type == 'MESH_DEFORM' and mod.is_bound:
+        with context.temp_override(object=obj, active_object=obj):
+            bpy.ops.object.meshdeform_bind(modifier=mod.name)  # the operator toggles
+
+
 def bind(context, obj, cage, precision):
     """The Mesh Deform modifier "cagekit" on obj, bound to cage. Returns the bind time in seconds."""
     mod = obj.modifiers.get(MODIFIER)
@@ -69,9 +78,8 @@ def bind(context, obj, cage, precision):
     if mod is None:
         mod = obj.modifiers.new(MODIFIER, 'MESH_DEFORM')
     mod.show_viewport = True
+    unbind(context, obj)
     with context.temp_override(object=obj, active_object=obj):
-        if mod.is_bound:  # the operator toggles: unbind the old cage first
-            bpy.ops.object.meshdeform_bind(modifier=mod.name)
         mod.object = cage
         mod.precision = precision
         t0 = time.perf_counter()
@@ -134,6 +142,7 @@ class OBJECT_OT_cagekit_generate(bpy.types.Operator):
                 cage = cagekit.generate(V, F, max_vertices=self.max_vertices, voxel_size=self.voxel_size,
                                         tighten=self.tighten)
             generate_s = time.perf_counter() - t0
+            unbind(context, obj)
             cage_obj = put_cage(context, obj, cage.vertices, cage.faces)
             cage_obj["cagekit_report"] = json.dumps(cage.report)
             bind_s = bind(context, obj, cage_obj, self.precision)

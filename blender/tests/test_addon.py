@@ -45,7 +45,7 @@ def expect_error(fragment, **kwargs):
 bpy.ops.preferences.addon_install(filepath=os.environ["CAGEKIT_ADDON_ZIP"], overwrite=True)
 bpy.ops.preferences.addon_enable(module="cagekit_blender")
 assert hasattr(bpy.ops.object, "cagekit_generate")
-assert "cagekit" in bpy.context.preferences.addons
+assert "cagekit_blender" in bpy.context.preferences.addons
 
 for o in list(bpy.data.objects):  # the factory scene's cube, camera and light
     bpy.data.objects.remove(o)
@@ -103,13 +103,16 @@ print(f"cage moved by {np.linalg.norm(t) / diag:.3f} of the diagonal: the mesh f
 assert error < 2e-3, error
 assert np.abs(moved - rest).max() > 0.1 * diag
 
-# A second run replaces the cage and rebinds (the modifier is off while caging).
-for v in cage.data.vertices:
-    v.co = (np.array(v.co) - t).tolist()
+# A second run, the cage still moved: the mesh is caged without its cage's deformation (where
+# it rests), the cage object's mesh is replaced, the modifier rebound.
 assert bpy.ops.object.cagekit_generate(max_vertices=60) == {'FINISHED'}
 assert len([o for o in bpy.data.objects if o.name.startswith(cow.name + "_cage")]) == 1
-assert len(cow.modifiers) == 1 and cow.modifiers["cagekit"].is_bound
-assert len(bpy.data.objects[cow.name + "_cage"].data.vertices) <= 60
+assert len(cow.modifiers) == 1 and cow.modifiers["cagekit"].is_bound and cow.modifiers["cagekit"].object == cage
+cV = np.array([v.co[:] for v in cage.data.vertices])
+cF = np.array([p.vertices[:] for p in cage.data.polygons])
+assert len(cV) <= 60
+assert cagekit.evaluate(rest, tris, cV, cF)["checks"]["encloses"]
+assert np.abs(evaluated_world_vertices(cow) - rest).max() < 1e-6 * diag
 
 # Errors are reports, not tracebacks.
 expect_error("at least 4", max_vertices=2)
