@@ -173,6 +173,9 @@ def main(argv=None):
                                    dashboard_address=None)
             client = Client(cluster)
         try:
+            workers = len(client.scheduler_info()["workers"])
+            print(f"cage_dataset: on {workers} dask worker{'s' if workers != 1 else ''} ({client.scheduler.address})",
+                  flush=True)
             futures = {client.submit(cage_model, path, a.max_vertices, pure=False,
                                      key=f"cage-{os.path.basename(path)}-{time.time_ns()}"): path for path in todo}
             for future in as_completed(futures):

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package cagekit needs (build, tests, real models, editor under Xvfb).
+# Installs every Debian 12 package cagekit needs (build, tests, real models, editor under Xvfb, the
+# Python module and its tests, the Blender add-on's test, the Dask example).
 # Idempotent: installs only what is missing. Needs root or sudo.
 set -euo pipefail
 PKGS=(
@@ -9,6 +10,7 @@ PKGS=(
   libgtest-dev libtinygltf-dev nlohmann-json3-dev
   libglfw3-dev libimgui-dev libstb-dev libepoxy-dev libgl-dev
   xvfb xauth xdotool imagemagick mesa-utils
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-dask python3-distributed blender
 )
 missing=()
 for p in "${PKGS[@]}"; do

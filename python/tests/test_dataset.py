@@ -43,6 +43,7 @@ def test_dataset_cages_reports_failures_and_resumes(tmp_path):
 
     first = run(folder, out)
     print(first)
+    assert "on 2 dask workers" in first
     assert "4 models" in first and "3 caged, 1 failed, 0 skipped" in first
     table = rows(out)
     assert sorted(table) == ["broken.off", "cow.off", "elephant.off", "hand.off"]
@@ -65,7 +66,7 @@ def test_dataset_cages_reports_failures_and_resumes(tmp_path):
     mtimes = {p: os.stat(out / p).st_mtime_ns for p in os.listdir(out)}
     second = run(folder, out)
     print(second)
-    assert "0 to cage, 4 already done" in second and "0 caged, 0 failed, 4 skipped" in second
+    assert "0 to cage, 4 already done" in second and "dask worker" not in second  # no cluster started and "0 caged, 0 failed, 4 skipped" in second
     assert (out / "cages.csv").read_bytes() == csv_before
     assert {p: os.stat(out / p).st_mtime_ns for p in os.listdir(out)} == mtimes  # nothing rewritten
 

@@ -255,3 +255,20 @@ def test_docstrings():
     for obj in (cagekit, cagekit.generate, cagekit.evaluate, cagekit.Deformer, cagekit.Deformer.deform,
                 cagekit.Deformer.move_vertex, cagekit.Deformer.folds, cagekit.load_mesh, cagekit.save_mesh, cagekit.Cage):
         assert obj.__doc__ and len(obj.__doc__) > 40, obj
+
+
+def test_ctrl_c_stops_generate():
+    import signal
+    V, F = cagekit.load_mesh(model_path("armadillo.off"))
+    t0 = time.perf_counter()
+    cagekit.generate(V, F, max_vertices=139)
+    full = time.perf_counter() - t0
+    timer = threading.Timer(0.1, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        cagekit.generate(V, F, max_vertices=139)
+        time.sleep(5)  # not reached when generate saw the signal; if it did not, the signal lands here
+    stopped = time.perf_counter() - t0
+    print(f"generate on armadillo: {full * 1000:.0f} ms whole, stopped by Ctrl+C after {stopped * 1000:.0f} ms")
+    assert stopped < full, "generate ran to its end instead of stopping"
