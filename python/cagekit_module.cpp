@@ -176,8 +176,10 @@ class Deformer {
     if (i < 0 || i >= deformer_->cage_vertices())
       throw py::value_error("cage vertex " + std::to_string(i) + " does not exist: the cage has " +
                             std::to_string(deformer_->cage_vertices()) + " vertices (0-based)");
-    const Points to = to_points(py::module_::import("numpy").attr("reshape")(to_in, py::make_tuple(-1, 3)), "to");
-    if (to.rows() != 1) throw py::value_error("to must be one position (3 numbers)");
+    const py::object numpy = py::module_::import("numpy");
+    const py::ssize_t size = to_in.is_none() ? 0 : py::array(numpy.attr("asarray")(to_in)).size();
+    if (size != 3) throw py::value_error("to must be one position, 3 numbers, got " + std::to_string(size));
+    const Points to = to_points(numpy.attr("reshape")(to_in, py::make_tuple(1, 3)), "to");
     deformer_->move_vertex(cage_pose_, model_pose_, i, to.row(0).transpose().cast<float>());
     return from_points(model_pose_.cast<double>());
   }

@@ -6,6 +6,7 @@ installed there, not in the user's own Blender). Installs the zip, enables it, i
 with a transform of its own, runs the operator, checks the cage and the bound modifier, moves
 the cage and checks that the mesh follows; then the errors, as reports."""
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -46,6 +47,9 @@ bpy.ops.preferences.addon_install(filepath=os.environ["CAGEKIT_ADDON_ZIP"], over
 bpy.ops.preferences.addon_enable(module="cagekit_blender")
 assert hasattr(bpy.ops.object, "cagekit_generate")
 assert "cagekit_blender" in bpy.context.preferences.addons
+assert hasattr(bpy.types, "VIEW3D_PT_cagekit")  # the sidebar panel
+addon = sys.modules["cagekit_blender"]
+assert addon.operators.menu_entry in bpy.types.VIEW3D_MT_object._dyn_ui_initialize()  # the Object menu
 
 for o in list(bpy.data.objects):  # the factory scene's cube, camera and light
     bpy.data.objects.remove(o)
@@ -114,6 +118,32 @@ assert len(cV) <= 60
 assert cagekit.evaluate(rest, tris, cV, cF)["checks"]["encloses"]
 assert np.abs(evaluated_world_vertices(cow) - rest).max() < 1e-6 * diag
 
+# The sidebar panel draws (with a recording stand-in for the layout: headless Blender has no UI).
+class Layout:
+    def __init__(self):
+        self.labels, self.operators = [], []
+
+    def prop(self, *args, **kwargs):
+        pass
+
+    def operator(self, idname, **kwargs):
+        self.operators.append(idname)
+        return type("Props", (), {})()
+
+    def box(self):
+        return self
+
+    def label(self, text="", **kwargs):
+        self.labels.append(text)
+
+
+panel = type("Panel", (), {"layout": Layout()})()
+bpy.context.view_layer.objects.active = cow
+bpy.types.VIEW3D_PT_cagekit.draw(panel, bpy.context)
+print(f"panel: {panel.layout.labels}")
+assert panel.layout.operators == ["object.cagekit_generate"]
+assert panel.layout.labels[0] == f"Cage: {cage.name}, bound" and "all checks pass" in panel.layout.labels
+
 # Errors are reports, not tracebacks.
 expect_error("at least 4", max_vertices=2)
 prefs = bpy.context.preferences.addons["cagekit_blender"].preferences
@@ -131,4 +161,8 @@ flat.data.from_pydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [], [(0, 1, 2)])
 bpy.context.scene.collection.objects.link(flat)
 bpy.context.view_layer.objects.active = flat
 expect_error("cagekit:")  # core's message for a flat model
+bpy.ops.preferences.addon_disable(module="cagekit_blender")
+assert not hasattr(bpy.types, "VIEW3D_PT_cagekit")
+assert addon.operators.menu_entry not in bpy.types.VIEW3D_MT_object._dyn_ui_initialize()
+shutil.rmtree(work)
 print("blender add-on test: all passed")

@@ -208,6 +208,8 @@ def test_deformer_checks_poses():
         d.deform(cage.vertices[:3])
     with pytest.raises(ValueError, match=r"cage vertex 100000 does not exist"):
         d.move_vertex(100000, [0, 0, 0])
+    with pytest.raises(ValueError, match=r"to must be one position, 3 numbers, got 4"):
+        d.move_vertex(0, [0, 0, 0, 0])
     with pytest.raises(ValueError, match=r"NaN"):
         d.move_vertex(0, [np.nan, 0, 0])
 
