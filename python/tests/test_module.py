@@ -274,3 +274,14 @@ def test_ctrl_c_stops_generate():
     stopped = time.perf_counter() - t0
     print(f"generate on armadillo: {full * 1000:.0f} ms whole, stopped by Ctrl+C after {stopped * 1000:.0f} ms")
     assert stopped < full, "generate ran to its end instead of stopping"
+
+
+def test_triangles_with_a_repeated_vertex_are_dropped_as_the_readers_drop_them(tmp_path):
+    V, F = cagekit.load_mesh(model_path("cow.off"))
+    with_degenerate = np.vstack([F, [[0, 0, 1], [5, 6, 5]]])
+    a = cagekit.generate(V, F, voxel_size=0.08, tighten=False)
+    b = cagekit.generate(V, with_degenerate, voxel_size=0.08, tighten=False)
+    assert np.array_equal(a.vertices, b.vertices) and b.report["model"]["faces"] == len(F)
+    # The reader does the same with a file holding them.
+    cagekit.save_mesh(tmp_path / "cow.obj", V, with_degenerate)
+    assert np.array_equal(cagekit.load_mesh(tmp_path / "cow.obj")[1], F)
