@@ -24,7 +24,8 @@ py::array as_array(const py::handle& obj, const char* name, const char* what) {
   try {
     return py::module_::import("numpy").attr("asarray")(obj);
   } catch (py::error_already_set& e) {
-    throw py::value_error(std::string(name) + " is not an array numpy can read (" + e.what() + "); give " + what);
+    throw py::value_error(std::string(name) + " is not an array numpy can read (" + e.what() +
+                          "); give " + what);
   }
 }
 
@@ -36,13 +37,18 @@ Points to_points(const py::handle& obj, const char* name, bool allow_empty) {
   const char kind = a.dtype().kind();
   if (a.size() == 0 && allow_empty) return Points(0, 3);
   if (kind != 'f' && kind != 'i' && kind != 'u')
-    throw py::value_error(std::string(name) + " must hold real numbers, got dtype " + dtype_text(a) + "; give " + what);
+    throw py::value_error(std::string(name) + " must hold real numbers, got dtype " +
+                          dtype_text(a) + "; give " + what);
   if (a.ndim() != 2 || a.shape(1) != 3)
-    throw py::value_error(std::string(name) + " must be " + what + ", got shape " + shape_text(a) +
-                          (a.ndim() == 1 && a.size() % 3 == 0 ? "; reshape a flat array with .reshape(-1, 3)" : ""));
-  if (a.shape(0) == 0) throw py::value_error(std::string(name) + " is empty (shape (0, 3)): give at least one vertex");
+    throw py::value_error(
+        std::string(name) + " must be " + what + ", got shape " + shape_text(a) +
+        (a.ndim() == 1 && a.size() % 3 == 0 ? "; reshape a flat array with .reshape(-1, 3)" : ""));
+  if (a.shape(0) == 0)
+    throw py::value_error(std::string(name) + " is empty (shape (0, 3)): give at least one vertex");
   auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
-  if (!d) throw py::value_error(std::string(name) + ": numpy could not convert it to float64; give " + what);
+  if (!d)
+    throw py::value_error(std::string(name) + ": numpy could not convert it to float64; give " +
+                          what);
   Points V(d.shape(0), 3);
   std::memcpy(V.data(), d.data(), sizeof(double) * size_t(V.size()));
   Eigen::Index bad = 0, first = -1;
@@ -53,28 +59,35 @@ Points to_points(const py::handle& obj, const char* name, bool allow_empty) {
         ++bad;
       }
   if (bad > 0)
-    throw py::value_error(std::string(name) + " has " + std::to_string(bad) + " coordinate" + (bad > 1 ? "s" : "") +
-                          " that " + (bad > 1 ? "are" : "is") + " NaN or infinite (the first in row " +
-                          std::to_string(first) + "): fix or remove those vertices");
+    throw py::value_error(std::string(name) + " has " + std::to_string(bad) + " coordinate" +
+                          (bad > 1 ? "s" : "") + " that " + (bad > 1 ? "are" : "is") +
+                          " NaN or infinite (the first in row " + std::to_string(first) +
+                          "): fix or remove those vertices");
   return V;
 }
 
-Triangles to_triangles(const py::handle& obj, const char* name, Eigen::Index vertex_count, bool allow_empty) {
+Triangles to_triangles(const py::handle& obj, const char* name, Eigen::Index vertex_count,
+                       bool allow_empty) {
   const char* what = "an (m, 3) array of 0-based vertex indices (integers)";
   py::array a = as_array(obj, name, what);
   if (a.size() == 0 && (a.ndim() == 1 || (a.ndim() == 2 && a.shape(1) == 3))) {
     if (allow_empty) return Triangles(0, 3);
-    throw py::value_error(std::string(name) + " is empty: a cage needs faces (a closed triangle mesh); give " + what);
+    throw py::value_error(std::string(name) +
+                          " is empty: a cage needs faces (a closed triangle mesh); give " + what);
   }
   const char kind = a.dtype().kind();
   if (kind != 'i' && kind != 'u')
-    throw py::value_error(std::string(name) + " must hold integer vertex indices, got dtype " + dtype_text(a) +
-                          (kind == 'f' ? "; pass " + std::string(name) + ".astype(int) if its values are whole" : ""));
+    throw py::value_error(
+        std::string(name) + " must hold integer vertex indices, got dtype " + dtype_text(a) +
+        (kind == 'f' ? "; pass " + std::string(name) + ".astype(int) if its values are whole"
+                     : ""));
   if (a.ndim() != 2 || a.shape(1) != 3)
     throw py::value_error(std::string(name) + " must be " + what + ", got shape " + shape_text(a) +
                           " (polygons: triangulate them first)");
   auto d = py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
-  if (!d) throw py::value_error(std::string(name) + ": numpy could not convert it to int64; give " + what);
+  if (!d)
+    throw py::value_error(std::string(name) + ": numpy could not convert it to int64; give " +
+                          what);
   const int64_t* p = d.data();
   const Eigen::Index m = d.shape(0);
   Triangles F(m, 3);
@@ -83,16 +96,19 @@ Triangles to_triangles(const py::handle& obj, const char* name, Eigen::Index ver
     for (int k = 0; k < 3; ++k) {
       const int64_t i = p[3 * f + k];
       if (i < 0 || i >= vertex_count)
-        throw py::value_error(std::string(name) + "[" + std::to_string(f) + "] refers to vertex " + std::to_string(i) +
-                              ", but there are " + std::to_string(vertex_count) + " vertices (indices are 0-based: 0 to " +
-                              std::to_string(vertex_count - 1) + ")");
+        throw py::value_error(
+            std::string(name) + "[" + std::to_string(f) + "] refers to vertex " +
+            std::to_string(i) + ", but there are " + std::to_string(vertex_count) +
+            " vertices (indices are 0-based: 0 to " + std::to_string(vertex_count - 1) + ")");
       F(kept, k) = int(i);
     }
     if (F(kept, 0) != F(kept, 1) && F(kept, 1) != F(kept, 2) && F(kept, 0) != F(kept, 2)) ++kept;
   }
   F.conservativeResize(kept, 3);
   if (kept == 0 && !allow_empty)
-    throw py::value_error(std::string(name) + " has no triangle with three distinct vertices: a cage must be a closed triangle mesh");
+    throw py::value_error(
+        std::string(name) +
+        " has no triangle with three distinct vertices: a cage must be a closed triangle mesh");
   return F;
 }
 

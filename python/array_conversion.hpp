@@ -1,5 +1,6 @@
 // numpy arrays <-> core's Points and Triangles, for the Python module. Every check raises
-// ValueError (py::value_error) with a message that says which argument is wrong, how, and what to do.
+// ValueError (py::value_error) with a message that says which argument is wrong, how, and what to
+// do.
 #pragma once
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -20,7 +21,8 @@ Points to_points(const py::handle& array, const char* name, bool allow_empty = f
 // vertices, 0-based. m = 0 is allowed when `allow_empty` (a point cloud). Triangles with a
 // repeated vertex are dropped, as the file readers drop them (they bound no area), so arrays
 // give the cage a file with the same numbers gives.
-Triangles to_triangles(const py::handle& array, const char* name, Eigen::Index vertex_count, bool allow_empty);
+Triangles to_triangles(const py::handle& array, const char* name, Eigen::Index vertex_count,
+                       bool allow_empty);
 
 // Copies to new numpy arrays: (n, 3) float64 and (m, 3) int32.
 py::array_t<double> from_points(const Points& V);

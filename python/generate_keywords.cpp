@@ -12,18 +12,27 @@ GenerateOptions generate_options(const GenerateKeywords& k) {
   auto fail = [](const std::string& m) { throw py::value_error(m); };
   GenerateOptions opt;
   if (!std::isfinite(k.voxel_size) || k.voxel_size < 0.0)
-    fail("voxel_size needs a positive finite number (0: automatic), got " + std::to_string(k.voxel_size));
+    fail("voxel_size needs a positive finite number (0: automatic), got " +
+         std::to_string(k.voxel_size));
   if (k.resolution < 0 || k.resolution > 1000000)
-    fail("resolution needs a whole number of voxels from 1 to 1000000 (0: automatic), got " + std::to_string(k.resolution));
+    fail("resolution needs a whole number of voxels from 1 to 1000000 (0: automatic), got " +
+         std::to_string(k.resolution));
   if (k.voxel_size > 0.0 && k.resolution > 0) fail("give at most one of voxel_size and resolution");
   if (!(k.mu0 > 0.0) || !(k.mu1 >= k.mu0) || !std::isfinite(k.mu1))
-    fail((std::ostringstream() << "mu0 and mu1 must satisfy 0 < mu0 <= mu1 (got mu0 " << k.mu0 << ", mu1 " << k.mu1 << ")").str());
-  if (!std::isfinite(k.delta)) fail("delta needs a finite number (0: the voxel size, negative: no collapses)");
+    fail((std::ostringstream() << "mu0 and mu1 must satisfy 0 < mu0 <= mu1 (got mu0 " << k.mu0
+                               << ", mu1 " << k.mu1 << ")")
+             .str());
+  if (!std::isfinite(k.delta))
+    fail("delta needs a finite number (0: the voxel size, negative: no collapses)");
   if (k.max_vertices != 0 && (k.max_vertices < 4 || k.max_vertices > 1000000000))
-    fail("max_vertices needs a whole number of cage vertices, at least 4 (0: no budget), got " + std::to_string(k.max_vertices));
-  if (k.union_method == "corefine") opt.union_method = UnionMethod::Corefine;
-  else if (k.union_method == "nef") opt.union_method = UnionMethod::Nef;
-  else fail("union takes 'corefine' or 'nef', got '" + k.union_method + "'");
+    fail("max_vertices needs a whole number of cage vertices, at least 4 (0: no budget), got " +
+         std::to_string(k.max_vertices));
+  if (k.union_method == "corefine")
+    opt.union_method = UnionMethod::Corefine;
+  else if (k.union_method == "nef")
+    opt.union_method = UnionMethod::Nef;
+  else
+    fail("union takes 'corefine' or 'nef', got '" + k.union_method + "'");
   opt.voxel_size = k.voxel_size;
   opt.resolution = k.resolution;
   opt.auto_size.mu0 = k.mu0;
