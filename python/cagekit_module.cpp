@@ -73,7 +73,7 @@ struct CageOut {
   bool checks_pass = false;
 };
 
-CageOut generate(const py::handle& V_in, const py::handle& F_in, const GenerateKeywords& k) {
+CageOut generate(const py::object& V_in, const py::object& F_in, const GenerateKeywords& k) {
   Mesh model;
   model.V = to_points(V_in, "V");
   model.F =
@@ -119,8 +119,8 @@ CageOut generate(const py::handle& V_in, const py::handle& F_in, const GenerateK
   return out;
 }
 
-py::object evaluate(const py::handle& V_in, const py::handle& F_in, const py::handle& cV_in,
-                    const py::handle& cF_in) {
+py::object evaluate(const py::object& V_in, const py::object& F_in, const py::object& cV_in,
+                    const py::object& cF_in) {
   Mesh model, cage;
   model.V = to_points(V_in, "V");
   model.F = to_triangles(F_in, "F", model.V.rows(), /*allow_empty=*/true);
@@ -143,7 +143,7 @@ py::object evaluate(const py::handle& V_in, const py::handle& F_in, const py::ha
 // A model bound to a cage, with the pose it was last given (float, the editor's per-frame path).
 class Deformer {
  public:
-  Deformer(const py::handle& V_in, const py::handle& cV_in, const py::handle& cF_in,
+  Deformer(const py::object& V_in, const py::object& cV_in, const py::object& cF_in,
            const std::string& coordinates) {
     BindOptions bind;
     if (coordinates == "mvc")
@@ -177,7 +177,7 @@ class Deformer {
                 : ""));
   }
 
-  py::array_t<double> deform(const py::handle& posed_in) {
+  py::array_t<double> deform(const py::object& posed_in) {
     const Points posed = checked_pose(posed_in);
     Points out;
     {
@@ -189,7 +189,7 @@ class Deformer {
     return from_points(out);
   }
 
-  py::array_t<double> move_vertex(int i, const py::handle& to_in) {
+  py::array_t<double> move_vertex(int i, const py::object& to_in) {
     if (i < 0 || i >= deformer_->cage_vertices())
       throw py::value_error("cage vertex " + std::to_string(i) + " does not exist: the cage has " +
                             std::to_string(deformer_->cage_vertices()) + " vertices (0-based)");
@@ -202,7 +202,7 @@ class Deformer {
     return from_points(model_pose_.cast<double>());
   }
 
-  py::object folds(const py::handle& posed_in) const {
+  py::object folds(const py::object& posed_in) const {
     const Points posed = checked_pose(posed_in);
     const CageFolds f = find_cage_folds(deformer_->rest_cage(), posed);
     py::dict d;
@@ -217,7 +217,7 @@ class Deformer {
   py::array_t<double> model_pose() const { return from_points(model_pose_.cast<double>()); }
 
  private:
-  Points checked_pose(const py::handle& posed_in) const {
+  Points checked_pose(const py::object& posed_in) const {
     Points posed = to_points(posed_in, "posed_cage_V");
     if (posed.rows() != deformer_->cage_vertices())
       throw py::value_error("posed_cage_V has " + std::to_string(posed.rows()) +
@@ -230,7 +230,7 @@ class Deformer {
   Eigen::MatrixXf cage_pose_, model_pose_;  // #cage x 3, #model x 3
 };
 
-py::tuple load(const py::handle& path_in) {
+py::tuple load(const py::object& path_in) {
   const std::string path = to_path(path_in);
   Mesh m;
   std::vector<std::string> warnings;
@@ -242,7 +242,7 @@ py::tuple load(const py::handle& path_in) {
   return py::make_tuple(from_points(m.V), from_triangles(m.F));
 }
 
-void save(const py::handle& path_in, const py::handle& V_in, const py::handle& F_in) {
+void save(const py::object& path_in, const py::object& V_in, const py::object& F_in) {
   const std::string path = to_path(path_in);
   Mesh m;
   m.V = to_points(V_in, "V");
@@ -257,6 +257,7 @@ void save(const py::handle& path_in, const py::handle& V_in, const py::handle& F
 }  // namespace
 
 PYBIND11_MODULE(cagekit, m) {
+  const GenerateKeywords kDefaults;  // generate's defaults: the CLI's (generate_keywords.hpp)
   m.doc() =
       "cagekit: cages for cage-based deformation (Xian, Lin, Gao; then tightened), on numpy "
       "arrays.\n\n"
@@ -302,7 +303,7 @@ PYBIND11_MODULE(cagekit, m) {
 
   m.def(
       "generate",
-      [](const py::handle& V, const py::handle& F, int max_vertices, double voxel_size,
+      [](const py::object& V, const py::object& F, int max_vertices, double voxel_size,
          int resolution, double mu0, double mu1, double delta, bool tighten, bool refine,
          const std::string& union_method, bool drop_far_pieces) {
         GenerateKeywords k;
@@ -318,10 +319,12 @@ PYBIND11_MODULE(cagekit, m) {
         k.drop_far_pieces = drop_far_pieces;
         return generate(V, F, k);
       },
-      py::arg("V"), py::arg("F"), py::kw_only(), py::arg("max_vertices") = 0,
-      py::arg("voxel_size") = 0.0, py::arg("resolution") = 0, py::arg("mu0") = 0.8,
-      py::arg("mu1") = 1.2, py::arg("delta") = 0.0, py::arg("tighten") = true,
-      py::arg("refine") = true, py::arg("union") = "corefine", py::arg("drop_far_pieces") = false,
+      py::arg("V"), py::arg("F"), py::kw_only(), py::arg("max_vertices") = kDefaults.max_vertices,
+      py::arg("voxel_size") = kDefaults.voxel_size, py::arg("resolution") = kDefaults.resolution,
+      py::arg("mu0") = kDefaults.mu0, py::arg("mu1") = kDefaults.mu1,
+      py::arg("delta") = kDefaults.delta, py::arg("tighten") = kDefaults.tighten,
+      py::arg("refine") = kDefaults.refine, py::arg("union") = kDefaults.union_method,
+      py::arg("drop_far_pieces") = kDefaults.drop_far_pieces,
       "generate(V, F, *, max_vertices=0, voxel_size=0.0, resolution=0, mu0=0.8, mu1=1.2, "
       "delta=0.0,\n"
       "         tighten=True, refine=True, union='corefine', drop_far_pieces=False) -> Cage\n\n"
@@ -360,7 +363,7 @@ PYBIND11_MODULE(cagekit, m) {
       m, "Deformer",
       "A model bound to a cage: the weights are computed once (in the constructor), then\n"
       "deform() maps cage positions to model positions, as cagekit-cli deform does.")
-      .def(py::init<const py::handle&, const py::handle&, const py::handle&, const std::string&>(),
+      .def(py::init<const py::object&, const py::object&, const py::object&, const std::string&>(),
            py::arg("V"), py::arg("cage_V"), py::arg("cage_F"), py::arg("coordinates") = "mvc",
            "Deformer(V, cage_V, cage_F, coordinates='mvc')\n\n"
            "Binds the model points V ((n, 3)) to the cage (cage_V (k, 3), cage_F (l, 3): a closed, "

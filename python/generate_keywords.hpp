@@ -12,10 +12,11 @@ struct GenerateKeywords {
   int max_vertices = 0;     // --max-vertices N: 0 no budget, else at least 4
   double voxel_size = 0.0;  // --voxel-size S: 0 automatic (or resolution), else positive, finite
   int resolution = 0;       // --resolution N: 0 automatic (or voxel_size), else 1 to 1e6
-  double mu0 = 0.8, mu1 = 1.2;  // --mu0 --mu1: 0 < mu0 <= mu1, checked even when unused
-  double delta = 0.0;           // --delta D: finite; 0 the voxel size, negative no collapses
-  bool tighten = true;          // false: --no-tighten
-  bool refine = true;           // false: --no-refine
+  double mu0 = AutoSizeOptions{}.mu0;  // --mu0 --mu1 (0.8, 1.2): 0 < mu0 <= mu1, checked even
+  double mu1 = AutoSizeOptions{}.mu1;  // when unused
+  double delta = 0.0;                  // --delta D: finite; 0 the voxel size, negative no collapses
+  bool tighten = true;                 // false: --no-tighten
+  bool refine = true;                  // false: --no-refine
   std::string union_method = "corefine";  // --union corefine|nef
   bool drop_far_pieces = false;           // --drop-far-pieces
 };
