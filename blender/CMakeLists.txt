@@ -32,4 +32,6 @@ if(CAGEKIT_BUILD_TESTS AND CAGEKIT_BLENDER AND TARGET cagekit-python AND EXISTS 
   add_dependencies(cagekit-blender-addon cagekit-python)
 elseif(NOT CAGEKIT_BLENDER)
   message(STATUS "cagekit: blender not found, the add-on's test is skipped (apt-get install blender)")
+elseif(NOT TARGET cagekit-python)
+  message(STATUS "cagekit: no Python module, the Blender add-on's test is skipped")
 endif()
