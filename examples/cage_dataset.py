@@ -66,8 +66,12 @@ def failed_checks(checks):
 
 def cage_model(path, max_vertices):
     """On a worker: (row, cage vertices, cage faces) for one model; failures go into the row."""
-    import cagekit  # imported on the worker
     name = os.path.basename(path)
+    try:
+        import cagekit  # imported on the worker
+    except ImportError as e:
+        return {"model": name, "error": f"the worker cannot import cagekit ({e}): put the module's folder "
+                                        f"(build/python) on the workers' PYTHONPATH"}, None, None
     t0 = time.perf_counter()
     try:
         V, F = cagekit.load_mesh(path)
