@@ -249,8 +249,11 @@ def test_long_calls_release_the_gil():
         ticks += 1
         time.sleep(0.001)
     elapsed = time.perf_counter() - t0
-    # With the GIL held the loop would not run while the cage is built (a tick or two).
-    assert elapsed < 0.05 or ticks > elapsed / 0.001 * 0.3, f"{ticks} ticks in {elapsed:.2f} s"
+    # With the GIL held the loop would not run while the cage is built (a tick or two); released,
+    # it ticks about once a millisecond (10 is far below that, for a loaded machine).
+    print(f"{ticks} ticks of the main thread in {elapsed * 1000:.0f} ms of generate")
+    assert elapsed > 0.05, "generate was too quick to tell"
+    assert ticks >= 10, f"{ticks} ticks in {elapsed:.2f} s: the GIL was held"
 
 
 def test_docstrings():
