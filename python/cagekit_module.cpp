@@ -305,7 +305,7 @@ PYBIND11_MODULE(cagekit, m) {
       "generate",
       [](const py::object& V, const py::object& F, int max_vertices, double voxel_size,
          int resolution, double mu0, double mu1, double delta, bool tighten, bool refine,
-         const std::string& union_method, bool drop_far_pieces) {
+         const std::string& union_method, bool drop_far_pieces, const std::string& symmetry) {
         GenerateKeywords k;
         k.max_vertices = max_vertices;
         k.voxel_size = voxel_size;
@@ -317,6 +317,7 @@ PYBIND11_MODULE(cagekit, m) {
         k.refine = refine;
         k.union_method = union_method;
         k.drop_far_pieces = drop_far_pieces;
+        k.symmetry = symmetry;
         return generate(V, F, k);
       },
       py::arg("V"), py::arg("F"), py::kw_only(), py::arg("max_vertices") = kDefaults.max_vertices,
@@ -324,10 +325,10 @@ PYBIND11_MODULE(cagekit, m) {
       py::arg("mu0") = kDefaults.mu0, py::arg("mu1") = kDefaults.mu1,
       py::arg("delta") = kDefaults.delta, py::arg("tighten") = kDefaults.tighten,
       py::arg("refine") = kDefaults.refine, py::arg("union") = kDefaults.union_method,
-      py::arg("drop_far_pieces") = kDefaults.drop_far_pieces,
+      py::arg("drop_far_pieces") = kDefaults.drop_far_pieces, py::arg("symmetry") = kDefaults.symmetry,
       "generate(V, F, *, max_vertices=0, voxel_size=0.0, resolution=0, mu0=0.8, mu1=1.2, "
       "delta=0.0,\n"
-      "         tighten=True, refine=True, union='corefine', drop_far_pieces=False) -> Cage\n\n"
+      "         tighten=True, refine=True, union='corefine', drop_far_pieces=False, symmetry='off') -> Cage\n\n"
       "Builds a cage that strictly encloses the model (V: (n, 3) positions; F: (m, 3) vertex "
       "indices,\n"
       "or an empty array for a point cloud) and checks it. The keywords are cagekit-cli "
@@ -344,6 +345,7 @@ PYBIND11_MODULE(cagekit, m) {
       "  refine         False is --no-refine: the union as it is (no merges, no tightening)\n"
       "  union          --union: 'corefine' (Nef as its fallback) or 'nef'\n"
       "  drop_far_pieces  --drop-far-pieces: cage the model without pieces far from the rest\n"
+      "  symmetry       --symmetry: 'auto', 'off', 'x', 'y' or 'z' (an exactly mirror-symmetric cage)\n"
       "Triangles with a repeated vertex are dropped, as the file readers drop them. Returns a "
       "Cage\n"
       "(vertices, faces, report, checks_pass). ValueError for bad arrays or options and for a "

@@ -33,6 +33,13 @@ GenerateOptions generate_options(const GenerateKeywords& k) {
     opt.union_method = UnionMethod::Nef;
   else
     fail("union takes 'corefine' or 'nef', got '" + k.union_method + "'");
+  const char* modes[] = {"auto", "off", "x", "y", "z"};
+  const SymmetryMode mode_of[] = {SymmetryMode::Auto, SymmetryMode::Off, SymmetryMode::X, SymmetryMode::Y,
+                                  SymmetryMode::Z};
+  bool known = false;
+  for (int i = 0; i < 5; ++i)
+    if (k.symmetry == modes[i]) opt.symmetry = mode_of[i], known = true;
+  if (!known) fail("symmetry takes 'auto', 'off', 'x', 'y' or 'z', got '" + k.symmetry + "'");
   opt.voxel_size = k.voxel_size;
   opt.resolution = k.resolution;
   opt.auto_size.mu0 = k.mu0;

@@ -19,6 +19,7 @@ struct GenerateKeywords {
   bool refine = true;                  // false: --no-refine
   std::string union_method = "corefine";  // --union corefine|nef
   bool drop_far_pieces = false;           // --drop-far-pieces
+  std::string symmetry = "off";           // --symmetry auto|off|x|y|z
 };
 
 GenerateOptions generate_options(const GenerateKeywords& k);

@@ -8,7 +8,7 @@ target_compile_definitions(test_support PUBLIC
   CAGEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CAGEKIT_CLI="$<TARGET_FILE:cagekit-cli>")
 
-foreach(name test_voxelize test_oriented_box test_mesh_io test_synthetic_cages test_real_models test_refine test_tighten test_cli test_deform test_green test_animate test_bad_input test_edit test_project)
+foreach(name test_voxelize test_oriented_box test_mesh_io test_synthetic_cages test_real_models test_refine test_tighten test_cli test_deform test_green test_animate test_bad_input test_edit test_project test_symmetry)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
