@@ -128,6 +128,9 @@ void request_generation(EditorState& s) {
   opt.union_method = s.params.union_method == 1 ? UnionMethod::Nef : UnionMethod::Corefine;
   opt.max_cage_vertices = s.params.max_vertices;
   opt.drop_far_pieces = s.params.drop_far_pieces;
+  const SymmetryMode symmetry_modes[] = {SymmetryMode::Auto, SymmetryMode::Off, SymmetryMode::X, SymmetryMode::Y,
+                                         SymmetryMode::Z};
+  opt.symmetry = symmetry_modes[std::clamp(s.params.symmetry, 0, 4)];
   std::shared_ptr<const Mesh> model = s.model;
   s.generation.request([model, opt](const LatestJob<std::shared_ptr<const CageResult>>::Progress& p) {
     return std::shared_ptr<const CageResult>(
@@ -204,6 +207,11 @@ void collect_jobs(EditorState& s) {
         s.result_params.voxel_size = s.result->voxel_size;
         s.voxels_dirty = s.cage_dirty = true;
         s.model_dirty = true;  // narrow-part colours
+        if (s.result->symmetry.symmetric_cage) {  // mirrored editing across the cage's own plane: exact pairs
+          s.deform.symmetry = std::make_shared<const SymmetryPlane>(s.result->symmetry.plane);
+          s.deform.mirror_axis = 3;
+          set_mirror(s, true);
+        }
         if (!s.result->evaluation.checks.all_pass() && s.result->evaluation.cage_vertices > 0)
           s.error = "the cage fails a check: " + s.result->evaluation.checks.failures();
         if (opening_project_model_shown(s) && s.opening_project->cage) bind_project_cage(s, *s.opening_project);

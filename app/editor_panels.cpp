@@ -501,6 +501,23 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     if (ImGui::Checkbox("cage without the far pieces", &p.drop_far_pieces)) request_generation(s);
     hook_item(ui, "drop_far_pieces");
   }
+  const char* symmetry_modes[] = {"auto (if the model is)", "off", "across x", "across y", "across z"};
+  ImGui::SetNextItemWidth(180);
+  if (ImGui::Combo("symmetry", &p.symmetry, symmetry_modes, 5)) request_generation(s);
+  hook_item(ui, "symmetry");
+  wrapped_tooltip("A cage exactly mirror-symmetric across the model's plane (auto: when the model is symmetric) or across "
+                  "the plane normal to a world axis through the model's centre; mirrored editing then pairs its "
+                  "vertices exactly. Off by default: at a vertex count a symmetric cage is looser today.");
+  if (s.result && s.result->symmetry.measured) {
+    const SymmetryResult& sym = s.result->symmetry;
+    ImGui::PushTextWrapPos(0.0f);
+    if (sym.symmetric_cage)
+      ImGui::TextDisabled("symmetric cage: %zu pairs, %zu on the plane (asymmetry %.4f of the diagonal)", sym.pairs.size(),
+                          sym.on_plane.size(), sym.plane.mean);
+    else
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1), "not symmetric: %s", sym.reason.c_str());
+    ImGui::PopTextWrapPos();
+  }
   ImGui::SetNextItemWidth(100);
   const bool budget_changed = ImGui::InputInt("max vertices", &p.max_vertices, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue);
   wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies, +/- step by 1, by 10 with Ctrl): the tightest verified cage with at most "

@@ -1,6 +1,8 @@
 #include "app/editor_project.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +71,7 @@ Project current_project(const EditorState& s) {
   p.settings.nef_union = c.union_method == 1;
   p.settings.max_vertices = c.max_vertices;
   p.settings.drop_far_pieces = c.drop_far_pieces;
+  p.settings.symmetry = kSymmetryNames[std::clamp(c.symmetry, 0, 4)];
   p.z_up = s.camera.z_up;
   p.green = d.coordinates == Coordinates::Green;
   p.cage_source = d.source.empty() ? "generated" : d.source;
@@ -169,6 +172,9 @@ void apply_project_settings(EditorState& s, const Project& p) {
   c.union_method = p.settings.nef_union ? 1 : 0;
   c.max_vertices = p.settings.max_vertices;
   c.drop_far_pieces = p.settings.drop_far_pieces;
+  c.symmetry = 1;
+  for (int i = 0; i < 5; ++i)
+    if (p.settings.symmetry == kSymmetryNames[i]) c.symmetry = i;
   s.camera.z_up = p.z_up;
   s.deform.coordinates = p.green ? Coordinates::Green : Coordinates::MeanValue;
   const std::string change = model_change(p);

@@ -53,7 +53,9 @@ struct CageParams {
   int union_method = 0;        // 0 corefine, 1 nef
   int max_vertices = 0;        // the cage's vertex budget, 0: none (GenerateOptions::max_cage_vertices)
   bool drop_far_pieces = false;  // GenerateOptions::drop_far_pieces
+  int symmetry = 1;              // GenerateOptions::symmetry: an index of kSymmetryNames
 };
+inline constexpr const char* kSymmetryNames[] = {"auto", "off", "x", "y", "z"};  // the project file's words
 
 // The voxel/group/OBB layers of a live preview (slider being dragged).
 struct Preview {

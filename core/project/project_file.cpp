@@ -36,7 +36,7 @@ Points points_from(const json& a, const std::string& what, const std::function<E
 bool ProjectSettings::operator==(const ProjectSettings& o) const {
   return auto_size == o.auto_size && voxel_size == o.voxel_size && mu0 == o.mu0 && mu1 == o.mu1 &&
          delta_is_voxel == o.delta_is_voxel && delta == o.delta && nef_union == o.nef_union &&
-         max_vertices == o.max_vertices && drop_far_pieces == o.drop_far_pieces;
+         max_vertices == o.max_vertices && drop_far_pieces == o.drop_far_pieces && symmetry == o.symmetry;
 }
 
 std::string file_fingerprint(const std::string& path, int64_t* bytes) {
@@ -64,7 +64,8 @@ std::string project_to_json(const Project& p) {
   j["settings"] = {{"auto_size", s.auto_size}, {"voxel_size", s.voxel_size}, {"mu0", s.mu0}, {"mu1", s.mu1},
                    {"delta_is_voxel", s.delta_is_voxel}, {"delta", s.delta},
                    {"union", s.nef_union ? "nef" : "corefine"}, {"max_vertices", s.max_vertices},
-                   {"drop_far_pieces", s.drop_far_pieces}};
+                   {"drop_far_pieces", s.drop_far_pieces},
+                   {"symmetry", s.symmetry}};
   j["up"] = p.z_up ? "z" : "y";
   if (p.cage) {
     json faces = json::array();
@@ -113,6 +114,10 @@ Project project_from_json(const std::string& text, const std::string& shown) {
     p.settings.nef_union = s.at("union").get<std::string>() == "nef";
     p.settings.max_vertices = s.at("max_vertices").get<int>();
     p.settings.drop_far_pieces = s.value("drop_far_pieces", false);
+    p.settings.symmetry = s.value("symmetry", std::string("off"));
+    if (p.settings.symmetry != "auto" && p.settings.symmetry != "off" && p.settings.symmetry != "x" &&
+        p.settings.symmetry != "y" && p.settings.symmetry != "z")
+      throw bad("its symmetry setting '" + p.settings.symmetry + "' is none of auto, off, x, y, z");
     if (!(p.settings.mu0 > 0.0 && p.settings.mu1 >= p.settings.mu0 && std::isfinite(p.settings.mu1)) ||
         !std::isfinite(p.settings.voxel_size) || p.settings.voxel_size < 0.0 || p.settings.max_vertices < 0)
       throw bad("its settings are out of range");

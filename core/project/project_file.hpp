@@ -5,7 +5,7 @@
 //   {"format": "cagekit-project", "version": 1,
 //    "model": {"path": P, "bytes": N, "fnv1a64": "hex"},
 //    "settings": {"auto_size": b, "voxel_size": s, "mu0": a, "mu1": b, "delta_is_voxel": b,
-//                 "delta": d, "union": "corefine" | "nef", "max_vertices": n, "drop_far_pieces": b},
+//                 "delta": d, "union": "corefine" | "nef", "max_vertices": n, "drop_far_pieces": b, "symmetry": s},
 //    "up": "y" | "z",
 //    "cage": {"source": S, "vertices": [[x, y, z], ...], "faces": [[i, j, k], ...]} or null,
 //    "coordinates": "mvc" | "green",
@@ -32,6 +32,7 @@ struct ProjectSettings {
   bool nef_union = false;
   int max_vertices = 0;
   bool drop_far_pieces = false;
+  std::string symmetry = "off";  // GenerateOptions::symmetry: auto, off, x, y, z
   bool operator==(const ProjectSettings& o) const;
 };
 
