@@ -488,8 +488,15 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: no close-vertex merge");
   }
   const char* methods[] = {"corefine (fast)", "Nef (robust, slow)"};
-  ImGui::SetNextItemWidth(180);
+  ImGui::SetNextItemWidth(150);
   if (ImGui::Combo("union", &p.union_method, methods, 2)) request_generation(s);
+  ImGui::SameLine();  // on the union's line: the panel's height is kept for what follows
+  ImGui::SetNextItemWidth(70);
+  if (ImGui::Combo("symmetry", &p.symmetry, kSymmetryNames, 5)) request_generation(s);
+  hook_item(ui, "symmetry");
+  wrapped_tooltip("A cage exactly mirror-symmetric: auto, across the model's plane when the model is symmetric; x, y, z, "
+                  "across the plane normal to that world axis through the model's centre; mirrored editing then pairs "
+                  "its vertices exactly. Off by default: at a vertex count a symmetric cage is looser today.");
   // Pieces far from the rest (a stray triangle, a scan's outlier) stretch the cage over the span.
   if (s.result && !s.result->far_pieces.empty()) {
     ImGui::PushTextWrapPos(0.0f);
@@ -501,13 +508,6 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     if (ImGui::Checkbox("cage without the far pieces", &p.drop_far_pieces)) request_generation(s);
     hook_item(ui, "drop_far_pieces");
   }
-  const char* symmetry_modes[] = {"auto (if the model is)", "off", "across x", "across y", "across z"};
-  ImGui::SetNextItemWidth(180);
-  if (ImGui::Combo("symmetry", &p.symmetry, symmetry_modes, 5)) request_generation(s);
-  hook_item(ui, "symmetry");
-  wrapped_tooltip("A cage exactly mirror-symmetric across the model's plane (auto: when the model is symmetric) or across "
-                  "the plane normal to a world axis through the model's centre; mirrored editing then pairs its "
-                  "vertices exactly. Off by default: at a vertex count a symmetric cage is looser today.");
   if (s.result && s.result->symmetry.measured) {
     const SymmetryResult& sym = s.result->symmetry;
     ImGui::PushTextWrapPos(0.0f);
