@@ -633,7 +633,9 @@ std::optional<CageResult> symmetric_at_unit_scale(const Mesh& model, const Gener
     }
     const int over = int(best->cage.V.rows()) - opt.max_cage_vertices;
     if (opt.max_cage_vertices <= 0 || over <= 0) break;
-    if (pass + 1 == kSymmetricPasses || inner.max_cage_vertices - over < 4) {
+    // Over the budget: a lower target helps the tightened wrap (the method's cut cage was the
+    // fallback of a wrap that could not reach the target, and a lower one would not either).
+    if (r.cage_source != "tightened wrap" || pass + 1 == kSymmetricPasses || inner.max_cage_vertices - over < 4) {
       std::ostringstream why;
       why << "no symmetric cage within the budget of " << opt.max_cage_vertices << " vertices (the nearest has "
           << best->cage.V.rows() << ")";

@@ -120,7 +120,8 @@ struct CageResult {
   // A symmetric cage encloses the model and its mirror image (checked); its vertex count, pairs
   // two each and plane vertices one, is what the budget limits. With a budget the cut at the
   // plane adds vertices, so the target is lowered by the excess and the run repeated (at most
-  // kSymmetricPasses runs); a symmetric cage still over the budget gives way to today's cage.
+  // kSymmetricPasses runs, while the cage comes from the tightened wrap); a symmetric cage still
+  // over the budget gives way to today's cage.
   SymmetryResult symmetry;
   StageTimings ms;
 };
