@@ -337,9 +337,6 @@ double mean_edge_length(const OMesh& m) {
 
 // v to its volume-optimal position, or as far towards it as allowed, or else along its inward
 // direction. Returns whether v moved.
-// Moves v and, in mirror mode, its partner to the image (or neither).
-bool relocate(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const PointGrid& grid, double margin,
-              std::vector<double>& rows, std::vector<double>& rhs);
 bool relocate_one(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const PointGrid& grid, double margin,
                   std::vector<double>& rows, std::vector<double>& rhs) {
   double reach = 0.0;
@@ -360,6 +357,7 @@ bool relocate_one(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, 
          (dir.squaredNorm() > 0.0 && move_inward(m, editor, mirror, v, dir, reach, margin));
 }
 
+// relocate_one, and in mirror mode the partner to v's image (or, refused, neither moves).
 bool relocate(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, VH v, const PointGrid& grid, double margin,
               std::vector<double>& rows, std::vector<double>& rhs) {
   const Vec3 p0 = pos(m, v);
