@@ -74,15 +74,18 @@ export_deformed() {
 # A left-button drag from ($1, $2) by ($3, $4) window pixels in 7 steps (a cage vertex's drag).
 # No pause after the press: a move right after it once came with the press (X11's cursor query
 # answers where the pointer is now), which missed the vertex and started a box selection.
+# Each step waits for frames: under load a press in the frame of the move landed where the mouse
+# had been (the animation test's drag after a scrub made two edits).
 drag_vertex() {
-  local x=$1 y=$2 dx=$3 dy=$4 i
+  local x=$1 y=$2 dx=$3 dy=$4 i f
   xdotool mousemove --window "$WIN" "$x" "$y"
-  sleep 0.15
-  xdotool mousedown 1 mousemove --window "$WIN" $(( x + dx / 7 )) $(( y + dy / 7 ))
-  for i in 2 3 4 5 6 7; do
+  f=$(state frame); sleep 0.15; wait_frames "$f" 2
+  xdotool mousedown 1
+  f=$(state frame); sleep 0.05; wait_frames "$f" 2
+  for i in 1 2 3 4 5 6 7; do
     xdotool mousemove --window "$WIN" $(( x + dx * i / 7 )) $(( y + dy * i / 7 )); sleep 0.1
   done
-  sleep 0.2
+  f=$(state frame); sleep 0.2; wait_frames "$f" 2
   xdotool mouseup 1
 }
 # A left click at ($1, $2) window pixels.
