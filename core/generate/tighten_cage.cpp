@@ -485,6 +485,15 @@ void sweep(OMesh& m, SafeCageEditor& editor, const Mirror& mirror, const Points&
       // flips back.
       const bool own_image = !mirror.on() || (mirror.partner_of(a) == a && mirror.partner_of(b) == b) ||
                              (mirror.partner_of(a) == b && mirror.partner_of(b) == a);
+      if (!own_image) {  // the two flips commute only when the image edge is no side of e's faces
+        const VH c = m.to_vertex_handle(m.next_halfedge_handle(m.halfedge_handle(e, 0)));
+        const VH d = m.to_vertex_handle(m.next_halfedge_handle(m.halfedge_handle(e, 1)));
+        const VH pa = mirror.partner_of(a), pb = mirror.partner_of(b);
+        bool shared = false;
+        for (const auto& [x, y] : {std::pair{a, c}, std::pair{c, b}, std::pair{b, d}, std::pair{d, a}})
+          shared |= (pa == x && pb == y) || (pa == y && pb == x);
+        if (shared) continue;
+      }
       editor.flip(e);
       if (!own_image) {
         const HH g = m.find_halfedge(mirror.partner_of(a), mirror.partner_of(b));
@@ -534,6 +543,35 @@ Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelCl
   sweep(m, editor, mirror, model_vertices, opt.sweeps, volume_step, opt, s);
   s.refused = editor.refused;
   if (stats) *stats = s;
+  return from_openmesh(m);
+}
+
+Mesh snap_to_plane(const Mesh& cage, const ModelClearance& model, int axis, double reach) {
+  OMesh m = to_openmesh(cage);
+  const double diag = bounding_diagonal(cage.V);
+  SafeCageEditor editor(m, model, std::pow(1e-10 * diag * diag, 2));
+  std::vector<std::pair<double, int>> near;  // nearest first
+  for (auto v : m.vertices())
+    if (std::abs(m.point(v)[axis]) < reach) near.push_back({std::abs(m.point(v)[axis]), v.idx()});
+  std::sort(near.begin(), near.end());
+  for (const auto& [d, i] : near) {
+    const VH v(i);
+    Vec3 target = pos(m, v);
+    target[axis] = 0.0;
+    // Only a vertex with neighbours strictly on both sides (the cut then passes through it), and
+    // no face wholly in the plane.
+    bool below = false, above = false, flat = false;
+    for (auto u : m.vv_range(v)) below |= m.point(u)[axis] < 0.0, above |= m.point(u)[axis] > 0.0;
+    for (auto f : m.vf_range(v)) {
+      int on = 0;
+      for (auto u : m.fv_range(f)) on += u != v && m.point(u)[axis] == 0.0;
+      flat |= on == 2;
+    }
+    if (d == 0.0 || !below || !above || flat || !editor.allows(v, target, HH())) continue;
+    editor.before_change(v);
+    m.set_point(v, {target.x(), target.y(), target.z()});
+    editor.after_change(v);
+  }
   return from_openmesh(m);
 }
 
