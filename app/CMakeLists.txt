@@ -47,6 +47,12 @@ if(CAGEKIT_BUILD_EDITOR AND CAGEKIT_BUILD_TESTS)
               $<TARGET_FILE:cagekit> $<TARGET_FILE:cagekit-cli> ${CAGEKIT_DATA_DIR}/cow.off
               ${CMAKE_BINARY_DIR}/editor-edit-test)
     set_tests_properties(editor_edit PROPERTIES LABELS editor TIMEOUT 150 RESOURCE_LOCK x_display)
+    # Issue 26: the symmetry choice gives a symmetric cage, mirrored editing pairs every vertex,
+    # the plane is a layer.
+    add_test(NAME editor_symmetry
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/editor/symmetry_test.sh
+              $<TARGET_FILE:cagekit> ${CAGEKIT_DATA_DIR}/cow.off ${CMAKE_BINARY_DIR}/editor-symmetry-test)
+    set_tests_properties(editor_symmetry PROPERTIES LABELS editor TIMEOUT 150 RESOURCE_LOCK x_display)
     # Bug 5 of issue 25: the finalists' E_c says whose it is (armadillo carries two sizes through).
     if(EXISTS ${CAGEKIT_DATA_DIR}/armadillo.off)
       add_test(NAME editor_finalists

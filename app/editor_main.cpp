@@ -449,6 +449,8 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
   appendf(out, "error %s\nmodel_warning %s\n", one_line(s.error).c_str(), one_line(s.model_warning).c_str());
   if (s.result) {
     appendf(out, "status_ec %.3f\ncage_source %s\n", s.result->evaluation.quality, s.result->cage_source.c_str());
+    appendf(out, "symmetric_cage %d %zu %zu\n", int(s.result->symmetry.symmetric_cage), s.result->symmetry.pairs.size(),
+            s.result->symmetry.on_plane.size());
     for (int i = 0; i < 2; ++i) appendf(out, "finalist_%d %s\n", i, one_line(ui.finalist_lines[i]).c_str());
   }
   for (const auto& [name, at] : ui.hook_items) appendf(out, "%s %d %d\n", name.c_str(), int(at.x), int(at.y));
@@ -527,6 +529,7 @@ std::string ui_state_text(const EditorState& s, const PanelsUi& ui) {
     }
     if (d.mirror) {  // the plane, and a vertex with a mirror partner other than itself, to click
       const MirrorPlane mp = editor_mirror_plane(s);
+      appendf(out, "mirror_unmatched %d\n", int(std::count(partners.begin(), partners.end(), -1)));
       appendf(out, "mirror_plane %.9g %.9g %.9g %.9g %.9g %.9g\n", mp.normal.x(), mp.normal.y(), mp.normal.z(),
               mp.point.x(), mp.point.y(), mp.point.z());
       const std::vector<int>& p = partners;

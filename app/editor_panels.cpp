@@ -302,7 +302,7 @@ void menu_bar(EditorState& s, PanelsUi& ui) {
   ImGui::EndMainMenuBar();
 }
 
-void layers_section(EditorState& s) {
+void layers_section(EditorState& s, PanelsUi& ui) {
   LayerToggles& l = s.layers;
   bool model_colors = false, voxels = false;
   swatch("model", legend::kModel);
@@ -331,6 +331,11 @@ void layers_section(EditorState& s) {
   ImGui::Checkbox("OBBs (Alt+O)", &l.obbs);
   swatch("initial", legend::kInitialCage);
   ImGui::Checkbox("Initial cage (Alt+I)", &l.initial_cage);
+  if ((s.result && s.result->symmetry.measured) || s.deform.symmetry) {  // a plane is known
+    swatch("plane", legend::kSymmetryPlane);
+    ImGui::Checkbox("Symmetry plane", &l.symmetry_plane);
+    hook_item(ui, "symmetry_plane_layer");
+  }
   swatch("cage", legend::kCageFace);
   ImGui::Checkbox("Cage (Alt+C)", &l.cage);
   ImGui::Indent(22);
@@ -496,7 +501,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   hook_item(ui, "symmetry");
   wrapped_tooltip("A cage exactly mirror-symmetric: auto, across the model's plane when the model is symmetric; x, y, z, "
                   "across the plane normal to that world axis through the model's centre; mirrored editing then pairs "
-                  "its vertices exactly. Off by default: at a vertex count a symmetric cage is looser today.");
+                  "its vertices exactly. Off by default: a symmetric cage is up to 3% looser at a vertex count.");
   // Pieces far from the rest (a stray triangle, a scan's outlier) stretch the cage over the span.
   if (s.result && !s.result->far_pieces.empty()) {
     ImGui::PushTextWrapPos(0.0f);
@@ -1201,7 +1206,7 @@ void side_panel(EditorState& s, PanelsUi& ui) {
   // Edit mode's section first (its checks and edits are what the user is at), else after Deform.
   const bool editing = deform_bound(s) && s.deform.mode == CageMode::Edit;
   if (editing && ImGui::CollapsingHeader("Edit cage", ImGuiTreeNodeFlags_DefaultOpen)) edit_section(s, ui);
-  if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s);
+  if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) layers_section(s, ui);
   if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) cage_section(s, ui);
   if (ImGui::CollapsingHeader("Deform", ImGuiTreeNodeFlags_DefaultOpen)) deform_section(s, ui);
   if (!editing && deform_bound(s) && s.deform.mode == CageMode::Deform &&

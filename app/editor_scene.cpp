@@ -2,6 +2,7 @@
 
 #include "app/editor_deform.hpp"
 #include "app/editor_edit.hpp"
+#include "core/generate/symmetric_cage.hpp"
 #include "render/layer_data.hpp"
 
 namespace cagekit::editor {
@@ -178,6 +179,24 @@ void EditorScene::upload_cage(const EditorState& s) {
     fold_faces_.upload_flat(faces, legend::kCageFold);
   }
   initial_edges_.upload(initial.points, initial.colors);
+  // The symmetry plane: a grid of 9 by 9 lines across the model's extent, centred at the model's
+  // centre's foot on the plane.
+  render::LineData plane;
+  const SymmetryPlane* sym = s.result && s.result->symmetry.measured ? &s.result->symmetry.plane : s.deform.symmetry.get();
+  if (sym && s.model && s.model->V.rows() > 0) {
+    const OrientedBox frame = mirror_plane_frame(sym->plane);
+    const Vec3 centre = 0.5 * (s.model->V.colwise().minCoeff() + s.model->V.colwise().maxCoeff()).transpose();
+    const Vec3 foot = centre - (centre - sym->plane.point).dot(frame.axes.col(0)) * frame.axes.col(0);
+    const double half = 0.6 * bounding_diagonal(s.model->V);
+    const Vec3 u = frame.axes.col(1) * half, v = frame.axes.col(2) * half;
+    auto f3 = [](const Vec3& p) { return glm::vec3(float(p.x()), float(p.y()), float(p.z())); };
+    for (int i = 0; i <= 8; ++i) {
+      const double t = -1.0 + 0.25 * i;
+      plane.add(f3(foot + t * u - v), f3(foot + t * u + v), legend::kSymmetryPlane);
+      plane.add(f3(foot - u + t * v), f3(foot + u + t * v), legend::kSymmetryPlane);
+    }
+  }
+  symmetry_plane_.upload(plane.points, plane.colors);
   cage_edges_.upload(edges.points, edges.colors);
   cage_vertices_.upload(verts.points, verts.colors);
 }
@@ -213,6 +232,7 @@ void EditorScene::draw(const EditorState& s, float aspect) {
   if (l.broad_groups) renderer_.draw_voxels(broad_groups_, frame_, slice, s.voxel_shrink);
   if (l.obbs) renderer_.draw_lines(obbs_, 2.0f, 0.0005f);
   if (l.initial_cage) renderer_.draw_lines(initial_edges_, 1.0f, 0.0005f);
+  if (l.symmetry_plane) renderer_.draw_lines(symmetry_plane_, 1.0f, 0.0f);
   if (l.cage) {
     if (l.cage_edges) renderer_.draw_lines(cage_edges_, 1.5f, 0.0008f);
     if (l.cage_vertices) renderer_.draw_points(cage_vertices_, s.deform.mode != CageMode::View ? 9.0f : 6.0f);

@@ -18,6 +18,7 @@ inline const glm::vec4 kInner{0.25f, 0.55f, 0.95f, 1.0f};
 inline const glm::vec4 kOuter{0.65f, 0.68f, 0.72f, 0.35f};
 inline const glm::vec4 kBroadPartVertex{0.62f, 0.62f, 0.62f, 1.0f};
 inline const glm::vec4 kInitialCage{0.95f, 0.45f, 0.10f, 1.0f};
+inline const glm::vec4 kSymmetryPlane{0.55f, 0.80f, 1.00f, 1.0f};
 inline const glm::vec4 kCageFace{0.30f, 0.70f, 0.45f, 1.0f};
 inline const glm::vec4 kCageFold{1.00f, 0.45f, 0.10f, 1.0f};  // faces of an edited cage that fold
 inline const glm::vec4 kCageEdge{0.05f, 0.35f, 0.15f, 1.0f};
@@ -53,6 +54,7 @@ class EditorScene {
   const Mesh* uploaded_model_ = nullptr;
   render::VoxelBatch voxels_surface_, voxels_inner_, voxels_outer_, inner_groups_, broad_groups_;
   render::LineBatch obbs_;
+  render::LineBatch symmetry_plane_;
   VoxelFrame frame_;
   render::LineBatch initial_edges_;
   render::TriangleBatch cage_faces_;

@@ -33,6 +33,7 @@ struct LayerToggles {
   bool narrow_parts = false;      // model vertices coloured by narrow part P_j^n
   bool obbs = false;              // narrow-part boxes, wireframe
   bool initial_cage = false;      // union before refinement, wireframe
+  bool symmetry_plane = false;    // the symmetry plane (the cage's, else the model's), a grid
   bool cage = true;               // final cage
   bool cage_faces = true;
   bool cage_edges = true;

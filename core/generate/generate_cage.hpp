@@ -21,10 +21,9 @@ namespace cagekit {
 constexpr int kBudgetPasses = 10;
 constexpr int kSymmetricPasses = 4;  // see CageResult::symmetry  // see GenerateOptions::max_cage_vertices
 
-// Symmetric cages (symmetric_cage.hpp). Off by default: at a vertex count a symmetric cage is
-// looser today (cow at 102 vertices: volume ratio 1.37 against 1.23), since every corner of its
-// section by the plane costs a plane vertex where an asymmetric cage's edges cross the plane for
-// free. Auto: when the model is symmetric (find_symmetry_plane).
+// Symmetric cages (symmetric_cage.hpp). Off by default: at the stock recipe's vertex count a
+// symmetric cage is up to 3% looser (docs/method.md#symmetric-cages), which would loosen the
+// standing tightness marks. Auto: when the model is symmetric (find_symmetry_plane).
 // X, Y, Z: across the plane normal to that world axis through the model's bounding-box centre,
 // refined (refine_symmetry_plane) unless that turns it over 10 degrees, whether or not the model
 // is symmetric. Off: never, and nothing is measured.
