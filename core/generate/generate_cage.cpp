@@ -643,14 +643,16 @@ std::optional<CageResult> symmetric_at_unit_scale(const Mesh& model, const Gener
       sym.reason = std::string("the cage of the model and its mirror image failed: ") + e.what();
       return std::nullopt;
     }
-    // The tightened wrap is symmetric already; the method's cage is cut and a half mirrored.
-    best = exact_mirror_pairing(r.cage);
-    if (best && !check_cage(best->cage, both).all_pass()) best.reset();
-    for (const int side : {+1, -1}) {
-      if (r.cage_source == "tightened wrap") break;
-      std::optional<MirroredCage> m = mirrored_half(r.cage, side);
-      if (!m || !check_cage(m->cage, both).all_pass()) continue;
-      if (!best || std::abs(signed_volume(m->cage)) < std::abs(signed_volume(best->cage))) best = std::move(m);
+    best.reset();
+    if (r.cage_source == "tightened wrap") {  // symmetric already (mirror mode)
+      best = exact_mirror_pairing(r.cage);
+      if (best && !check_cage(best->cage, both).all_pass()) best.reset();
+    } else {  // the method's cage: cut, and the smaller valid half mirrored
+      for (const int side : {+1, -1}) {
+        std::optional<MirroredCage> m = mirrored_half(r.cage, side);
+        if (!m || !check_cage(m->cage, both).all_pass()) continue;
+        if (!best || std::abs(signed_volume(m->cage)) < std::abs(signed_volume(best->cage))) best = std::move(m);
+      }
     }
     if (!best) {
       sym.reason = "neither half of the cage of the model and its mirror image, mirrored, is a valid cage";
@@ -667,7 +669,7 @@ std::optional<CageResult> symmetric_at_unit_scale(const Mesh& model, const Gener
       sym.reason = why.str();
       return std::nullopt;
     }
-    inner.max_cage_vertices -= over;  // the cut's plane vertices: aim lower by the excess
+    inner.max_cage_vertices -= over;  // aim lower by the excess
   }
 
   r.model_box.center = frame.center + frame.axes * r.model_box.center;
