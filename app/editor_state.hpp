@@ -33,6 +33,7 @@ struct LayerToggles {
   bool narrow_parts = false;      // model vertices coloured by narrow part P_j^n
   bool obbs = false;              // narrow-part boxes, wireframe
   bool initial_cage = false;      // union before refinement, wireframe
+  bool symmetry_plane = false;    // the symmetry plane (the cage's, else the model's), a grid
   bool cage = true;               // final cage
   bool cage_faces = true;
   bool cage_edges = true;
@@ -53,7 +54,9 @@ struct CageParams {
   int union_method = 0;        // 0 corefine, 1 nef
   int max_vertices = 0;        // the cage's vertex budget, 0: none (GenerateOptions::max_cage_vertices)
   bool drop_far_pieces = false;  // GenerateOptions::drop_far_pieces
+  int symmetry = 1;              // GenerateOptions::symmetry: an index of kSymmetryNames
 };
+inline constexpr const char* kSymmetryNames[] = {"auto", "off", "x", "y", "z"};  // the project file's words
 
 // The voxel/group/OBB layers of a live preview (slider being dragged).
 struct Preview {

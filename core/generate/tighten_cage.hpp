@@ -30,6 +30,10 @@ struct TightenOptions {
   double min_angle_degrees = 7.5;  // no edited face gets a smaller angle
   double margin = 1e-3;            // model units: inward moves keep about this far from the model
   std::function<bool()> keep_going;  // if set, asked often; false: tighten_cage throws Cancelled
+  // >= 0: mirror mode (symmetric cages). The start and the model are exactly symmetric across
+  // the plane where this coordinate is 0 (the start: mirrored_half's output); so is the result.
+  // Every edit is made with its mirror image (see Mirror in tighten_cage.cpp).
+  int mirror_axis = -1;
 };
 
 struct TightenStats {
@@ -45,5 +49,12 @@ struct TightenStats {
 // says so. model_vertices: the model's vertices (they guide the moves; the exact tests decide).
 Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelClearance& model,
                   const TightenOptions& options, TightenStats* stats = nullptr);
+
+// Mirror mode's start (symmetric cages): each vertex nearer than `reach` to the plane where
+// coordinate `axis` is 0 goes onto it, nearest first, where it has neighbours on both sides, no
+// face would lie in the plane, and the move keeps the cage enclosing the model and free of
+// self-intersections (the exact tests); the others stay. Cutting the result
+// at the plane then makes no slivers at those vertices.
+Mesh snap_to_plane(const Mesh& cage, const ModelClearance& model, int axis, double reach);
 
 }  // namespace cagekit
