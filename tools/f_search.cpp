@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
       return f;
     };
     std::printf("%s\n", argv[a]);
-    for (double voxels : {8000.0, 27000.0, 64000.0}) {
+    for (double voxels : {64000.0, 4096000.0, double(kMaxVoxels)}) {
       for (auto iv : {std::pair<double, double>{0.5, 0.8}, {0.8, 1.2}, {1.2, 2.0}}) {
         double fine = std::min(L / 8, std::cbrt(vol / voxels)), coarse = L / 3;
         std::printf("  %6.0f [%.1f,%.1f]:", voxels, iv.first, iv.second);

@@ -161,6 +161,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
         .integer("moves", r.tighten_stats.moves).integer("flips", r.tighten_stats.flips)
         .integer("refused", r.tighten_stats.refused).num("collapse_ms", r.tighten_stats.collapse_ms)
         .num("sweep_ms", r.tighten_stats.sweep_ms);
+  if (r.tighten_target > 0 && r.target_size > 0.0)
+    j.num("first_step_voxel_size", r.target_size).integer("first_step_vertices", r.target_size_vertices);
   j.close();
   j.open("timings_ms")
       .num("load", model.load_ms)

@@ -22,7 +22,9 @@ struct AutoSizeOptions {
   int max_iterations = 14; // cap; the fallback (below) picks a step when f never enters the range
   double max_box_share = 0.3;     // unconverged: no narrow box over this share of the model box
   double volume_tolerance = 0.1;  // unconverged: steps within this of the least partial volume
-  double finest_voxels = 64000.0; // s_f: the size at which the model box holds this many voxels
+  // s_f: the size at which the model box holds this many voxels: the grid cap ("s_f small": the
+  // finest grid the method can take; the first midpoint is then sqrt(s_f s_c), docs/method.md).
+  double finest_voxels = double(kMaxVoxels);
 };
 
 struct AutoSizeIteration {
@@ -63,8 +65,8 @@ struct AutoSizeResult {
 // are thin at fine sizes, limbs and merged parts thicker at coarse ones), as the direction rule
 // assumes; not strictly (measurements: docs/method.md).
 // Choices where the paper is silent:
-//  - bounds: s_f = cbrt(box volume / finest_voxels) (at most L / 8, L: longest model box edge)
-//    and s_c = L / 3; s_f raised if the grid would exceed the voxel cap. Each step takes the
+//  - bounds: s_f = cbrt(box volume / finest_voxels) (the voxel cap by default; at most L / 8, L:
+//    longest model box edge) and s_c = L / 3; s_f raised until the grid is within the voxel cap. Each step takes the
 //    geometric mean (sizes span decades), s_f and s_c themselves are not steps; the search stops
 //    once s_c < 1.01 s_f;
 //  - a thin model (box under 4 s_f thick): s_f is probed first and, without inner voxels, shrinks

@@ -447,8 +447,22 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
   // The two sizes run at once (a single run leaves the second core idle most of the time):
   // the finer on another thread, which reports progress only once the first is done (so that
   // one thread at a time calls `progress`) and stops at its next stage when the first stops.
-  const double finest =
-      r.auto_sized && !r.auto_size.converged && opt.refine && !tighten_beside ? r.auto_size.finest_candidate : 0.0;
+  //
+  // Converged by the paper's rule, without a budget: the tightened wrap's target is the larger of
+  // the method's count at the chosen size and at the search's first step, sqrt(s_f s_c) (f is
+  // noisy: the first step in [mu0, mu1] may lie far coarser than where the search started;
+  // measured: docs/method.md). The first step, when over 10% finer, goes through the method the
+  // same way, for its count only (the cage stays the chosen size's).
+  double finest = 0.0;
+  bool count_only = false;
+  if (r.auto_sized && opt.refine && !tighten_beside) {
+    if (!r.auto_size.converged) {
+      finest = r.auto_size.finest_candidate;
+    } else if (tighten && opt.max_cage_vertices <= 0) {
+      if (!r.auto_size.iterations.empty()) finest = r.auto_size.iterations.front().voxel_size;
+      count_only = true;
+    }
+  }
   const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
   // The auto-size steps at the sizes carried on computed their voxels and parts already.
   std::shared_ptr<const SizeLayers> chosen_layers, fine_layers;
@@ -494,7 +508,17 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
   }
   first_done = true;
   if (second) fine_run.get();
-  if (second && fine.cage.V.rows() > 0) {
+  if (second && count_only) {
+    if (fine.cage.V.rows() > 0) {
+      r.target_size = finest;
+      r.target_size_vertices = int(fine.cage.V.rows());
+    }
+    r.ms.voxelize += fine.ms.voxelize;  // the stages of both runs (auto size once)
+    r.ms.decompose += fine.ms.decompose;
+    r.ms.partial_cages += fine.ms.partial_cages;
+    r.ms.union_ += fine.ms.union_;
+    r.ms.refine += fine.ms.refine;
+  } else if (second && fine.cage.V.rows() > 0) {
     const ModelMeasure& measured = measure.get();
     const double q_chosen = cage_quality(r.cage, measured), q_fine = cage_quality(fine.cage, measured);
     const std::vector<SizeFinalist> finalists = {{r.voxel_size, q_chosen, int(r.cage.V.rows())},
@@ -524,7 +548,8 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
       }
     } else {
       step(0.85, "tightening");
-      r.tighten_target = opt.max_cage_vertices > 0 ? opt.max_cage_vertices : int(r.cage.V.rows());  // (mirror mode)
+      r.tighten_target = opt.max_cage_vertices > 0 ? opt.max_cage_vertices  // (mirror mode)
+                                                   : std::max(int(r.cage.V.rows()), r.target_size_vertices);
       r.method_volume = std::abs(signed_volume(r.cage));
       try {
         tight = tightened_wrap(model, opt, r.tighten_target, clearance_of(model),
@@ -536,7 +561,8 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
     r.ms.tighten = tight.tighten_ms;
     r.tighten_stats = tight.stats;
     if (tight.cage.V.rows() > 0) {
-      // Without a budget the method's count is one: the tightened cage may not have more.
+      // Without a budget the method's count (or the first step's, above) is one: the tightened
+      // cage may not have more.
       r.tightened_volume = std::abs(signed_volume(tight.cage));
       const bool method_over = r.cage.V.rows() > r.tighten_target;  // the unrefined union beside a budget
       const bool tight_over = tight.cage.V.rows() > r.tighten_target;
@@ -581,6 +607,7 @@ void scale_result(CageResult& r, double unit) {
   r.voxel_size *= unit;
   r.auto_size.voxel_size *= unit;
   r.auto_size.finest_candidate *= unit;
+  r.target_size *= unit;
   for (AutoSizeIteration& it : r.auto_size.iterations) {
     it.voxel_size *= unit;
     it.partial_volume *= unit * unit * unit;
