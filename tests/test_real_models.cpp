@@ -1,6 +1,7 @@
 // Real models of libcgal-demo: every cage must pass every check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/generate/convex_hull_cage.hpp"
@@ -31,7 +32,19 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
   method.tighten = false;
   const CageResult r = generate_cage(model, method);
   EXPECT_EQ(r.tighten_target, 0);
-  EXPECT_EQ(tight.tighten_target, int(r.cage.V.rows()));
+  EXPECT_EQ(r.target_size, 0.0);
+  // Without a budget the target is the method's count; converged by the paper's rule with a first
+  // step over 10% finer than the chosen size, the larger of it and the method's count at that
+  // step (issue 27: the first step in range may be a coarse one).
+  ASSERT_FALSE(r.auto_size.iterations.empty());
+  const double first = r.auto_size.iterations.front().voxel_size;
+  const bool first_finer = r.auto_size.converged && first < r.auto_size.voxel_size / 1.1;
+  EXPECT_EQ(tight.target_size > 0.0, first_finer) << GetParam();
+  if (first_finer) {
+    EXPECT_EQ(tight.target_size, first);
+    EXPECT_GT(tight.target_size_vertices, 0);
+  }
+  EXPECT_EQ(tight.tighten_target, std::max(int(r.cage.V.rows()), tight.target_size_vertices));
   const CageChecks& c = r.evaluation.checks;
   EXPECT_TRUE(c.encloses) << GetParam() << ": " << c.failures();
   EXPECT_EQ(c.vertices_outside, 0);
