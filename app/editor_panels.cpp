@@ -688,9 +688,14 @@ void stats_section(const EditorState& s) {
                        r->tighten_stats.collapses, r->tighten_stats.moves, r->tighten_stats.flips, r->tightened_volume,
                        r->method_volume > 0.0 ? (" (method's cage " + std::to_string(r->method_volume) + ")").c_str()
                                               : " (the method's cage was not refined)");
-    wrapped_tooltip("The tightened wrap: CGAL's alpha wrap of the model (a closed surface a little outside it), "
-                    "collapsed to the vertex count and moved inward as far as the exact checks allow. The smaller "
-                    "of it and the method's own cage is kept.");
+    std::string why = "The tightened wrap: CGAL's alpha wrap of the model (a closed surface a little outside it), "
+                      "collapsed to the vertex count and moved inward as far as the exact checks allow. The smaller "
+                      "of it and the method's own cage is kept.";
+    if (r->target_size > 0.0)  // issue 27: the paper's rule moved coarser than its first step
+      why += " Without a budget the count is the larger of the method's at this voxel size and at the "
+             "search's first step (" + std::to_string(r->target_size_vertices) + " vertices at voxel " +
+             std::to_string(r->target_size) + ").";
+    wrapped_tooltip(why);
   }
   if (ImGui::BeginTable("ms", 2, ImGuiTableFlags_SizingFixedFit)) {
     auto row = [](const char* name, double ms) {
