@@ -146,9 +146,10 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
       result.layers = taken(*store);
       return result;
     }
-    // No inner voxel though the grid is over 128 voxels long (a point cloud, an open surface): no
-    // finer size has broad parts worth the voxels (each step finer costs more, down to the cap).
-    if (step.inner_voxels == 0 && s <= longest / 128.0) break;
+    // No inner voxel in a point cloud (no size has one), or though the grid is over 128 voxels
+    // long (an open surface): no finer size has broad parts worth the voxels (each step finer
+    // costs more, down to the cap).
+    if (step.inner_voxels == 0 && (model.F.rows() == 0 || s <= longest / 128.0)) break;
     if (step.f < opt.mu0) fine = s;
     else coarse = s;
     if (coarse < 1.01 * fine) {

@@ -72,8 +72,8 @@ struct AutoSizeResult {
 //  - a thin model (box under 4 s_f thick): s_f is probed first and, without inner voxels, shrinks
 //    by 1.5 until it has some (down to L / 256), each probe an iteration (in range: the answer);
 //  - no inner voxel at s (all narrow): f = +infinity, i.e. s is too coarse and moves s_c down;
-//    at s <= L / 128 the search stops there instead (a point cloud or an open surface has no
-//    interior at any size; the steps would go on towards s_f, the voxel cap);
+//    for a point cloud, or at s <= L / 128, the search stops there instead (a point cloud or an
+//    open surface has no interior at any size; the steps would go on towards s_f, the voxel cap);
 //  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
 //  - only when no step's f is in range: the search closes at s_f while a narrow box still holds
 //    over `max_box_share` of the model box's volume (one shell around a holed block): s_f shrinks
