@@ -65,7 +65,7 @@ const char* kHelp =
     "                            outliers; they are always reported)\n"
     "    --symmetry auto|off|x|y|z  a cage exactly mirror-symmetric across the model's plane (auto:\n"
     "                            when the model is symmetric), across the plane normal to a world\n"
-    "                            axis (x, y, z: always), or not (off, the default: up to 4% looser)\n"
+    "                            axis (x, y, z: always), or not (off, the default: up to 3% looser)\n"
     "    --report R.json         write the stages, timings, E_c and checks as JSON\n"
     "  evaluate MESH CAGE        E_c, volume ratio and the checks of any closed cage\n"
     "    --report R.json         write them as JSON\n"

@@ -501,7 +501,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   hook_item(ui, "symmetry");
   wrapped_tooltip("A cage exactly mirror-symmetric: auto, across the model's plane when the model is symmetric; x, y, z, "
                   "across the plane normal to that world axis through the model's centre; mirrored editing then pairs "
-                  "its vertices exactly. Off by default: a symmetric cage is up to 4% looser at a vertex count.");
+                  "its vertices exactly. Off by default: a symmetric cage is up to 3% looser at a vertex count.");
   // Pieces far from the rest (a stray triangle, a scan's outlier) stretch the cage over the span.
   if (s.result && !s.result->far_pieces.empty()) {
     ImGui::PushTextWrapPos(0.0f);

@@ -271,8 +271,10 @@ SharedClearance clearance_of(const Mesh& model) {
   return std::async(std::launch::async, [&model] { return std::make_shared<const ModelClearance>(model); }).share();
 }
 
-// Mirror mode's start: wrap vertices nearer the plane than this many mean edge lengths go onto it.
-constexpr double kPlaneSnap = 0.1;
+// Mirror mode's starts: wrap vertices nearer the plane than these many mean edge lengths go onto
+// it (two starts per distance; cow, dino, camel at the stock count: 1.025, 1.025, 1.016 times the
+// asymmetric ratio with both, 1.025, 1.025, 1.046 with 0.1 alone).
+constexpr double kPlaneSnaps[] = {0.1, 0.3};
 
 // `clearance`: of `model`, ready by the time the wrap is (built meanwhile on another thread).
 // `mirror_axis` >= 0: the model is symmetric across the plane where that coordinate is 0; the
@@ -298,27 +300,29 @@ TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int
     c.cage = tighten_cage(wrap, model.V, *clearance.get(), t, &c.stats);
   } else {
     // Vertices near the plane go onto it first, where they may: its crossing edges then cut far
-    // from their ends, not into slivers whose angles stall the edits (without: cow 1.366, camel
-    // 2.137; with, at 0.1 edge: 1.251 and 1.402; at 0.05 to 0.6 edge the ratios vary by up to
-    // 10%, tightening being chaotic). Each half of the cut wrap, mirrored, is a start; the
-    // tighter result within the target is kept.
+    // from their ends, not into slivers whose angles stall the edits (without: cow 1.366 and
+    // camel 2.137 at their no-budget counts; with: 1.25 and 1.40). The result varies by several
+    // percent with the snap distance and the half kept (tightening is chaotic): each snap
+    // distance's halves, mirrored, are starts, and the tightest result within the target is kept.
     double edge = 0.0;
     for (Eigen::Index f = 0; f < wrap.F.rows(); ++f)
       for (int k = 0; k < 3; ++k) edge += (wrap.V.row(wrap.F(f, k)) - wrap.V.row(wrap.F(f, (k + 1) % 3))).norm();
     edge /= double(std::max<Eigen::Index>(1, 3 * wrap.F.rows()));
-    const Mesh snapped = snap_to_plane(wrap, *clearance.get(), mirror_axis, kPlaneSnap * edge);
     c.wrap_ms = clock.lap();
     t.mirror_axis = mirror_axis;
     double best_volume = INFINITY;
-    for (const int side : {+1, -1}) {
-      std::optional<MirroredCage> start = mirrored_half(snapped, side, mirror_axis);
-      if (!start) start = mirrored_half(wrap, side, mirror_axis);  // the wrap as it is
-      if (!start) continue;
-      TightenStats stats;
-      Mesh cage = tighten_cage(start->cage, model.V, *clearance.get(), t, &stats);
-      if (!exact_mirror_pairing(cage, mirror_axis)) continue;  // not expected: no candidate
-      const double volume = std::abs(signed_volume(cage)) + (target > 0 && cage.V.rows() > target ? INFINITY : 0.0);
-      if (c.cage.V.rows() == 0 || volume < best_volume) c.cage = std::move(cage), c.stats = stats, best_volume = volume;
+    for (const double snap : kPlaneSnaps) {
+      const Mesh snapped = snap_to_plane(wrap, *clearance.get(), mirror_axis, snap * edge);
+      for (const int side : {+1, -1}) {
+        std::optional<MirroredCage> start = mirrored_half(snapped, side, mirror_axis);
+        if (!start) start = mirrored_half(wrap, side, mirror_axis);  // the wrap as it is
+        if (!start) continue;
+        TightenStats stats;
+        Mesh cage = tighten_cage(start->cage, model.V, *clearance.get(), t, &stats);
+        if (!exact_mirror_pairing(cage, mirror_axis)) continue;  // not expected: no candidate
+        const double volume = std::abs(signed_volume(cage)) + (target > 0 && cage.V.rows() > target ? INFINITY : 0.0);
+        if (c.cage.V.rows() == 0 || volume < best_volume) c.cage = std::move(cage), c.stats = stats, best_volume = volume;
+      }
     }
   }
   c.tighten_ms = clock.lap();
@@ -392,10 +396,7 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
   std::atomic<bool> stop_tight{false};
   const auto tight_keep_going = [&stop_tight] { return !stop_tight.load(); };
   std::future<TightCandidate> tight_run;
-  // Mirror mode's tightening runs after the method, never beside it: beside it, cow's symmetric
-  // cage at 102 vertices came out one of two ways from run to run (the cut at the plane is a CGAL
-  // corefinement, as the method's union is; they were not left to run at once).
-  const bool tighten_beside = tighten && opt.max_cage_vertices > 0 && !mirror_x;
+  const bool tighten_beside = tighten && opt.max_cage_vertices > 0;
   if (tighten_beside) {
     // Two threads in all: the wrap, and here the clearance structure and then the method (a
     // third thread slowed the wrap by half).
@@ -524,7 +525,7 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
       }
     } else {
       step(0.85, "tightening");
-      r.tighten_target = opt.max_cage_vertices > 0 ? opt.max_cage_vertices : int(r.cage.V.rows());  // (mirror mode)
+      r.tighten_target = int(r.cage.V.rows());
       r.method_volume = std::abs(signed_volume(r.cage));
       try {
         tight = tightened_wrap(model, opt, r.tighten_target, clearance_of(model),

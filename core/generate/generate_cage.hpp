@@ -22,7 +22,7 @@ constexpr int kBudgetPasses = 10;
 constexpr int kSymmetricPasses = 4;  // see CageResult::symmetry  // see GenerateOptions::max_cage_vertices
 
 // Symmetric cages (symmetric_cage.hpp). Off by default: at the stock recipe's vertex count a
-// symmetric cage is up to 4% looser (docs/method.md#symmetric-cages), which would loosen the
+// symmetric cage is up to 3% looser (docs/method.md#symmetric-cages), which would loosen the
 // standing tightness marks. Auto: when the model is symmetric (find_symmetry_plane).
 // X, Y, Z: across the plane normal to that world axis through the model's bounding-box centre,
 // refined (refine_symmetry_plane) unless that turns it over 10 degrees, whether or not the model

@@ -129,7 +129,11 @@ std::optional<MirroredCage> mirrored_half(const Mesh& cage, int side, int axis) 
     return std::nullopt;
   }
   sm.collect_garbage();
-  return stitched_with_image(from_surface_mesh(sm), axis);
+  // In an order of its own: clip's output order is not the same from run to run, and what
+  // tightening makes of a mesh depends on its order.
+  Mesh half = from_surface_mesh(sm);
+  sort_canonically(half);
+  return stitched_with_image(half, axis);
 }
 
 std::optional<MirroredCage> exact_mirror_pairing(const Mesh& cage, int axis) {
