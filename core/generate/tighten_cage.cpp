@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <vector>
 
 #include "core/generate/cage_editing.hpp"
 #include "core/generate/linear_program.hpp"
+#include "core/generate/symmetric_cage.hpp"
 #include "core/mesh/subdivide.hpp"
 
 namespace cagekit {
@@ -37,20 +37,6 @@ struct Mirror {
   }
   VH partner_of(VH v) const { return VH(partner[size_t(v.idx())]); }
   bool on_plane(const OMesh& m, VH v) const { return m.point(v)[axis] == 0.0; }
-  // The partner map of an exactly symmetric mesh; false when some vertex has no image.
-  bool pair_up(const OMesh& m) {
-    std::map<std::array<double, 3>, int> at;
-    for (auto v : m.vertices()) at[{m.point(v)[0], m.point(v)[1], m.point(v)[2]}] = v.idx();
-    partner.assign(m.n_vertices(), -1);
-    for (auto v : m.vertices()) {
-      std::array<double, 3> k{m.point(v)[0], m.point(v)[1], m.point(v)[2]};
-      k[size_t(axis)] = -k[size_t(axis)];
-      const auto it = at.find(k);
-      if (it == at.end()) return false;
-      partner[size_t(v.idx())] = it->second;
-    }
-    return true;
-  }
   // A collapse into a plane vertex or into v0's partner puts the merged vertex on the plane.
   bool pins(const OMesh& m, HH h) const {
     const VH v0 = m.from_vertex_handle(h), v1 = m.to_vertex_handle(h);
@@ -527,7 +513,13 @@ Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelCl
   SafeCageEditor editor(m, model, std::pow(1e-10 * diag * diag, 2));
   editor.min_angle_sine = std::sin(opt.min_angle_degrees * M_PI / 180.0);
   Mirror mirror{opt.mirror_axis, {}};
-  if (mirror.on() && !mirror.pair_up(m)) throw Error("mirror-mode tightening needs a symmetric start");
+  if (mirror.on()) {  // m's vertices are cage's, in order
+    const std::optional<MirroredCage> pairing = exact_mirror_pairing(cage, mirror.axis);
+    if (!pairing) throw Error("mirror-mode tightening needs an exactly symmetric start");
+    mirror.partner.assign(size_t(cage.V.rows()), -1);
+    for (const auto& [i, j] : pairing->pairs) mirror.partner[size_t(i)] = j, mirror.partner[size_t(j)] = i;
+    for (const int k : pairing->on_plane) mirror.partner[size_t(k)] = k;
+  }
   TightenStats s;
   Eigen::Index vertices = cage.V.rows();
   const Eigen::Index target = opt.max_vertices;
