@@ -393,7 +393,8 @@ bool number_field(PanelsUi& ui, const char* label, float* v, float speed, float 
 }
 
 // f over Algorithm 1's steps (x: step, y: f), the [mu0, mu1] band shaded, the chosen step ringed
-// and named with the rule that chose it. An infinite f (no inner voxel) sits on the top edge.
+// and named with the rule that chose it. An infinite f (no inner voxel) sits on the top edge; a
+// shell step (f not read: too coarse) is a hollow red dot.
 void f_plot(const AutoSizeResult& as, double chosen_size) {
   const float w = std::max(200.0f, ImGui::GetContentRegionAvail().x), h = 90.0f;
   const ImVec2 a = ImGui::GetCursorScreenPos(), b(a.x + w, a.y + h);
@@ -414,7 +415,8 @@ void f_plot(const AutoSizeResult& as, double chosen_size) {
     const ImVec2 p(x_of(i), y_of(it.f));
     if (i > 0) dl->AddLine(ImVec2(x_of(i - 1), y_of(as.iterations[size_t(i) - 1].f)), p, IM_COL32(200, 200, 210, 255));
     const bool in = it.f >= as.mu0 && it.f <= as.mu1;
-    dl->AddCircleFilled(p, 3.0f, in ? IM_COL32(120, 230, 140, 255) : IM_COL32(220, 220, 230, 255));
+    if (it.shell) dl->AddCircle(p, 3.5f, IM_COL32(230, 110, 100, 255), 0, 1.5f);
+    else dl->AddCircleFilled(p, 3.0f, in ? IM_COL32(120, 230, 140, 255) : IM_COL32(220, 220, 230, 255));
     if (it.voxel_size == chosen_size) chosen = i;
   }
   if (chosen >= 0) dl->AddCircle(ImVec2(x_of(chosen), y_of(as.iterations[size_t(chosen)].f)), 6.0f, IM_COL32(255, 200, 60, 255), 0, 2.0f);
@@ -422,11 +424,12 @@ void f_plot(const AutoSizeResult& as, double chosen_size) {
   std::snprintf(band, sizeof band, "[%.2f, %.2f]", as.mu0, as.mu1);
   dl->AddText(ImVec2(a.x + 4.0f, y_of(as.mu1) - ImGui::GetTextLineHeight()), IM_COL32(150, 220, 160, 255), band);
   if (ImGui::IsItemHovered()) {
-    std::string tip = "f at each step of the search, in order; the green band is [mu0, mu1], the ring the size kept.";
+    std::string tip = "f at each step of the search, in order; the green band is [mu0, mu1], the ring the size kept; "
+                      "a hollow red dot is a shell (one narrow box holds most of the model: too coarse, f not read).";
     for (int i = 0; i < n; ++i) {
       char line[96];
-      std::snprintf(line, sizeof line, "\n%2d  s_v %.4g  f %.3g%s", i + 1, as.iterations[size_t(i)].voxel_size,
-                    as.iterations[size_t(i)].f, i == chosen ? "  <- kept" : "");
+      std::snprintf(line, sizeof line, "\n%2d  s_v %.4g  f %.3g%s%s", i + 1, as.iterations[size_t(i)].voxel_size,
+                    as.iterations[size_t(i)].f, as.iterations[size_t(i)].shell ? "  shell" : "", i == chosen ? "  <- kept" : "");
       tip += line;
     }
     ImGui::SetTooltip("%s", tip.c_str());
@@ -612,7 +615,7 @@ void cage_section(EditorState& s, PanelsUi& ui) {
           ImGui::TableNextColumn();
           ImGui::Text(chosen ? "> %.4g" : "  %.4g", it.voxel_size);
           ImGui::TableNextColumn();
-          ImGui::Text("%.3g", it.f);
+          ImGui::Text(it.shell ? "%.3g shell" : "%.3g", it.f);
           ImGui::TableNextColumn();
           ImGui::Text("%d", it.narrow_parts);
           ImGui::TableNextColumn();
@@ -691,10 +694,10 @@ void stats_section(const EditorState& s) {
     std::string why = "The tightened wrap: CGAL's alpha wrap of the model (a closed surface a little outside it), "
                       "collapsed to the vertex count and moved inward as far as the exact checks allow. The smaller "
                       "of it and the method's own cage is kept.";
-    if (r->target_size > 0.0)  // issue 27: the paper's rule moved coarser than its first step
-      why += " Without a budget the count is the larger of the method's at this voxel size and at the "
-             "search's first step (" + std::to_string(r->target_size_vertices) + " vertices at voxel " +
-             std::to_string(r->target_size) + ").";
+    if (r->reference_size > 0.0)  // issue 27: the paper's rule chose a size coarser than the reference
+      why += " Without a budget the count is at least the method's at the reference voxel size (" +
+             std::to_string(r->reference_vertices) + " vertices at voxel " + std::to_string(r->reference_size) +
+             ", 8000 voxels in the model box): the paper's rule may choose a coarse size.";
     wrapped_tooltip(why);
   }
   if (ImGui::BeginTable("ms", 2, ImGuiTableFlags_SizingFixedFit)) {

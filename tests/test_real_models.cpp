@@ -25,26 +25,29 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
   const CageResult tight = generate_cage(model, GenerateOptions{});
   EXPECT_TRUE(tight.evaluation.checks.encloses) << GetParam() << ": " << tight.evaluation.checks.failures();
   EXPECT_GT(tight.tighten_target, 0);
-  EXPECT_LE(tight.cage.V.rows(), tight.tighten_target);
+  EXPECT_LE(tight.cage.V.rows(), std::max(tight.tighten_target, tight.voxel_cage_vertices));
   EXPECT_LE(tight.evaluation.cage_volume, tight.method_volume * (1.0 + 1e-9));
   // The method alone (Algorithm 1's finalists are the method's cages).
   GenerateOptions method;
   method.tighten = false;
   const CageResult r = generate_cage(model, method);
   EXPECT_EQ(r.tighten_target, 0);
-  EXPECT_EQ(r.target_size, 0.0);
-  // Without a budget the target is the method's count; converged by the paper's rule with a first
-  // step over 10% finer than the chosen size, the larger of it and the method's count at that
-  // step (issue 27: the first step in range may be a coarse one).
-  ASSERT_FALSE(r.auto_size.iterations.empty());
-  const double first = r.auto_size.iterations.front().voxel_size;
-  const bool first_finer = r.auto_size.converged && first < r.auto_size.voxel_size / 1.1;
-  EXPECT_EQ(tight.target_size > 0.0, first_finer) << GetParam();
-  if (first_finer) {
-    EXPECT_EQ(tight.target_size, first);
-    EXPECT_GT(tight.target_size_vertices, 0);
+  EXPECT_EQ(r.reference_size, 0.0);
+  // Without a budget the target is the method's count at the chosen size, that of its voxel cage
+  // if the convex hull beat it (up to half the model's), and, converged by the paper's rule, the method's count at the
+  // reference size when that is finer (issue 27: the first step in range may be a coarse one).
+  ASSERT_EQ(tight.voxel_size, r.voxel_size);
+  EXPECT_GE(tight.voxel_cage_vertices, r.cage_source == "convex hull" ? 4 : int(r.cage.V.rows()));
+  const double reference = box_voxel_size(r.model_box, kReferenceVoxels);
+  const bool reference_finer = r.auto_size.converged && reference < r.voxel_size;
+  EXPECT_EQ(tight.reference_size > 0.0, reference_finer) << GetParam();
+  if (reference_finer) {
+    EXPECT_NEAR(tight.reference_size, reference, 1e-9 * reference);
+    EXPECT_GT(tight.reference_vertices, 0);
   }
-  EXPECT_EQ(tight.tighten_target, std::max(int(r.cage.V.rows()), tight.target_size_vertices));
+  EXPECT_EQ(tight.tighten_target,
+            std::max({int(r.cage.V.rows()), std::min(tight.voxel_cage_vertices, int(model.V.rows()) / 2),
+                      tight.reference_vertices}));
   const CageChecks& c = r.evaluation.checks;
   EXPECT_TRUE(c.encloses) << GetParam() << ": " << c.failures();
   EXPECT_EQ(c.vertices_outside, 0);
@@ -294,13 +297,32 @@ TEST(AutoSize, PaperRuleStopsAtTheFirstStepInRangeAndHigherMuIsCoarser) {
       ASSERT_FALSE(r.iterations.empty());
       EXPECT_EQ(r.voxel_size, r.iterations.back().voxel_size);
       for (size_t i = 0; i < r.iterations.size(); ++i) {
-        const bool in_range = r.iterations[i].f >= mu0 && r.iterations[i].f <= mu1;
+        const bool in_range = !r.iterations[i].shell && r.iterations[i].f >= mu0 && r.iterations[i].f <= mu1;
         EXPECT_EQ(in_range, i + 1 == r.iterations.size()) << name << " step " << i;
       }
       EXPECT_GT(r.voxel_size, previous) << name << " [" << mu0 << ", " << mu1 << "]";
       previous = r.voxel_size;
     }
   }
+}
+
+// A step whose narrow box holds most of the model box is the model's shell, not a narrow part
+// (bones at its first step: one box of 0.68 of the model box, f 1.00): the paper's rule skips it
+// as too coarse and goes on finer, to a step whose parts are narrow.
+TEST(AutoSize, AShellIsTooCoarseForThePapersRule) {
+  const auto [model, box] = as_searched(load_mesh(cgal_model("bones.off")));
+  const AutoSizeOptions opt;
+  const AutoSizeResult r = auto_voxel_size(model, box, opt);
+  ASSERT_GE(r.iterations.size(), 2u);
+  const AutoSizeIteration& first = r.iterations.front();
+  EXPECT_TRUE(first.shell);
+  EXPECT_GT(first.largest_box_share, opt.max_box_share);
+  EXPECT_TRUE(first.f >= opt.mu0 && first.f <= opt.mu1) << first.f;  // in range, yet not taken
+  EXPECT_LT(r.iterations[1].voxel_size, first.voxel_size);  // too coarse: the search goes finer
+  ASSERT_TRUE(r.converged);
+  EXPECT_EQ(r.rule, "paper");
+  EXPECT_FALSE(r.iterations.back().shell);
+  EXPECT_LT(r.voxel_size, first.voxel_size);
 }
 
 // The extensions act only when no step's f is in range: with [100, 200] none is, and the

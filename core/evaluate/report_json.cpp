@@ -145,7 +145,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
   for (const auto& it : r.auto_size.iterations)
     j.open().num("voxel_size", it.voxel_size).num("f", it.f).integer("narrow_parts", it.narrow_parts)
         .integer("inner_voxels", it.inner_voxels).num("broad_fraction", it.broad_fraction)
-        .num("partial_volume", it.partial_volume).num("largest_box_share", it.largest_box_share).close();
+        .num("partial_volume", it.partial_volume).num("largest_box_share", it.largest_box_share)
+        .boolean("shell", it.shell).close();
   j.close(']');
   j.open("finalists", '[');
   for (const auto& f : r.auto_finalists)
@@ -161,8 +162,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
         .integer("moves", r.tighten_stats.moves).integer("flips", r.tighten_stats.flips)
         .integer("refused", r.tighten_stats.refused).num("collapse_ms", r.tighten_stats.collapse_ms)
         .num("sweep_ms", r.tighten_stats.sweep_ms);
-  if (r.tighten_target > 0 && r.target_size > 0.0)
-    j.num("first_step_voxel_size", r.target_size).integer("first_step_vertices", r.target_size_vertices);
+  if (r.tighten_target > 0 && r.reference_size > 0.0)
+    j.num("reference_voxel_size", r.reference_size).integer("reference_vertices", r.reference_vertices);
   j.close();
   j.open("timings_ms")
       .num("load", model.load_ms)

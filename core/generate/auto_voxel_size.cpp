@@ -11,6 +11,24 @@
 
 namespace cagekit {
 
+namespace {
+bool within_cap(const OrientedBox& box, double s) {
+  try {
+    (void)make_voxel_frame(box, s);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+}  // namespace
+
+double box_voxel_size(const OrientedBox& box, double voxels) {
+  const double longest = 2.0 * box.half_extents.maxCoeff();
+  double s = std::min(longest / 8.0, std::cbrt(8.0 * box.half_extents.prod() / voxels));
+  while (!within_cap(box, s)) s *= 1.25;
+  return s;
+}
+
 AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const AutoSizeOptions& opt,
                                const std::function<bool(double)>& keep_going) {
   if (!(opt.mu0 > 0.0) || !(opt.mu1 >= opt.mu0))
@@ -21,21 +39,15 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   }
   const double longest = 2.0 * box.half_extents.maxCoeff();
   const double box_volume = 8.0 * box.half_extents.prod();
-  double fine = std::min(longest / 8.0, std::cbrt(box_volume / opt.finest_voxels)), coarse = longest / 3.0;
-  auto within_cap = [&](double s) {
-    try {
-      (void)make_voxel_frame(box, s);
-      return true;
-    } catch (const Error&) {
-      return false;
-    }
-  };
-  while (!within_cap(fine)) fine *= 1.25;  // keep the finest grid within the cap
+  double fine = box_voxel_size(box, opt.finest_voxels), coarse = longest / 3.0;
   AutoSizeResult result;
   result.mu0 = opt.mu0;
   result.mu1 = opt.mu1;
   const double inf = std::numeric_limits<double>::infinity();
-  auto in_range = [&](double f) { return f >= opt.mu0 && f <= opt.mu1; };
+  // The paper's rule reads f only where the parts are narrow (AutoSizeIteration::shell).
+  auto in_range = [&](const AutoSizeIteration& step) {
+    return !step.shell && step.f >= opt.mu0 && step.f <= opt.mu1;
+  };
   // Layers of every evaluated size, by size (a guess still running may add one after the result
   // has taken them: it is dropped with the store).
   struct Store {
@@ -72,6 +84,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
       step.partial_volume += v;
       step.largest_box_share = std::max(step.largest_box_share, v / box_volume);
     }
+    step.shell = step.largest_box_share > opt.max_box_share;
     if (step.inner_voxels == 0) step.f = inf;
     else if (parts.paper_narrow_parts == 0) step.f = 0.0;
     else {
@@ -101,14 +114,14 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     const AutoSizeIteration probe = evaluate(fine);
     result.iterations.push_back(probe);
     ++it;
-    if (in_range(probe.f)) {
+    if (in_range(probe)) {
       result.converged = true;
       result.rule = "paper";
       result.voxel_size = fine;
       result.layers = taken(*store);
       return result;
     }
-    if (probe.inner_voxels > 0 || !within_cap(fine / 1.5)) break;
+    if (probe.inner_voxels > 0 || !within_cap(box, fine / 1.5)) break;
     coarse = fine;
     fine /= 1.5;
   }
@@ -139,7 +152,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     ahead = std::move(next);
     ahead_size = guess;
     result.iterations.push_back(step);
-    if (in_range(step.f)) {  // the paper's rule: the first size whose f is in [mu0, mu1]
+    if (in_range(step)) {  // the paper's rule: the first size whose f is in [mu0, mu1]
       result.converged = true;
       result.rule = "paper";
       result.voxel_size = s;
@@ -150,14 +163,17 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     // long (an open surface): no finer size has broad parts worth the voxels (each step finer
     // costs more, down to the cap).
     if (step.inner_voxels == 0 && (model.F.rows() == 0 || s <= longest / 128.0)) break;
-    if (step.f < opt.mu0) fine = s;
+    // A shell (too coarse for narrow parts) at 128 voxels or more along the box: a holed plate;
+    // the fallback picks from the steps so far.
+    if (step.shell && s <= longest / 128.0) break;
+    if (step.f < opt.mu0 && !step.shell) fine = s;
     else coarse = s;
     if (coarse < 1.01 * fine) {
       // The interval has closed. If a narrow box still holds much of the model, s_f was too
       // coarse for its narrow parts: s_f shrinks, the new s_f is evaluated next (with f above
       // mu1, as it mostly is, that step closes the interval at once: one iteration per shrink,
       // not a bisection each), and the search goes on; else it stops.
-      if (step.largest_box_share <= opt.max_box_share || fine <= longest / 128.0 || !within_cap(fine / 1.5))
+      if (step.largest_box_share <= opt.max_box_share || fine <= longest / 128.0 || !within_cap(box, fine / 1.5))
         break;
       coarse = fine;
       fine /= 1.5;

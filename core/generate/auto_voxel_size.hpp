@@ -20,12 +20,22 @@ struct AutoSizeOptions {
   double mu0 = 0.8;        // lower end of the accepted range of f
   double mu1 = 1.2;        // upper end
   int max_iterations = 14; // cap; the fallback (below) picks a step when f never enters the range
-  double max_box_share = 0.3;     // unconverged: no narrow box over this share of the model box
+  double max_box_share = 0.3;     // a narrow box over this share of the model box: a shell (below)
   double volume_tolerance = 0.1;  // unconverged: steps within this of the least partial volume
   // s_f: the size at which the model box holds this many voxels: the grid cap ("s_f small": the
   // finest grid the method can take; the first midpoint is then sqrt(s_f s_c), docs/method.md).
   double finest_voxels = double(kMaxVoxels);
 };
+
+// The reference size holds this many voxels in the model box (20 along each edge of a cube; the
+// fine bound before issue 27). Without a budget the tightened wrap has at least the method's
+// vertex count there (generate_cage): f is noisy, and the first step in range may be much
+// coarser, or differ from one pose to the next.
+constexpr double kReferenceVoxels = 8000.0;
+
+// The size at which `box` holds `voxels` voxels, cbrt(box volume / voxels), at most L / 8 (L: its
+// longest edge) and raised by 1.25 until the grid is within kMaxVoxels.
+double box_voxel_size(const OrientedBox& box, double voxels);
 
 struct AutoSizeIteration {
   double voxel_size = 0.0;
@@ -35,6 +45,10 @@ struct AutoSizeIteration {
   double broad_fraction = 0.0;  // share of the model's vertices in broad parts
   double partial_volume = 0.0;  // broad voxels plus narrow boxes (overlaps counted twice)
   double largest_box_share = 0.0;  // the largest narrow box's volume / the model box's
+  // A narrow box holds over max_box_share of the model box: the model's shell (a holed block at a
+  // coarse size), not a narrow part. f is not read (the paper's rule skips the step) and the
+  // size counts as too coarse, as without inner voxels.
+  bool shell = false;
 };
 
 // A size's voxels and parts as a step computed them: the method's first two stages at that size
@@ -75,6 +89,8 @@ struct AutoSizeResult {
 //    for a point cloud, or at s <= L / 128, the search stops there instead (a point cloud or an
 //    open surface has no interior at any size; the steps would go on towards s_f, the voxel cap);
 //  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
+//  - a shell at s (a narrow box over `max_box_share` of the model box: AutoSizeIteration::shell):
+//    f is not read, s is too coarse and moves s_c down; at s <= L / 128 the search stops there;
 //  - only when no step's f is in range: the search closes at s_f while a narrow box still holds
 //    over `max_box_share` of the model box's volume (one shell around a holed block): s_f shrinks
 //    by 1.5, the new s_f is the next step, and the search goes on (down to L / 128); then the

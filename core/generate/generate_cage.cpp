@@ -266,6 +266,7 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
     // its first auto-size step, 0.0807 in the corpus: the exact tests ran in grid coordinates
     // and the mapping back rounded two faces into contact).
     if (self_intersects(r.cage)) r.cage = grid_to_world(frame, unrefined), r.refine_stats = RefineStats{};
+    r.voxel_cage_vertices = int(r.cage.V.rows());
     if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
       // The stats are those of the cage kept.
       const ModelMeasure& measured = measure.get();  // E_c does not depend on the frame
@@ -476,21 +477,22 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
   // one thread at a time calls `progress`) and stops at its next stage when the first stops.
   //
   // Converged by the paper's rule, without a budget: the tightened wrap's target is the larger of
-  // the method's count at the chosen size and at the search's first step, sqrt(s_f s_c) (f is
-  // noisy: the first step in [mu0, mu1] may lie far coarser than where the search started;
-  // measured: docs/method.md). The first step, when over 10% finer, goes through the method the
-  // same way, for its count only (the cage stays the chosen size's).
+  // the method's count at the chosen size and at the reference size, where the model box holds
+  // kReferenceVoxels voxels (f is noisy: the first step in [mu0, mu1] may lie far coarser than
+  // another pose's, and a coarse method cage has a few vertices; measured: docs/method.md). The
+  // reference size, when finer, goes through the method the same way, for its count only (the
+  // cage stays the chosen size's).
   double finest = 0.0;
   bool count_only = false;
   if (r.auto_sized && opt.refine && !tighten_beside) {
     if (!r.auto_size.converged) {
       finest = r.auto_size.finest_candidate;
     } else if (tighten && opt.max_cage_vertices <= 0) {
-      if (!r.auto_size.iterations.empty()) finest = r.auto_size.iterations.front().voxel_size;
+      finest = box_voxel_size(r.model_box, kReferenceVoxels);
       count_only = true;
     }
   }
-  const bool second = finest > 0.0 && finest < r.voxel_size / 1.1;
+  const bool second = finest > 0.0 && finest < (count_only ? r.voxel_size : r.voxel_size / 1.1);
   // The auto-size steps at the sizes carried on computed their voxels and parts already.
   std::shared_ptr<const SizeLayers> chosen_layers, fine_layers;
   if (r.auto_sized) {
@@ -537,8 +539,8 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
   if (second) fine_run.get();
   if (second && count_only) {
     if (fine.cage.V.rows() > 0) {
-      r.target_size = finest;
-      r.target_size_vertices = int(fine.cage.V.rows());
+      r.reference_size = finest;
+      r.reference_vertices = int(fine.cage.V.rows());
     }
     r.ms.voxelize += fine.ms.voxelize;  // the stages of both runs (auto size once)
     r.ms.decompose += fine.ms.decompose;
@@ -575,12 +577,31 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
       }
     } else {
       step(0.85, "tightening");
-      r.tighten_target = std::max(int(r.cage.V.rows()), r.target_size_vertices);
+      // The voxel cage's count as a floor at most half the model's (a cage with as many vertices
+      // as its model is none: mpi_triang's 90-vertex model had a 235-vertex voxel cage).
+      r.tighten_target = std::max({int(r.cage.V.rows()), std::min(r.voxel_cage_vertices, int(model.V.rows()) / 2),
+                                   r.reference_vertices});
       r.method_volume = std::abs(signed_volume(r.cage));
+      const SharedClearance clearance = clearance_of(model);
+      const auto keep_tightening = [&] { return !progress || progress(0.85, "tightening"); };
       try {
-        tight = tightened_wrap(model, opt, r.tighten_target, clearance_of(model),
-                               [&] { return !progress || progress(0.85, "tightening"); }, mirror_axis);
+        tight = tightened_wrap(model, opt, r.tighten_target, clearance, keep_tightening, mirror_axis);
       } catch (const Error&) {  // no candidate: the method's cage is kept
+      }
+      // The method kept the convex hull, and the voxel cage it beat set the target: the wrap at
+      // the hull's count too, and the better of the two by E_c (not when the reference size set
+      // it: its count stands, whether or not the hull won at the chosen size).
+      if (r.cage_source == "convex hull" && r.cage.V.rows() < r.tighten_target &&
+          r.reference_vertices < r.tighten_target) {
+        try {
+          TightCandidate few = tightened_wrap(model, opt, int(r.cage.V.rows()), clearance, keep_tightening, mirror_axis);
+          const ModelMeasure& measured = measure.get();
+          if (few.cage.V.rows() > 0 &&
+              (tight.cage.V.rows() == 0 || better_cage(cage_quality(few.cage, measured), int(few.cage.V.rows()),
+                                                      cage_quality(tight.cage, measured), int(tight.cage.V.rows()))))
+            few.wrap_ms += tight.wrap_ms, few.tighten_ms += tight.tighten_ms, tight = std::move(few);
+        } catch (const Error&) {
+        }
       }
     }
     r.ms.wrap = tight.wrap_ms;
@@ -590,14 +611,24 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
       // Without a budget the method's count (or the first step's, above) is one: the tightened
       // cage may not have more.
       r.tightened_volume = std::abs(signed_volume(tight.cage));
-      const bool method_over = r.cage.V.rows() > r.tighten_target;  // the unrefined union beside a budget
-      const bool tight_over = tight.cage.V.rows() > r.tighten_target;
+      // Without a budget, a wrap the tightening could not take down to the target still counts
+      // with no more vertices than the voxel cage (the target is capped at half the model's count).
+      const int limit = tighten_beside ? r.tighten_target : std::max(r.tighten_target, r.voxel_cage_vertices);
+      const bool method_over = r.cage.V.rows() > limit;  // the unrefined union beside a budget
+      const bool tight_over = tight.cage.V.rows() > limit;
       // Within the target beats over it; both over (a missed budget), fewer vertices win.
+      // The convex hull, kept by the method with fewer vertices than the target (the voxel
+      // cage's count then): by E_c, as the hull beat the voxel cage (a convex model's hull is
+      // its best cage; a wrap a hair tighter with more vertices is not worth them).
+      const bool fewer_hull = r.cage_source == "convex hull" && r.cage.V.rows() < tight.cage.V.rows();
+      const ModelMeasure* measured = fewer_hull ? &measure.get() : nullptr;
       const bool tight_wins =
           method_over != tight_over ? !tight_over
           : method_over && tight.cage.V.rows() != r.cage.V.rows()
               ? tight.cage.V.rows() < r.cage.V.rows()
-              : r.method_volume == 0.0 || r.tightened_volume < r.method_volume;
+          : fewer_hull ? better_cage(cage_quality(tight.cage, *measured), int(tight.cage.V.rows()),
+                                     cage_quality(r.cage, *measured), int(r.cage.V.rows()))
+                       : r.method_volume == 0.0 || r.tightened_volume < r.method_volume;
       if (tight_wins) {
         r.cage = std::move(tight.cage);
         r.cage_source = "tightened wrap";
@@ -633,7 +664,7 @@ void scale_result(CageResult& r, double unit) {
   r.voxel_size *= unit;
   r.auto_size.voxel_size *= unit;
   r.auto_size.finest_candidate *= unit;
-  r.target_size *= unit;
+  r.reference_size *= unit;
   for (AutoSizeIteration& it : r.auto_size.iterations) {
     it.voxel_size *= unit;
     it.partial_volume *= unit * unit * unit;

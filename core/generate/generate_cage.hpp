@@ -106,12 +106,16 @@ struct CageResult {
   std::string cage_source = "voxels";  // "voxels" (the method), "convex hull" or "tightened wrap"
                                        // (see options)
   int tighten_target = 0;              // the vertex count tightening aimed at (0: it did not run)
-  // Auto size by the paper's rule without a budget: the search's first step, when it is over 10%
-  // finer than the chosen size, and the method's vertex count there (run for the count only: the
-  // tightening target is the larger of it and the method's count at the chosen size,
-  // docs/method.md). 0: not run.
-  double target_size = 0.0;
-  int target_size_vertices = 0;
+  // The method's refined voxel cage's vertex count, before the convex hull may replace it (without
+  // a budget the tightening target is at least this, up to half the model's count: a hull's few
+  // vertices say nothing of the model's detail). 0: not refined.
+  int voxel_cage_vertices = 0;
+  // Auto size by the paper's rule without a budget: the reference size (the model box holds
+  // kReferenceVoxels voxels), when it is finer than the chosen size, and the method's vertex
+  // count there (run for the count only: the tightening target is at least it, docs/method.md).
+  // 0: not run.
+  double reference_size = 0.0;
+  int reference_vertices = 0;
   double method_volume = 0.0;          // the method's refined cage's volume (0: not refined, see
                                        // GenerateOptions::tighten)
   double tightened_volume = 0.0;       // the tightened wrap's volume (when it ran)
