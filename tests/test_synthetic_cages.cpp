@@ -403,3 +403,18 @@ TEST(CageChecks, FailingCagesAreFoundAndCountedExactly) {
     EXPECT_EQ(c.vertices_outside, 1);
   }
 }
+
+// The 8 corners of the unit cube as a point cloud: each point's small cube cage collapses to a
+// tetrahedron. Refinement runs in grid coordinates and the mapping back to world coordinates
+// rounds: at 10 of 30 sizes from 0.03 to 0.28, a point ended exactly on its tetrahedron's edge or
+// face in world coordinates (not strictly inside) before loose points were held with a margin.
+TEST(SyntheticCages, PointCloudCornersStayStrictlyInsideAtEverySize) {
+  Mesh points;
+  points.V.resize(8, 3);
+  for (int i = 0; i < 8; ++i) points.V.row(i) = Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1).transpose();
+  for (const double s : {0.0913, 0.1, 0.1291, 0.05, 0.0333, 0.0748, 0.163, 0.2}) {
+    const CageResult r = cage_at(points, s);
+    EXPECT_EQ(r.evaluation.checks.vertices_outside, 0) << "voxel " << s;
+    EXPECT_TRUE(r.evaluation.checks.encloses) << "voxel " << s << ": " << r.evaluation.checks.failures();
+  }
+}

@@ -125,6 +125,27 @@ std::vector<Mesh> union_inputs(const PartialCages& partial) {
 
 namespace {
 
+// The model in grid coordinates as refinement holds it: each loose point (a point cloud's, a
+// vertex in no face) also as the 8 corners of a cube kLoosePointMargin voxels around it. The
+// exact checks hold in grid coordinates, and the mapping back to world coordinates rounds: a
+// point exactly on a cage face or edge in world coordinates may be a hair inside in grid ones
+// (the 8-point cloud at voxel 0.1: each point's cube collapsed to a tetrahedron with the point on
+// an edge or a face, 3 points not strictly inside). With the corners, no cage face comes that
+// near a loose point.
+constexpr double kLoosePointMargin = 1e-6;
+Mesh held_model(Mesh grid_model) {
+  const std::vector<int> loose = loose_vertices(grid_model);
+  if (loose.empty()) return grid_model;
+  const Eigen::Index n = grid_model.V.rows();
+  grid_model.V.conservativeResize(n + 8 * Eigen::Index(loose.size()), 3);
+  Eigen::Index k = n;
+  for (const int v : loose)
+    for (int c = 0; c < 8; ++c, ++k)
+      for (int a = 0; a < 3; ++a)
+        grid_model.V(k, a) = grid_model.V(v, a) + ((c >> a) & 1 ? kLoosePointMargin : -kLoosePointMargin);
+  return grid_model;
+}
+
 // Voxels, parts, partial cages, union and refinement at r.voxel_size (r.model_box set), with
 // progress from `from` to `to`; fills r's stages and adds to its stage timings (evaluation
 // excluded). All in box coordinates: `model` and r.model_box are in the box's own frame; the
@@ -142,7 +163,7 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
   std::future<std::unique_ptr<ModelClearance>> clearance_future;
   if (opt.refine)
     clearance_future = std::async(std::launch::async, [&model, &frame] {
-      return std::make_unique<ModelClearance>(world_to_grid(frame, model));
+      return std::make_unique<ModelClearance>(held_model(world_to_grid(frame, model)));
     });
   step(at(0.0), "voxelizing");
   r.grid = layers ? layers->grid : voxelize(model, frame);  // the auto-size step's, if it computed them
