@@ -262,9 +262,9 @@ void cage_at_size(const Mesh& model, const GenerateOptions& opt, const std::func
     }
     const Mesh unrefined = merged;
     r.cage = refine(std::move(merged), &r.refine_stats);
-    // A refined cage that meets itself gives way to the union it came from (a point cloud's at
-    // its first auto-size step, 0.0807 in the corpus: the exact tests ran in grid coordinates
-    // and the mapping back rounded two faces into contact).
+    // A refined cage that meets itself gives way to the union it came from (the corpus's
+    // 2562-point sphere at voxel 0.0807: the exact tests ran in grid coordinates and the mapping
+    // back rounded two faces into contact).
     if (self_intersects(r.cage)) r.cage = grid_to_world(frame, unrefined), r.refine_stats = RefineStats{};
     if (std::optional<Candidate> hull = hull_future.valid() ? hull_future.get() : std::nullopt) {
       // The stats are those of the cage kept.
