@@ -330,15 +330,11 @@ TightCandidate tightened_wrap(const Mesh& model, const GenerateOptions& opt, int
     // camel 2.137 at their no-budget counts; with: 1.25 and 1.40). The result varies by several
     // percent with the snap distance and the half kept (tightening is chaotic): each snap
     // distance's halves, mirrored, are starts, and the tightest result within the target is kept.
-    double edge = 0.0;
-    for (Eigen::Index f = 0; f < wrap.F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) edge += (wrap.V.row(wrap.F(f, k)) - wrap.V.row(wrap.F(f, (k + 1) % 3))).norm();
-    edge /= double(std::max<Eigen::Index>(1, 3 * wrap.F.rows()));
     c.wrap_ms = clock.lap();
     t.mirror_axis = mirror_axis;
     double best_volume = INFINITY;
     for (const double snap : kPlaneSnaps) {
-      const Mesh snapped = snap_to_plane(wrap, *clearance.get(), mirror_axis, snap * edge);
+      const Mesh snapped = snap_to_plane(wrap, *clearance.get(), mirror_axis, snap);
       for (const int side : {+1, -1}) {
         std::optional<MirroredCage> start = mirrored_half(snapped, side, mirror_axis);
         if (!start) start = mirrored_half(wrap, side, mirror_axis);  // the wrap as it is

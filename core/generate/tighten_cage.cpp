@@ -538,8 +538,9 @@ Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelCl
   return from_openmesh(m);
 }
 
-Mesh snap_to_plane(const Mesh& cage, const ModelClearance& model, int axis, double reach) {
+Mesh snap_to_plane(const Mesh& cage, const ModelClearance& model, int axis, double reach_edges) {
   OMesh m = to_openmesh(cage);
+  const double reach = reach_edges * mean_edge_length(m);
   const double diag = bounding_diagonal(cage.V);
   SafeCageEditor editor(m, model, std::pow(1e-10 * diag * diag, 2));
   std::vector<std::pair<double, int>> near;  // nearest first

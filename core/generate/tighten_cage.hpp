@@ -50,11 +50,11 @@ struct TightenStats {
 Mesh tighten_cage(const Mesh& start, const Points& model_vertices, const ModelClearance& model,
                   const TightenOptions& options, TightenStats* stats = nullptr);
 
-// Mirror mode's start (symmetric cages): each vertex nearer than `reach` to the plane where
-// coordinate `axis` is 0 goes onto it, nearest first, where it has neighbours on both sides, no
-// face would lie in the plane, and the move keeps the cage enclosing the model and free of
-// self-intersections (the exact tests); the others stay. Cutting the result
-// at the plane then makes no slivers at those vertices.
-Mesh snap_to_plane(const Mesh& cage, const ModelClearance& model, int axis, double reach);
+// Mirror mode's start (symmetric cages): each vertex nearer than `reach_edges` mean edge lengths
+// to the plane where coordinate `axis` is 0 goes onto it, nearest first, where it has neighbours
+// on both sides, no face would lie in the plane, and the move keeps the cage enclosing the model
+// and free of self-intersections (the exact tests); the others stay. Cutting the result at the
+// plane then makes no slivers at those vertices.
+Mesh snap_to_plane(const Mesh& cage, const ModelClearance& model, int axis, double reach_edges);
 
 }  // namespace cagekit
