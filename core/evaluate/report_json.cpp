@@ -162,6 +162,8 @@ std::string generation_report_json(const ModelInfo& model, const CageResult& r, 
         .integer("moves", r.tighten_stats.moves).integer("flips", r.tighten_stats.flips)
         .integer("refused", r.tighten_stats.refused).num("collapse_ms", r.tighten_stats.collapse_ms)
         .num("sweep_ms", r.tighten_stats.sweep_ms);
+  if (r.tighten_target > 0 && r.cage_source != "voxels" && r.voxel_cage_vertices > 0)
+    j.integer("voxel_cage_vertices", r.voxel_cage_vertices);
   if (r.tighten_target > 0 && r.reference_size > 0.0)
     j.num("reference_voxel_size", r.reference_size).integer("reference_vertices", r.reference_vertices);
   j.close();
