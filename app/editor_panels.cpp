@@ -510,7 +510,8 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   // the fallback decides.
   std::string mu_help = "Algorithm 1 stops at the first voxel size whose f (mean over the narrow parts' boxes of "
                         "their shortest edge / voxel size) lies in [mu0, mu1]. f < mu0 moves the search coarser, "
-                        "f > mu1 finer: a higher range gives a coarser size (fewer cage vertices), a lower one a finer.";
+                        "f > mu1 finer: a higher range gives a coarser size (fewer cage vertices), a lower one a finer. "
+                        "A shell (one narrow box holding over 30% of the model's box) counts as too coarse.";
   if (s.result && s.result->auto_sized && !s.result->auto_size.converged && !s.result->auto_size.iterations.empty()) {
     double lo = 1e300, hi = -1e300;
     for (const auto& it : s.result->auto_size.iterations)
