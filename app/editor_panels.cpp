@@ -439,6 +439,13 @@ void f_plot(const AutoSizeResult& as, double chosen_size) {
     std::snprintf(line, sizeof line, "kept: step %d, s_v %.4g, f %.3g (%s)", chosen + 1, chosen_size,
                   as.iterations[size_t(chosen)].f, as.converged ? "paper's rule: the first f in range" : (as.rule + " rule").c_str());
     text_at_spaces(&ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], line);
+  } else if (as.converged && n > 0) {  // untightened: the reference size won as a finalist
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "paper's rule: step %d, s_v %.4g, f %.3g; kept s_v %.4g, the reference size (8000 voxels in the "
+                  "model box), whose method cage scored the better E_c (finalists below)",
+                  n, as.voxel_size, as.iterations.back().f, chosen_size);
+    text_at_spaces(&ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], line);
   }
 }
 

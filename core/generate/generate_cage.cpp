@@ -477,15 +477,18 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
   // kReferenceVoxels voxels (f is noisy: the first step in [mu0, mu1] may lie far coarser than
   // another pose's, and a coarse method cage has a few vertices; measured: docs/method.md). The
   // reference size, when finer, goes through the method the same way, for its count only (the
-  // cage stays the chosen size's).
+  // cage stays the chosen size's). Without tightening (a model over tighten_max_faces_without_budget
+  // triangles, --no-tighten) the method's cage is the cage: the reference size, when over 10%
+  // finer, is then a finalist as above (bunny00 subdivided to 1.2M triangles: the paper's size
+  // gave 47 vertices at volume ratio 1.666, the least-volume rule's 87 at 1.286).
   double finest = 0.0;
   bool count_only = false;
   if (r.auto_sized && opt.refine && !tighten_beside) {
     if (!r.auto_size.converged) {
       finest = r.auto_size.finest_candidate;
-    } else if (tighten && opt.max_cage_vertices <= 0) {
+    } else if (!tighten || opt.max_cage_vertices <= 0) {
       finest = box_voxel_size(r.model_box, kReferenceVoxels);
-      count_only = true;
+      count_only = tighten;
     }
   }
   const bool second = finest > 0.0 && finest < (count_only ? r.voxel_size : r.voxel_size / 1.1);
