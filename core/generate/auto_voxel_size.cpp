@@ -173,7 +173,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
       // coarse for its narrow parts: s_f shrinks, the new s_f is evaluated next (with f above
       // mu1, as it mostly is, that step closes the interval at once: one iteration per shrink,
       // not a bisection each), and the search goes on; else it stops.
-      if (step.largest_box_share <= opt.max_box_share || fine <= longest / 128.0 || !within_cap(box, fine / 1.5))
+      if (!step.shell || fine <= longest / 128.0 || !within_cap(box, fine / 1.5))
         break;
       coarse = fine;
       fine /= 1.5;

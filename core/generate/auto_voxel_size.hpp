@@ -28,9 +28,10 @@ struct AutoSizeOptions {
 };
 
 // The reference size holds this many voxels in the model box (20 along each edge of a cube; the
-// fine bound before issue 27). Without a budget the tightened wrap has at least the method's
-// vertex count there (generate_cage): f is noisy, and the first step in range may be much
-// coarser, or differ from one pose to the next.
+// fine bound before issue 27). Converged by the paper's rule without a budget, the tightened wrap
+// has at least the method's vertex count there, and without tightening it is a second finalist
+// (generate_cage): f is noisy, and the first step in range may be much coarser, or differ from
+// one pose to the next.
 constexpr double kReferenceVoxels = 8000.0;
 
 // The size at which `box` holds `voxels` voxels, cbrt(box volume / voxels), at most L / 8 (L: its

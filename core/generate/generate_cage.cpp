@@ -607,8 +607,7 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
     r.ms.tighten = tight.tighten_ms;
     r.tighten_stats = tight.stats;
     if (tight.cage.V.rows() > 0) {
-      // Without a budget the method's count (or the first step's, above) is one: the tightened
-      // cage may not have more.
+      // Without a budget the target set above is one: the tightened cage may not have more.
       r.tightened_volume = std::abs(signed_volume(tight.cage));
       // Without a budget, a wrap the tightening could not take down to the target still counts
       // with no more vertices than the voxel cage (the target is capped at half the model's count).
