@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/generate/decompose.hpp"
+#include "tools/searched_model.hpp"
 #include "core/generate/generate_cage.hpp"
 #include "core/generate/partial_cages.hpp"
 #include "core/generate/voxelize.hpp"
@@ -29,13 +30,7 @@ static double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
-    const Mesh world = load_mesh(argv[a]);
-    const double unit = unit_scale(world.V);
-    const Mesh scaled = scaled_down(world, unit);
-    const OrientedBox wbox = validated_model_box(scaled);
-    const Mesh model = world_to_box(wbox, scaled);
-    OrientedBox box;
-    box.half_extents = wbox.half_extents;
+    const auto [model, box, unit] = searched_model(argv[a]);
     const double L = 2 * box.half_extents.maxCoeff(), vol = 8 * box.half_extents.prod();
     const double sf = std::min(L / 8, std::cbrt(vol / 8000)), sc = L / 3;
     std::printf("%s  s_f %.4g s_c %.4g (unit-scaled)\n", argv[a], sf, sc);
