@@ -1,5 +1,5 @@
-// Simulates Algorithm 1's bisection with the paper's f (all P_j^n, shell remnants included) for
-// several fine bounds and intervals: a measuring tool.
+// Simulates Algorithm 1's bisection with the paper's f (all P_j^n, shell remnants included; without the
+// shell rule and the thin-model probe) for several fine bounds and intervals: a measuring tool.
 #include <cmath>
 #include <cstdio>
 #include <limits>
