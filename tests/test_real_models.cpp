@@ -34,19 +34,25 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
   EXPECT_EQ(r.tighten_target, 0);
   EXPECT_EQ(r.reference_size, 0.0);
   // Without a budget the target is the method's count at the chosen size, that of its voxel cage
-  // if the convex hull beat it (up to half the model's), and, converged by the paper's rule, the method's count at the
-  // reference size when that is finer (issue 27: the first step in range may be a coarse one).
-  ASSERT_EQ(tight.voxel_size, r.voxel_size);
-  EXPECT_GE(tight.voxel_cage_vertices, r.cage_source == "convex hull" ? 4 : int(r.cage.V.rows()));
+  // if the convex hull beat it (up to half the model's), and, converged by the paper's rule, the
+  // method's count at the reference size when that is finer (issue 27: the first step in range may
+  // be a coarse one). The method alone, converged, carries the reference size as a finalist when
+  // it is over 10% finer (untightened, nothing else holds its count up).
   const double reference = box_voxel_size(r.model_box, kReferenceVoxels);
-  const bool reference_finer = r.auto_size.converged && reference < r.voxel_size;
+  const double chosen = r.auto_size.converged ? r.auto_size.voxel_size : r.voxel_size;
+  ASSERT_EQ(tight.voxel_size, chosen);
+  int chosen_count = int(r.cage.V.rows());
+  for (const SizeFinalist& f : r.auto_finalists)
+    if (f.voxel_size == chosen) chosen_count = f.cage_vertices;
+  EXPECT_GT(tight.voxel_cage_vertices, 0);
+  const bool reference_finer = r.auto_size.converged && reference < chosen;
   EXPECT_EQ(tight.reference_size > 0.0, reference_finer) << GetParam();
   if (reference_finer) {
     EXPECT_NEAR(tight.reference_size, reference, 1e-9 * reference);
     EXPECT_GT(tight.reference_vertices, 0);
   }
   EXPECT_EQ(tight.tighten_target,
-            std::max({int(r.cage.V.rows()), std::min(tight.voxel_cage_vertices, int(model.V.rows()) / 2),
+            std::max({chosen_count, std::min(tight.voxel_cage_vertices, int(model.V.rows()) / 2),
                       tight.reference_vertices}));
   const CageChecks& c = r.evaluation.checks;
   EXPECT_TRUE(c.encloses) << GetParam() << ": " << c.failures();
@@ -58,18 +64,20 @@ TEST_P(RealModel, AutoSizedCageEnclosesTheModel) {
   EXPECT_LE(r.evaluation.similarity, 1.0);
   EXPECT_GT(r.evaluation.volume_ratio, 1.0);  // a cage around the model holds more volume
 
-  // Unconverged, with a candidate step over 10% finer than Algorithm 1's pick: both sizes were
-  // carried through and the better cage kept.
+  // Unconverged, with a candidate step over 10% finer than Algorithm 1's pick, or converged (the
+  // method alone) with the reference size over 10% finer: both sizes were carried through and the
+  // better cage kept.
   const double finest = r.auto_size.finest_candidate;
   bool listed = false;
   for (const auto& it : r.auto_size.iterations) listed |= it.voxel_size == finest;
   EXPECT_TRUE(r.auto_size.converged || listed);
-  const bool two = !r.auto_size.converged && finest < r.auto_size.voxel_size / 1.1;
+  const double second = r.auto_size.converged ? reference : finest;
+  const bool two = second < r.auto_size.voxel_size / 1.1;
   ASSERT_EQ(r.auto_finalists.size(), two ? 2u : 0u) << GetParam();
   if (two) {
     const SizeFinalist &pick = r.auto_finalists[0], &fine = r.auto_finalists[1];
     EXPECT_EQ(pick.voxel_size, r.auto_size.voxel_size);
-    EXPECT_EQ(fine.voxel_size, finest);
+    EXPECT_NEAR(fine.voxel_size, second, 1e-9 * second);
     const bool kept_fine = r.voxel_size == fine.voxel_size;
     EXPECT_TRUE(kept_fine || r.voxel_size == pick.voxel_size);
     const SizeFinalist &kept = kept_fine ? fine : pick, &other = kept_fine ? pick : fine;
