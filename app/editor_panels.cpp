@@ -605,7 +605,8 @@ void cage_section(EditorState& s, PanelsUi& ui) {
     if (as.converged) std::snprintf(state, sizeof state, "paper's rule: f in range");
     else std::snprintf(state, sizeof state, "f never in range: %s rule", as.rule.c_str());
     ui.auto_rule_line = state;
-    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d steps, %s", int(as.iterations.size()), state);
+    const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d step%s, %s", int(as.iterations.size()),
+                                      as.iterations.size() == 1 ? "" : "s", state);
     hook_item(ui, "auto_iters");
     wrapped_tooltip(mu_help);
     if (open) {  // (folded by default: the sections below keep their place)
