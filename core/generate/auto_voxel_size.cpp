@@ -126,9 +126,11 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     fine /= 1.5;
   }
   bool probe_fine = false;
-  // The step after s, when f(s) > mu1 (the first steps mostly: f grows with s, the search
-  // starts coarse), is sqrt(fine * s): it is evaluated on a second thread meanwhile, and used if it is
-  // the next step (the same size, so the same result; the search is the same, only faster).
+  // The step after s, when f(s) > mu1, is sqrt(fine * s): it is evaluated on a second thread
+  // meanwhile, and used if it is the next step (the same size, so the same result; the search is
+  // the same, only faster). Only when that grid holds at most twice the voxels of s: a wrong
+  // guess runs to its end, and with s_f at the voxel cap the early guesses are far finer (cow:
+  // 0.0055 beside 0.0099, 224 ms of its 310 ms search, for nothing: f(0.0099) < mu0).
   std::future<AutoSizeIteration> ahead;
   double ahead_size = 0.0;
   auto evaluate_step = [&](double s) {
@@ -146,7 +148,7 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     probe_fine = false;
     const double guess = std::sqrt(fine * s);
     std::future<AutoSizeIteration> next;
-    if (it + 1 < opt.max_iterations && s >= 1.01 * fine)
+    if (it + 1 < opt.max_iterations && s >= 1.01 * fine && std::pow(s / guess, 3) <= 2.0)
       next = std::async(std::launch::async, [&evaluate, guess] { return evaluate(guess); });
     const AutoSizeIteration step = evaluate_step(s);
     ahead = std::move(next);
