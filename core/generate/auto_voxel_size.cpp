@@ -128,9 +128,9 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
   bool probe_fine = false;
   // The step after s, when f(s) > mu1, is sqrt(fine * s): it is evaluated on a second thread
   // meanwhile, and used if it is the next step (the same size, so the same result; the search is
-  // the same, only faster). Only when that grid holds at most twice the voxels of s: a wrong
-  // guess runs to its end, and with s_f at the voxel cap the early guesses are far finer (cow:
-  // 0.0055 beside 0.0099, 224 ms of its 310 ms search, for nothing: f(0.0099) < mu0).
+  // the same, only faster). Only once the fine end is a step (evaluated), not s_f itself: a wrong
+  // guess runs to its end, and with s_f at the voxel cap the early guesses toward it are far finer
+  // (cow: 0.0055 beside 0.0099, 224 ms of its 310 ms search, for nothing: f(0.0099) < mu0).
   std::future<AutoSizeIteration> ahead;
   double ahead_size = 0.0;
   auto evaluate_step = [&](double s) {
@@ -148,7 +148,9 @@ AutoSizeResult auto_voxel_size(const Mesh& model, const OrientedBox& box, const 
     probe_fine = false;
     const double guess = std::sqrt(fine * s);
     std::future<AutoSizeIteration> next;
-    if (it + 1 < opt.max_iterations && s >= 1.01 * fine && std::pow(s / guess, 3) <= 2.0)
+    bool fine_is_step = false;
+    for (const AutoSizeIteration& done : result.iterations) fine_is_step |= done.voxel_size == fine;
+    if (it + 1 < opt.max_iterations && s >= 1.01 * fine && fine_is_step)
       next = std::async(std::launch::async, [&evaluate, guess] { return evaluate(guess); });
     const AutoSizeIteration step = evaluate_step(s);
     ahead = std::move(next);
