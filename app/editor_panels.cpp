@@ -97,6 +97,10 @@ ImVec4 im(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a < 0.5f ? 1.0f :
 // and "volume ratio 1.294" came out as "volume ratio 1." and "294".
 void text_at_spaces(const ImVec4* color, const char* text) {
   const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x);
+  ImGui::BeginGroup();  // one item: a tooltip after it covers every line
+  struct EndGroup {
+    ~EndGroup() { ImGui::EndGroup(); }
+  } end_group;
   std::string line, word;
   auto emit = [&](const std::string& l) {
     if (color) ImGui::TextColored(*color, "%s", l.c_str());
@@ -394,7 +398,7 @@ bool number_field(PanelsUi& ui, const char* label, float* v, float speed, float 
 
 // f over Algorithm 1's steps (x: step, y: f), the [mu0, mu1] band shaded, the chosen step ringed
 // and named with the rule that chose it. An infinite f (no inner voxel) sits on the top edge; a
-// shell step (f not read: too coarse) is a hollow red dot.
+// shell step (its f not used: too coarse) is a hollow red dot.
 void f_plot(const AutoSizeResult& as, double chosen_size) {
   const float w = std::max(200.0f, ImGui::GetContentRegionAvail().x), h = 90.0f;
   const ImVec2 a = ImGui::GetCursorScreenPos(), b(a.x + w, a.y + h);
@@ -407,7 +411,8 @@ void f_plot(const AutoSizeResult& as, double chosen_size) {
   const int n = int(as.iterations.size());
   auto x_of = [&](int i) { return a.x + 8.0f + (n > 1 ? float(i) / float(n - 1) : 0.5f) * (w - 16.0f); };
   dl->AddRectFilled(a, b, IM_COL32(30, 30, 34, 255));
-  dl->AddRectFilled(ImVec2(a.x, y_of(as.mu1)), ImVec2(b.x, y_of(as.mu0)), IM_COL32(70, 160, 90, 90));
+  dl->AddRectFilled(ImVec2(a.x, std::min(y_of(as.mu1), y_of(as.mu0) - 2.0f)), ImVec2(b.x, y_of(as.mu0)),
+                    IM_COL32(70, 160, 90, 90));  // at least 2 pixels high (mu0 = mu1)
   dl->AddRect(a, b, IM_COL32(90, 90, 100, 255));
   int chosen = -1;
   for (int i = 0; i < n; ++i) {
@@ -420,24 +425,23 @@ void f_plot(const AutoSizeResult& as, double chosen_size) {
     if (it.voxel_size == chosen_size) chosen = i;
   }
   if (chosen >= 0) dl->AddCircle(ImVec2(x_of(chosen), y_of(as.iterations[size_t(chosen)].f)), 6.0f, IM_COL32(255, 200, 60, 255), 0, 2.0f);
-  char band[64];
-  std::snprintf(band, sizeof band, "[%.2f, %.2f]", as.mu0, as.mu1);
-  dl->AddText(ImVec2(a.x + 4.0f, y_of(as.mu1) - ImGui::GetTextLineHeight()), IM_COL32(150, 220, 160, 255), band);
   if (ImGui::IsItemHovered()) {
     std::string tip = "f at each step of the search, in order; the green band is [mu0, mu1], the ring the size kept; "
-                      "a hollow red dot is a shell (one narrow box holds most of the model: too coarse, f not read).";
+                      "a hollow red dot is a shell (one narrow box holds over 30% of the model's box: too coarse, its f "
+                      "not used).";
     for (int i = 0; i < n; ++i) {
       char line[96];
       std::snprintf(line, sizeof line, "\n%2d  s_v %.4g  f %.3g%s%s", i + 1, as.iterations[size_t(i)].voxel_size,
                     as.iterations[size_t(i)].f, as.iterations[size_t(i)].shell ? "  shell" : "", i == chosen ? "  <- kept" : "");
       tip += line;
     }
-    ImGui::SetTooltip("%s", tip.c_str());
+    wrapped_tooltip(tip);
   }
   if (chosen >= 0) {
     char line[160];
     std::snprintf(line, sizeof line, "kept: step %d, s_v %.4g, f %.3g (%s)", chosen + 1, chosen_size,
-                  as.iterations[size_t(chosen)].f, as.converged ? "paper's rule: the first f in range" : (as.rule + " rule").c_str());
+                  as.iterations[size_t(chosen)].f,
+                  as.converged ? "paper's rule: the first f in range, not a shell" : (as.rule + " rule").c_str());
     text_at_spaces(&ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], line);
   } else if (as.converged && n > 0) {  // untightened: the reference size won as a finalist
     char line[256];
@@ -517,19 +521,20 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   // the fallback decides.
   std::string mu_help = "Algorithm 1 stops at the first voxel size whose f (mean over the narrow parts' boxes of "
                         "their shortest edge / voxel size) lies in [mu0, mu1]. f < mu0 moves the search coarser, "
-                        "f > mu1 finer: a higher range gives a coarser size (fewer cage vertices), a lower one a finer. "
-                        "A shell (one narrow box holding over 30% of the model's box) counts as too coarse.";
+                        "f > mu1 finer: when the paper's rule decides at both, a higher range gives a coarser size, a "
+                        "lower one a finer (the fallback may pick any step). A shell (one narrow box holding over 30% "
+                        "of the model's box) counts as too coarse, whatever its f.";
   if (s.result && s.result->auto_sized && !s.result->auto_size.converged && !s.result->auto_size.iterations.empty()) {
     double lo = 1e300, hi = -1e300;
-    for (const auto& it : s.result->auto_size.iterations)
-      if (std::isfinite(it.f)) lo = std::min(lo, it.f), hi = std::max(hi, it.f);
+    for (const auto& it : s.result->auto_size.iterations)  // (a shell's f is not used)
+      if (std::isfinite(it.f) && !it.shell) lo = std::min(lo, it.f), hi = std::max(hi, it.f);
     char text[256];
     if (lo <= hi)
       std::snprintf(text, sizeof text, " Here f was %.3g to %.3g at every size tried, never in range: the %s rule "
                     "picked the size. A range reaching into %.3g-%.3g can let it stop there.",
                     lo, hi, s.result->auto_size.rule.c_str(), lo, hi);
     else
-      std::snprintf(text, sizeof text, " Here no size tried had a finite f (no inner voxels): mu has no effect.");
+      std::snprintf(text, sizeof text, " Here no size tried had a usable f (no inner voxels, or shells): mu has no effect.");
     mu_help += text;
   }
   ImGui::SetNextItemWidth(100);
@@ -587,7 +592,9 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   const bool budget_changed = ImGui::InputInt("max vertices", &p.max_vertices, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue);
   wrapped_tooltip("A vertex budget for the cage (0: none; Enter or +/- applies, +/- step by 1, by 10 with Ctrl): the tightest verified cage with at most "
                   "this many vertices (the model's wrap tightened to the budget, or the method's cage if that is tighter). "
-                  "0: as many vertices as the method's cage, tightened the same way.");
+                  "0: as many vertices as the method's cage, tightened the same way (at least its voxel cage's count "
+                  "when the convex hull beat it, up to half the model's; auto-sized by the paper's rule, at least the "
+                  "method's count at the reference size, 8000 voxels in the model box: Statistics says which).");
   if (budget_changed) {
     if (p.max_vertices != 0 && p.max_vertices < 4) p.max_vertices = p.max_vertices < 0 ? 0 : 4;  // a tetrahedron at least
     request_generation(s);
@@ -602,15 +609,18 @@ void cage_section(EditorState& s, PanelsUi& ui) {
   if (s.result && s.result->auto_sized && !s.result->auto_size.iterations.empty()) {
     const auto& as = s.result->auto_size;
     char state[96];
-    if (as.converged) std::snprintf(state, sizeof state, "paper's rule: f in range");
-    else std::snprintf(state, sizeof state, "f never in range: %s rule", as.rule.c_str());
-    ui.auto_rule_line = state;
+    if (as.converged) std::snprintf(state, sizeof state, "paper's rule");
+    else std::snprintf(state, sizeof state, "fallback: %s", as.rule.c_str());
     const bool open = ImGui::TreeNode("auto_iters", "Algorithm 1: %d step%s, %s", int(as.iterations.size()),
                                       as.iterations.size() == 1 ? "" : "s", state);
     hook_item(ui, "auto_iters");
     wrapped_tooltip(mu_help);
     if (open) {  // (folded by default: the sections below keep their place)
-      ImGui::TextDisabled("higher mu: coarser size, fewer vertices");
+      char line[160];  // the band's values here, not on the plot, where they would hide steps
+      std::snprintf(line, sizeof line, "green band [%.2f, %.2f]; %s", as.mu0, as.mu1,
+                    as.converged ? "a higher mu gives a coarser size when the paper's rule decides"
+                                 : "f never in range: the fallback picked (tooltip above)");
+      text_at_spaces(&ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], line);
       f_plot(as, s.result->voxel_size);
       if (ImGui::BeginTable("iters", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("s_v");
@@ -635,7 +645,6 @@ void cage_section(EditorState& s, PanelsUi& ui) {
       ImGui::TreePop();
     }
   } else {
-    ui.auto_rule_line.clear();
     ImGui::TextDisabled(s.result ? "Algorithm 1: not run (fixed voxel size)" : "Algorithm 1: no cage yet");
   }
   // The finalists, the kept one first, on two lines that are there (empty) without them: the
@@ -696,17 +705,33 @@ void stats_section(const EditorState& s) {
   else
     text_wrapped("refine: %d coplanar, %d close merges, %d refused", rs.coplanar_merges, rs.close_merges, rs.refused);
   if (r->tighten_target > 0) {
-    text_wrapped("tighten to %d vertices: %d collapses, %d moves, %d flips; volume %.4g%s", r->tighten_target,
-                       r->tighten_stats.collapses, r->tighten_stats.moves, r->tighten_stats.flips, r->tightened_volume,
-                       r->method_volume > 0.0 ? (" (method's cage " + std::to_string(r->method_volume) + ")").c_str()
-                                              : " (the method's cage was not refined)");
+    // Where the target came from (generate_cage: the budget, else the method's count with its floors).
+    char from[128], method[64];
+    if (r->max_cage_vertices > 0) std::snprintf(from, sizeof from, "the budget");
+    else if (r->reference_size > 0.0 && r->tighten_target == r->reference_vertices)
+      std::snprintf(from, sizeof from, "the method's count at the reference size %.4g", r->reference_size);
+    else if (r->cage_source != "voxels" && r->tighten_target == std::min(r->voxel_cage_vertices, r->evaluation.model_vertices / 2))
+      std::snprintf(from, sizeof from, "the method's voxel cage's count");
+    else std::snprintf(from, sizeof from, "the method's count");
+    if (r->method_volume > 0.0) std::snprintf(method, sizeof method, " (method's cage %.4g)", r->method_volume);
+    else std::snprintf(method, sizeof method, " (the method's cage was not refined)");
+    text_wrapped("tighten to %d vertices (%s): %d collapses, %d moves, %d flips; volume %.4g%s", r->tighten_target, from,
+                 r->tighten_stats.collapses, r->tighten_stats.moves, r->tighten_stats.flips, r->tightened_volume, method);
     std::string why = "The tightened wrap: CGAL's alpha wrap of the model (a closed surface a little outside it), "
                       "collapsed to the vertex count and moved inward as far as the exact checks allow. The smaller "
                       "of it and the method's own cage is kept.";
-    if (r->reference_size > 0.0)  // issue 27: the paper's rule chose a size coarser than the reference
-      why += " Without a budget the count is at least the method's at the reference voxel size (" +
-             std::to_string(r->reference_vertices) + " vertices at voxel " + std::to_string(r->reference_size) +
-             ", 8000 voxels in the model box): the paper's rule may choose a coarse size.";
+    if (r->max_cage_vertices <= 0)
+      why += " Without a budget the count is the method's at the chosen size, at least its voxel cage's when the "
+             "convex hull beat it (up to half the model's count; the wrap is then also tried at the hull's count, "
+             "the better by E_c kept)";
+    if (r->reference_size > 0.0) {  // issue 27: the paper's rule chose a size coarser than the reference
+      char ref[160];
+      std::snprintf(ref, sizeof ref, ", and at least the method's at the reference size (%d vertices at voxel %.4g, "
+                    "8000 voxels in the model box): the paper's rule may choose a coarse size", r->reference_vertices,
+                    r->reference_size);
+      why += ref;
+    }
+    if (r->max_cage_vertices <= 0) why += ".";
     wrapped_tooltip(why);
   }
   if (ImGui::BeginTable("ms", 2, ImGuiTableFlags_SizingFixedFit)) {

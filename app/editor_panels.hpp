@@ -24,7 +24,6 @@ struct PanelsUi {
   // Where the test hook clicks: controls' centres by name (hook_item), once drawn (a menu item
   // once its menu was open).
   std::map<std::string, glm::vec2> hook_items;
-  std::string auto_rule_line;     // the Algorithm 1 line's state as shown (the test hook)
   std::string finalist_lines[2];  // the Cage section's finalists as shown (the test hook)
   int browse_purpose = 0; // what the file browser is for: 0 open a model, 1 load a cage, 2 load a deformed cage
   int export_target = 0;  // 0 the generated cage, 1 the deformed model, 2 the deformed cage

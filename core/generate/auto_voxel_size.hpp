@@ -47,8 +47,8 @@ struct AutoSizeIteration {
   double partial_volume = 0.0;  // broad voxels plus narrow boxes (overlaps counted twice)
   double largest_box_share = 0.0;  // the largest narrow box's volume / the model box's
   // A narrow box holds over max_box_share of the model box: the model's shell (a holed block at a
-  // coarse size), not a narrow part. f is not read (the paper's rule skips the step) and the
-  // size counts as too coarse, as without inner voxels.
+  // coarse size), not a narrow part. f is reported but not used (the paper's rule skips the
+  // step), and the size counts as too coarse, as without inner voxels.
   bool shell = false;
 };
 
@@ -91,7 +91,7 @@ struct AutoSizeResult {
 //    open surface has no interior at any size; the steps would go on towards s_f, the voxel cap);
 //  - no narrow part at s (all broad, a torus or a ball): f = 0, i.e. s can grow: moves s_f up;
 //  - a shell at s (a narrow box over `max_box_share` of the model box: AutoSizeIteration::shell):
-//    f is not read, s is too coarse and moves s_c down; at s <= L / 128 the search stops there;
+//    f is not used, s is too coarse and moves s_c down; at s <= L / 128 the search stops there;
 //  - only when no step's f is in range: the search closes at s_f while a narrow box still holds
 //    over `max_box_share` of the model box's volume (one shell around a holed block): s_f shrinks
 //    by 1.5, the new s_f is the next step, and the search goes on (down to L / 128); then the
