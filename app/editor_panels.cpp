@@ -446,9 +446,9 @@ void f_plot(const AutoSizeResult& as, double chosen_size) {
   } else if (as.converged && n > 0) {  // untightened: the reference size won as a finalist
     char line[256];
     std::snprintf(line, sizeof line,
-                  "paper's rule: step %d, s_v %.4g, f %.3g; kept s_v %.4g, the reference size (8000 voxels in the "
+                  "paper's rule: step %d, s_v %.4g, f %.3g; kept s_v %.4g, the reference size (%.0f voxels in the "
                   "model box), whose method cage scored the better E_c (finalists below)",
-                  n, as.voxel_size, as.iterations.back().f, chosen_size);
+                  n, as.voxel_size, as.iterations.back().f, chosen_size, kReferenceVoxels);
     text_at_spaces(&ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], line);
   }
 }
@@ -594,7 +594,8 @@ void cage_section(EditorState& s, PanelsUi& ui) {
                   "this many vertices (the model's wrap tightened to the budget, or the method's cage if that is tighter). "
                   "0: as many vertices as the method's cage, tightened the same way (at least its voxel cage's count "
                   "when the convex hull beat it, up to half the model's; auto-sized by the paper's rule, at least the "
-                  "method's count at the reference size, 8000 voxels in the model box: Statistics says which).");
+                  "method's count at the reference size, " + std::to_string(int(kReferenceVoxels)) +
+                  " voxels in the model box: Statistics says which).");
   if (budget_changed) {
     if (p.max_vertices != 0 && p.max_vertices < 4) p.max_vertices = p.max_vertices < 0 ? 0 : 4;  // a tetrahedron at least
     request_generation(s);
@@ -705,14 +706,10 @@ void stats_section(const EditorState& s) {
   else
     text_wrapped("refine: %d coplanar, %d close merges, %d refused", rs.coplanar_merges, rs.close_merges, rs.refused);
   if (r->tighten_target > 0) {
-    // Where the target came from (generate_cage: the budget, else the method's count with its floors).
     char from[128], method[64];
-    if (r->max_cage_vertices > 0) std::snprintf(from, sizeof from, "the budget");
-    else if (r->reference_size > 0.0 && r->tighten_target == r->reference_vertices)
-      std::snprintf(from, sizeof from, "the method's count at the reference size %.4g", r->reference_size);
-    else if (r->cage_source != "voxels" && r->tighten_target == std::min(r->voxel_cage_vertices, r->evaluation.model_vertices / 2))
-      std::snprintf(from, sizeof from, "the method's voxel cage's count");
-    else std::snprintf(from, sizeof from, "the method's count");
+    if (r->reference_size > 0.0 && r->tighten_target == r->reference_vertices)
+      std::snprintf(from, sizeof from, "%s %.4g", r->tighten_target_from.c_str(), r->reference_size);
+    else std::snprintf(from, sizeof from, "%s", r->tighten_target_from.c_str());
     if (r->method_volume > 0.0) std::snprintf(method, sizeof method, " (method's cage %.4g)", r->method_volume);
     else std::snprintf(method, sizeof method, " (the method's cage was not refined)");
     text_wrapped("tighten to %d vertices (%s): %d collapses, %d moves, %d flips; volume %.4g%s", r->tighten_target, from,
@@ -727,8 +724,8 @@ void stats_section(const EditorState& s) {
     if (r->reference_size > 0.0) {  // issue 27: the paper's rule chose a size coarser than the reference
       char ref[160];
       std::snprintf(ref, sizeof ref, ", and at least the method's at the reference size (%d vertices at voxel %.4g, "
-                    "8000 voxels in the model box): the paper's rule may choose a coarse size", r->reference_vertices,
-                    r->reference_size);
+                    "%.0f voxels in the model box): the paper's rule may choose a coarse size", r->reference_vertices,
+                    r->reference_size, kReferenceVoxels);
       why += ref;
     }
     if (r->max_cage_vertices <= 0) why += ".";

@@ -568,6 +568,7 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
     if (tight_run.valid()) {
       tight = tight_run.get();
       r.tighten_target = opt.max_cage_vertices;
+      r.tighten_target_from = "the budget";
       if (tight.cage.V.rows() == 0 || tight.cage.V.rows() > r.tighten_target) {
         // No tightened cage within the budget: the method's own refined cage, as without tightening.
         step(0.85, "refining");
@@ -578,8 +579,13 @@ CageResult generate_at_unit_scale(const Mesh& world_model, const GenerateOptions
       step(0.85, "tightening");
       // The voxel cage's count as a floor at most half the model's (a cage with as many vertices
       // as its model is none: mpi_triang's 90-vertex model had a 235-vertex voxel cage).
-      r.tighten_target = std::max({int(r.cage.V.rows()), std::min(r.voxel_cage_vertices, int(model.V.rows()) / 2),
-                                   r.reference_vertices});
+      const int voxel_floor = std::min(r.voxel_cage_vertices, int(model.V.rows()) / 2);
+      r.tighten_target = std::max({int(r.cage.V.rows()), voxel_floor, r.reference_vertices});
+      r.tighten_target_from = r.reference_size > 0.0 && r.tighten_target == r.reference_vertices
+                                  ? "the method's count at the reference size"
+                              : r.cage_source != "voxels" && r.tighten_target == voxel_floor
+                                  ? "the method's voxel cage's count"
+                                  : "the method's count";
       r.method_volume = std::abs(signed_volume(r.cage));
       const SharedClearance clearance = clearance_of(model);
       const auto keep_tightening = [&] { return !progress || progress(0.85, "tightening"); };

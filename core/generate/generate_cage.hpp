@@ -106,6 +106,8 @@ struct CageResult {
   std::string cage_source = "voxels";  // "voxels" (the method), "convex hull" or "tightened wrap"
                                        // (see options)
   int tighten_target = 0;              // the vertex count tightening aimed at (0: it did not run)
+  std::string tighten_target_from;     // what set it: "the budget", "the method's count" or a floor
+                                       // ("... at the reference size", "the method's voxel cage's count")
   // The method's refined voxel cage's vertex count, before the convex hull may replace it (without
   // a budget the tightening target is at least this, up to half the model's count: a hull's few
   // vertices say nothing of the model's detail). 0: not refined.

@@ -72,10 +72,10 @@ export_deformed() {
   wait_state dialog none 10
 }
 # A left-button drag from ($1, $2) by ($3, $4) window pixels in 7 steps (a cage vertex's drag).
-# No pause after the press: a move right after it once came with the press (X11's cursor query
-# answers where the pointer is now), which missed the vertex and started a box selection.
-# Each step waits for frames: under load a press in the frame of the move landed where the mouse
-# had been (the animation test's drag after a scrub made two edits).
+# The press and the first move are separate, each after the editor drew frames: a move sent with
+# the press once missed the vertex and started a box selection, and under load a press in the
+# frame of a move landed where the mouse had been (the animation test's drag after a scrub made
+# two edits).
 drag_vertex() {
   local x=$1 y=$2 dx=$3 dy=$4 i f
   xdotool mousemove --window "$WIN" "$x" "$y"
